@@ -1,8 +1,11 @@
 #include "core/io/file_io.h"
 
+#include <atomic>
 #include <cerrno>
+#include <csignal>
 #include <cstdio>
 #include <cstring>
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -40,8 +43,53 @@ Result<std::string> readFile(const std::string& path, const ReadFileOptions& opt
   return data;
 }
 
+namespace {
+
+std::string directoryOf(const std::string& path) {
+  if (path.find('/') == std::string::npos) return ".";
+  std::string dir = path.substr(0, path.rfind('/'));
+  return dir.empty() ? "/" : dir;
+}
+
+// "<name>.tmp-<pid>-<n>" or "<name>.tmp-<pid>" -> pid, or 0 when `entry` is not one of ours.
+pid_t temporaryOwner(const std::string& entry, const std::string& name) {
+  const std::string prefix = name + ".tmp-";
+  if (entry.size() <= prefix.size() || entry.compare(0, prefix.size(), prefix) != 0) return 0;
+  long pid = 0;
+  size_t i = prefix.size();
+  for (; i < entry.size() && entry[i] >= '0' && entry[i] <= '9'; ++i) pid = pid * 10 + (entry[i] - '0');
+  if (i == prefix.size() || pid <= 0 || pid > (1L << 22)) return 0;
+  if (i < entry.size()) { // "-<n>"
+    if (entry[i] != '-' || i + 1 == entry.size()) return 0;
+    for (++i; i < entry.size(); ++i)
+      if (entry[i] < '0' || entry[i] > '9') return 0;
+  }
+  return pid_t(pid);
+}
+
+} // namespace
+
+int removeStaleTemporaries(const std::string& path) {
+  const std::string dir = directoryOf(path);
+  const std::string name = path.substr(path.find('/') == std::string::npos ? 0 : path.rfind('/') + 1);
+  DIR* d = ::opendir(dir.c_str());
+  if (!d) return 0;
+  int removed = 0;
+  while (const dirent* e = ::readdir(d)) {
+    const pid_t owner = temporaryOwner(e->d_name, name);
+    // Only a writer that no longer exists: a live process may be between its write and rename.
+    if (owner == 0 || owner == ::getpid() || ::kill(owner, 0) == 0 || errno != ESRCH) continue;
+    if (::unlink((dir + "/" + e->d_name).c_str()) == 0) ++removed;
+  }
+  ::closedir(d);
+  return removed;
+}
+
 Status writeFileAtomic(const std::string& path, const std::string& bytes) {
-  std::string tmp = path + ".tmp-" + std::to_string(::getpid());
+  // One name per call, so that two threads saving the same path never share a temporary.
+  static std::atomic<unsigned> serial{0};
+  removeStaleTemporaries(path);
+  std::string tmp = path + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(serial++);
   int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) return Status::error(ErrorKind::Io, "cannot write '" + path + "': " + std::strerror(errno));
   size_t put = 0;
@@ -67,8 +115,7 @@ Status writeFileAtomic(const std::string& path, const std::string& bytes) {
     return Status::error(ErrorKind::Io, "cannot replace '" + path + "': " + std::strerror(e));
   }
   // Make the rename itself durable.
-  std::string dir = path.find('/') == std::string::npos ? "." : path.substr(0, path.rfind('/'));
-  if (dir.empty()) dir = "/";
+  const std::string dir = directoryOf(path);
   int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (dfd >= 0) {
     ::fsync(dfd);

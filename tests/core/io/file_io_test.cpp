@@ -78,9 +78,34 @@ TEST_CASE("killing a process in the middle of saves never leaves a torn file", "
     const char first = (*text)[0];
     REQUIRE(text->find_first_not_of(first) == std::string::npos);
   }
-  // Only temporaries of killed writers may remain besides the project; none of them is the project.
+  // Killed writers may have left temporaries; the next save removes them all.
   auto again = readFile(path);
   REQUIRE(again.isOk());
+  REQUIRE(writeFileAtomic(path, "after").isOk());
+  REQUIRE(countEntries(dir) == 1);
+  std::string cmd = "rm -rf " + dir;
+  REQUIRE(std::system(cmd.c_str()) == 0);
+}
+
+TEST_CASE("a save removes temporaries of dead writers only", "[io][crash]") {
+  const std::string dir = tempDir();
+  const std::string path = dir + "/p.design.json";
+  pid_t dead = ::fork();
+  REQUIRE(dead >= 0);
+  if (dead == 0) ::_exit(0);
+  ::waitpid(dead, nullptr, 0);
+  const std::string deadTmp = path + ".tmp-" + std::to_string(dead) + "-3";
+  const std::string liveTmp = path + ".tmp-" + std::to_string(::getppid()) + "-0"; // alive: our parent
+  const std::string otherName = dir + "/q.design.json.tmp-" + std::to_string(dead);
+  const std::string notOurs = path + ".tmp-notapid";
+  for (const auto& f : {deadTmp, liveTmp, otherName, notOurs}) REQUIRE(writeFileAtomic(f, "x").isOk());
+  REQUIRE(countEntries(dir) == 4);
+  REQUIRE(writeFileAtomic(path, "project").isOk());
+  CHECK(::access(deadTmp.c_str(), F_OK) != 0);
+  CHECK(::access(liveTmp.c_str(), F_OK) == 0);
+  CHECK(::access(otherName.c_str(), F_OK) == 0); // another file's temporary
+  CHECK(::access(notOurs.c_str(), F_OK) == 0);
+  CHECK(countEntries(dir) == 4);
   std::string cmd = "rm -rf " + dir;
   REQUIRE(std::system(cmd.c_str()) == 0);
 }
