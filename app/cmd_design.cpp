@@ -34,7 +34,7 @@ bool parseCount(const std::string& s, long lo, long hi, long& out) {
 
 int cmdDesign(int argc, char** argv, int first) {
   Args a(argc, argv, first,
-         {"-o", "--seed", "--time-limit", "--threads", "--method", "--chains", "--stall", "--from"},
+         {"-o", "--seed", "--time-limit", "--threads", "--method", "--chains", "--stall", "--from", "--plan-interval"},
          {"--no-incremental", "--quiet", "--reproducible", "--cpu-clock"});
   if (!a.error.empty()) return badInput(a.error);
   if (a.positional.size() != 1) return badInput("design needs one DEVICE\n" + std::string(kUsage));
@@ -68,6 +68,10 @@ int cmdDesign(int argc, char** argv, int first) {
   if (const auto* s = a.get("--method")) {
     if (!parseSearchMethod(*s, job.optimizer.method))
       return badInput("--method: expected interleaved, pt, pt-bfgs or bfgs, not '" + *s + "'");
+  }
+  if (const auto* s = a.get("--plan-interval")) {
+    if (!parseCount(*s, 0, 1000000, n)) return badInput("--plan-interval: expected an integer from 0 (off) to 1000000");
+    job.optimizer.planInterval = int(n);
   }
   if (a.has("--no-incremental")) job.optimizer.incremental = false;
   job.cpuClock = a.has("--cpu-clock"); // benchmarks: seconds of CPU, not of a shared machine's wall
@@ -125,9 +129,10 @@ int cmdDesign(int argc, char** argv, int first) {
   Status w = writeDesignFile(*out, design, *device);
   if (!w) return badInput(w.message());
   if (!quiet) {
-    std::fprintf(stderr, "%s%s after %.1f s, %llu evaluations: %s\n", tty ? "\n" : "",
-                 report.valid() ? "valid design" : "no valid design", snap->elapsed,
-                 (unsigned long long)design.stats.evaluations, out->c_str());
+    std::fprintf(stderr, "%s%s after %.1f s, %llu evaluations, %d of %d planner moves found a plan: %s\n",
+                 tty ? "\n" : "", report.valid() ? "valid design" : "no valid design", snap->elapsed,
+                 (unsigned long long)design.stats.evaluations, snap->progress.planMovesFound,
+                 snap->progress.planMoves, out->c_str());
     if (!report.valid())
       for (size_t i = 0; i < report.issues.size() && i < 5; ++i)
         std::fprintf(stderr, "  %s\n", report.issues[i].message.c_str());

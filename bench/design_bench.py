@@ -4,7 +4,7 @@
 Every "valid" counts only after ../shared/tools/verify_design.py accepts the written design.
 Prints a table, writes a CSV and (with matplotlib) a PNG into --out.
 
-  design_bench.py --mountwise build/app/mountwise suite  [--seeds 10] [--time-limit 120]
+  design_bench.py --mountwise build/app/mountwise suite  [--seeds 10] [--time-limit 120] [--variant ARGS]...
   design_bench.py ... table2  [--seeds 5]        # Table 2 ablations on crusher + incremental on clumsy
   design_bench.py ... sweep   [--time-limit 60]  # Fig. 12: largest fill ratio per part count
 """
@@ -51,7 +51,7 @@ def run_one(args, device, method, seed, time_limit, extra=()):
             if rc == 0 and not verified:
                 print(f"  !! {os.path.basename(device)} seed {seed}: mountwise said valid, the verifier "
                       f"disagrees:\n{v.stdout[-800:]}", file=sys.stderr)
-        return {"device": os.path.basename(device).replace(".json", ""), "method": method + "".join(extra),
+        return {"device": os.path.basename(device).replace(".json", ""), "method": " ".join((method,) + tuple(extra)),
                 "seed": seed, "exit": rc, "claimed_valid": rc == 0, "verified": verified,
                 "seconds": round(cpu if args.clock == "cpu" else seconds, 3), "job_seconds": round(seconds, 3),
                 "cpu": round(cpu, 3), "wall": round(wall, 3), "evaluations": evaluations}
@@ -130,11 +130,13 @@ def cmd_suite(args):
     for d in devices:
         path = d if d.endswith(".json") else os.path.join(SHARED, "devices", d + ".json")
         for m in args.methods.split(","):
-            for seed in range(1, args.seeds + 1):
-                r = run_one(args, path, m, seed, args.time_limit)
-                print(f"  {r['device']} {m} seed {seed}: exit {r['exit']} verified {r['verified']} "
-                      f"{r['seconds']:.2f} s", flush=True)
-                rows.append(r)
+            for variant in args.variant or [""]:
+                extra = tuple(variant.split())
+                for seed in range(1, args.seeds + 1):
+                    r = run_one(args, path, m, seed, args.time_limit, extra)
+                    print(f"  {r['device']} {r['method']} seed {seed}: exit {r['exit']} verified {r['verified']} "
+                          f"{r['seconds']:.2f} s", flush=True)
+                    rows.append(r)
     summary = summarize(rows)
     print_table(summary)
     write_csv(os.path.join(args.out, "design_runs.csv"), rows)
@@ -232,6 +234,9 @@ def main():
     s.add_argument("--seeds", type=int, default=10)
     s.add_argument("--time-limit", type=float, default=120)
     s.add_argument("--methods", default="pt", help="comma-separated: pt, interleaved, pt-bfgs, bfgs")
+    s.add_argument("--variant", action="append",
+                   help='extra design arguments, one set per flag, each run as its own method: '
+                        '--variant "" --variant "--plan-interval 0"')
     t = sub.add_parser("table2")
     t.add_argument("--seeds", type=int, default=5)
     t.add_argument("--time-limit", type=float, default=120)

@@ -1,6 +1,7 @@
 #include "core/optim/optimizer.h"
 
 #include "core/check/checker.h"
+#include "core/plan/planner.h"
 
 #include <algorithm>
 #include <cmath>
@@ -573,6 +574,26 @@ int Optimizer::bestChain() const {
   return best;
 }
 
+// The search often finds a collision-free layout long before it finds an order and paths that
+// assemble it; for a fixed layout the planner decides that directly.
+void Optimizer::planMove() {
+  Chain& ch = *chains_[size_t(bestChain())];
+  if (ch.valid) return;
+  PlanOptions po;
+  po.mount = opt_.cost.mount;
+  po.world.path = opt_.cost.path;
+  po.world.tolerance = opt_.validTolerance;
+  po.fineSearch = false; // the grid costs thousands of sweeps: not worth it per move
+  DesignState trial = ch.state;
+  ++progress_.planMoves;
+  if (!planState(device_, trial, po)) return;
+  ++progress_.planMovesFound;
+  ch.state = std::move(trial);
+  ch.cache.reset(model_, ch.state, active_);
+  ch.valid = ch.cache.valid(opt_.validTolerance);
+  ch.bfgsVars.clear();
+}
+
 bool Optimizer::iterate(TaskRunner& runner) {
   if (converged_) return true;
   if (chains_.empty()) return false;
@@ -591,6 +612,9 @@ bool Optimizer::iterate(TaskRunner& runner) {
     if (progress_.iterations % uint64_t(std::max(1, opt_.adaptInterval)) == 0) adaptTemperatures();
   }
 
+  const bool lastStage = stageIndex_ >= stageOrder_.size();
+  if (lastStage && opt_.planInterval > 0 && progress_.iterations % uint64_t(opt_.planInterval) == 0) planMove();
+
   uint64_t evals = 0;
   double best = kInf;
   for (const auto& ch : chains_) {
@@ -604,7 +628,6 @@ bool Optimizer::iterate(TaskRunner& runner) {
   for (size_t k = 0; k < chains_.size() && v < 0; ++k)
     if (chains_[k]->valid) v = int(k);
   if (v < 0) return false;
-  const bool lastStage = stageIndex_ >= stageOrder_.size();
   if (lastStage) {
     // The cost model's verdict is confirmed by the checker before we call the design valid.
     Design d = realizeDesign(device_, chains_[size_t(v)]->state, opt_.cost.mount, opt_.cost.path);

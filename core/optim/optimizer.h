@@ -47,6 +47,11 @@ struct OptimizerOptions {
   // staying well below it leaves room for the checker's exact confirmation, and not demanding ~0
   // matters: gradient steps approach contact asymptotically from inside.
   double validTolerance = 0.02;
+  // The planner as a move (issue 6): every planInterval iterations of the final stage, the best
+  // chain's layout gets an order and straight paths from assembly by disassembly (planState), kept
+  // only when the planner finds a full plan. Cheap next to the iterations it replaces: a plan
+  // takes about a millisecond (docs/benchmarks.md). 0 turns it off.
+  int planInterval = 200;
   uint64_t seed = 1;
   CostOptions cost;
 };
@@ -58,6 +63,8 @@ struct OptimizerProgress {
   double bestCost = 0.0;   // lowest J among the chains at this stage
   uint64_t evaluations = 0; // cost-term evaluations so far (self and pair terms)
   bool converged = false;   // the final stage reached a valid design
+  int planMoves = 0;        // planner moves tried, and those that found a plan
+  int planMovesFound = 0;
 };
 
 class Optimizer {
@@ -111,6 +118,7 @@ private:
   bool samplePosition(const ComponentState& cs, int c, Rng& rng, Vec3& out) const;
   Vec3 sampleApproach(Rng& rng) const;
   int bestChain() const;
+  void planMove();
   bool usesTempering() const;
 
   const Device& device_;

@@ -1,8 +1,10 @@
 #include "core/optim/design_job.h"
 
 #include "core/check/checker.h"
+#include "core/io/device_io.h"
 #include "../model_fixtures.h"
 
+#include <algorithm>
 #include <chrono>
 #include <thread>
 
@@ -57,6 +59,46 @@ TEST_CASE("the same seed gives the same design, whatever the thread count", "[op
   CHECK(sameState(a, c));
   DesignState other = runOptimizer(d, 12, inl);
   CHECK_FALSE(sameState(a, other));
+}
+
+TEST_CASE("the planner move gives a fixed layout its order and paths", "[optim][plan]") {
+  // A valid layout with every pose locked, but the order reversed and every part approaching
+  // sideways: only the order and the paths are left to find.
+  Device d = assetDevice("example-n8.device.json");
+  auto valid = readDesignFile(assetPath("devices/example-n8.design.json"), d);
+  REQUIRE(valid);
+  DesignState start = stateFromDesign(d, valid.value());
+  for (size_t c = 0; c < d.components.size(); ++c) {
+    auto& cs = start.components[c];
+    Lock& l = d.components[c].lock;
+    l.x = cs.position.x();
+    l.y = cs.position.y();
+    l.z = cs.position.z();
+    l.rotation = cs.rotation;
+    approachAngles(Vec3(1, 0, 0), cs.alpha, cs.beta);
+  }
+  std::reverse(start.order.begin(), start.order.end());
+  REQUIRE_FALSE(checkDesign(d, realizeDesign(d, start)).valid());
+
+  InlineRunner inl;
+  OptimizerOptions with;
+  with.planInterval = 1;
+  Optimizer opt(d, with);
+  opt.begin(start);
+  CHECK(opt.iterate(inl)); // the first iteration's plan move assembles it
+  CHECK(opt.progress().planMoves == 1);
+  CHECK(opt.progress().planMovesFound == 1);
+  const DesignState planned = opt.bestState();
+  CHECK(checkDesign(d, realizeDesign(d, planned)).valid());
+  for (size_t c = 0; c < d.components.size(); ++c)
+    CHECK(planned.components[c].position.isApprox(start.components[c].position, 1e-12));
+
+  OptimizerOptions without = with;
+  without.planInterval = 0;
+  Optimizer plain(d, without);
+  plain.begin(start);
+  CHECK_FALSE(plain.iterate(inl)); // one step of the chains does not reorder eight parts
+  CHECK(plain.progress().planMoves == 0);
 }
 
 TEST_CASE("temperatures form a geometric ladder from 1 to beta_N and stay ordered", "[optim]") {
