@@ -93,7 +93,12 @@ void MeshRenderer::drawOne(const Draw& d) {
   program_.set("uVertexColors", d.mesh->hasVertexColors() ? 1 : 0);
   program_.set("uTransparent", d.style.transparent ? 1 : 0);
   program_.set("uEmphasis", d.style.emphasis);
+  if (d.style.behindCoplanar) {
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(2.0f, 4.0f);
+  }
   d.mesh->draw();
+  if (d.style.behindCoplanar) glDisable(GL_POLYGON_OFFSET_FILL);
 }
 
 void MeshRenderer::flush() {

@@ -17,6 +17,7 @@ struct MeshStyle {
   glm::vec4 color{0.72f, 0.74f, 0.78f, 1.0f}; // used when the mesh has no vertex colours
   bool transparent = false;                    // the alpha of `color` is then the surface opacity
   glm::vec4 emphasis{0.0f};                    // rgb glow added at silhouettes, a = strength (0: none)
+  bool behindCoplanar = false;                 // depth-biased back: a surface it shares stays in front
 };
 
 struct LightingOptions {

@@ -39,6 +39,7 @@ const std::array<ActionInfo, size_t(Action::Count)> kInfo = {{
     {"Grid", "Show the ground grid", key('G'), "G"},
     {"Assembly Paths", "Show the assembly paths", key('H'), "H"},
     {"Enclosure", "Show the enclosure", key('X'), "X"},
+    {"Colliding Sweeps", "Show colliding sweeps: the swept volume that blocks a red part's way in, when it is selected or hovered", key('V'), "V"},
     {"Controls", "Mouse and keyboard controls", Shortcut{}, ""},
     {"About Mountwise", "Version and renderer", Shortcut{}, ""},
 }};

@@ -30,6 +30,7 @@ enum class Action {
   ViewToggleGrid,
   ViewTogglePaths,
   ViewToggleEnclosure,
+  ViewToggleSweeps, // the swept volume of a blocked insertion on the selected or hovered red part
   HelpControls,
   HelpAbout,
   Count

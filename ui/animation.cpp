@@ -130,7 +130,7 @@ Vec3 alongPath(const std::vector<Vec3>& path, double u) {
 void resetPose(Scene& scene) {
   for (auto& it : scene.items) {
     it.transform = glm::mat4(1.0f);
-    it.visible = true;
+    it.visible = it.role != ItemRole::Sweep; // refreshHighlights decides which sweeps show
   }
   for (auto& p : scene.paths) (void)p;
   ++scene.revision;
@@ -174,6 +174,10 @@ void poseScene(Scene& scene, const Device& device, const Design& design, const A
         }
         it.color.a = a;
       }
+      continue;
+    }
+    if (it.role == ItemRole::Sweep) { // the final layout's sweeps do not move with the animation
+      it.visible = false;
       continue;
     }
     if (it.role == ItemRole::Mount) { // printed with the enclosure: always there

@@ -33,6 +33,7 @@ struct ViewSettings {
   bool grid = true;
   bool paths = true;
   bool enclosure = true;
+  bool sweeps = true; // the colliding swept volume of the selected or hovered red part
 };
 
 // A path typed into the Open / Save As / Export dialog (ImGui has no native file dialog).

@@ -51,7 +51,7 @@ void saveTo(AppState& s, const DocumentServices& services, const std::string& pa
     s.setStatus(st.message(), true);
     return;
   }
-  if (!s.document->path.empty() && s.document->path != path) dropAutosave(s, s.document->path);
+  if (s.document->path != path) dropAutosave(s, s.document->path); // also the untitled one
   dropAutosave(s, path); // the project is now newer than any autosave of it
   s.autosavePath.clear();
   s.document->path = path;
@@ -100,6 +100,7 @@ const char* disabledReason(const AppState& s, const DocumentServices& sv, Action
   case Action::ViewToggleGrid:
   case Action::ViewTogglePaths:
   case Action::ViewToggleEnclosure:
+  case Action::ViewToggleSweeps:
   case Action::HelpControls:
   case Action::HelpAbout: return "";
   case Action::FileOpen: return sv.open ? "" : "Reading device files is not connected in this build yet";
@@ -166,6 +167,7 @@ bool isChecked(const AppState& s, Action a) {
   case Action::ViewToggleGrid: return s.view.grid;
   case Action::ViewTogglePaths: return s.view.paths;
   case Action::ViewToggleEnclosure: return s.view.enclosure;
+  case Action::ViewToggleSweeps: return s.view.sweeps;
   default: return false;
   }
 }
@@ -270,6 +272,10 @@ void apply(AppState& s, const DocumentServices& sv, Action a) {
     s.view.enclosure = !s.view.enclosure;
     s.sceneDirty = true;
     return;
+  case Action::ViewToggleSweeps:
+    s.view.sweeps = !s.view.sweeps;
+    refreshHighlights(s);
+    return;
   case Action::HelpControls: s.showControls = true; return;
   case Action::HelpAbout: s.showAbout = true; return;
   case Action::Count: return;
@@ -338,7 +344,7 @@ void answerDiscard(AppState& s, const DocumentServices& sv, bool discard) {
   s.requestRedraw();
   if (!discard || a == Action::Count) return;
   // Discarded on purpose: the autosave of these changes must not come back at the next start.
-  if (s.document && !s.document->path.empty()) dropAutosave(s, s.document->path);
+  if (s.document) dropAutosave(s, s.document->path);
   perform(s, sv, a);
 }
 
@@ -375,6 +381,10 @@ void applyHighlights(Scene& scene, const Selection& sel, int hovered, const std:
                      const std::vector<int>& costly, const std::vector<int>& loose) {
   for (size_t i = 0; i < scene.items.size(); ++i) {
     SceneItem& it = scene.items[i];
+    if (it.role == ItemRole::Sweep) { // drawn in its own colour; showCollidingSweeps shows it
+      it.highlight = Highlight::None;
+      continue;
+    }
     const bool isEnclosure = it.role == ItemRole::Enclosure || it.role == ItemRole::Printed;
     Highlight h = Highlight::None;
     if ((it.role == ItemRole::Component || it.role == ItemRole::Port || it.role == ItemRole::Fastener) &&
@@ -393,7 +403,8 @@ void applyHighlights(Scene& scene, const Selection& sel, int hovered, const std:
   if (hovered >= 0 && size_t(hovered) < scene.items.size() && scene.items[size_t(hovered)].owner >= 0) {
     const int owner = scene.items[size_t(hovered)].owner;
     for (auto& it : scene.items)
-      if (it.owner == owner && it.role != ItemRole::Enclosure && it.highlight == Highlight::None)
+      if (it.owner == owner && it.role != ItemRole::Enclosure && it.role != ItemRole::Sweep &&
+          it.highlight == Highlight::None)
         it.highlight = Highlight::Hovered;
   }
   ++scene.revision;

@@ -43,6 +43,9 @@ void rebuildScene(AppState& s, const Design& design) {
   SceneBuildOptions o;
   o.paths = s.view.paths;
   o.enclosure = s.view.enclosure;
+  // The check's blocked insertions, when it judged this very design (not while a drag waits for
+  // its check, nor for the optimizer's previews).
+  if (!s.checkPending && s.automatic != AutoState::Running) o.report = &s.analysis.report;
   buildScene(*d.device, design, s.scene, o);
   if (s.preview.active) addExportPreview(*d.device, s.preview.bodies, s.preview.showParts, s.scene);
   s.timeline = buildTimeline(*d.device, design);
@@ -58,9 +61,23 @@ std::string componentLabel(const Document& doc, int c) {
   return comp.name.empty() ? comp.id : comp.name;
 }
 
+std::vector<int> sweepsShown(const AppState& s) {
+  std::vector<int> out;
+  if (!s.view.sweeps || !s.document || s.checkPending || s.automatic == AutoState::Running || s.anim.active ||
+      s.anim.explode > 0 || s.preview.active)
+    return out;
+  out = s.selection.components;
+  if (s.hoveredItem >= 0 && size_t(s.hoveredItem) < s.scene.items.size()) {
+    const SceneItem& it = s.scene.items[size_t(s.hoveredItem)];
+    if (it.owner >= 0 && it.role != ItemRole::Enclosure && it.role != ItemRole::Sweep) out.push_back(it.owner);
+  }
+  return out;
+}
+
 void refreshHighlights(AppState& s) {
   std::vector<int> costly = s.runner.active() ? s.runner.status().stalled : std::vector<int>{};
   applyHighlights(s.scene, s.selection, s.hoveredItem, s.infeasibleComponents, costly, loosePartsShown(s));
+  showCollidingSweeps(s.scene, sweepsShown(s));
   s.requestRedraw(true);
 }
 

@@ -18,8 +18,13 @@ void documentChanged(AppState& s, bool check = true);
 void rebuildView(AppState& s);
 // The design the workspace shows: the optimizer's best-so-far while automatic mode runs.
 void showPreview(AppState& s, const DesignState& preview);
-// Highlights from the selection, hover, the check and the optimizer's stall.
+// Highlights from the selection, hover, the check and the optimizer's stall; the colliding
+// sweeps of the selected and hovered parts (View > Colliding Sweeps).
 void refreshHighlights(AppState& s);
+// The components whose colliding sweeps the workspace shows: the selected and the hovered one,
+// unless the toggle is off, a check is pending, the optimizer runs, or the animation, the
+// exploded view or the export preview is up.
+std::vector<int> sweepsShown(const AppState& s);
 
 // Records undo, applies `edit`, marks the document dirty and calls documentChanged.
 void commitEdit(AppState& s, const std::string& label, const std::function<void(Document&)>& edit);

@@ -241,6 +241,7 @@ void drawToolPanel(PanelContext& ctx) {
       menuItem(ctx, Action::ViewToggleGrid);
       menuItem(ctx, Action::ViewTogglePaths);
       menuItem(ctx, Action::ViewToggleEnclosure);
+      menuItem(ctx, Action::ViewToggleSweeps);
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Help")) {

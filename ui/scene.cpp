@@ -137,6 +137,7 @@ bool Scene::bounds(glm::vec3& lo, glm::vec3& hi) const {
   lo = glm::vec3(kInfF);
   hi = glm::vec3(-kInfF);
   for (const auto& it : items) {
+    if (it.role == ItemRole::Sweep) continue; // shown on hover: framing and the grid ignore it
     glm::vec3 l, h;
     it.bounds(l, h);
     lo = glm::min(lo, l);
@@ -153,6 +154,7 @@ bool Scene::bounds(glm::vec3& lo, glm::vec3& hi) const {
 float Scene::floorZ() const {
   float z = kInfF;
   for (const auto& it : items) {
+    if (it.role == ItemRole::Sweep) continue;
     glm::vec3 l, h;
     it.bounds(l, h);
     z = std::min(z, l.z);

@@ -30,17 +30,28 @@ enum class Highlight {
   Infeasible, // a collision or a blocked assembly step (seed paper Fig. 3C: red)
   Costly,     // the optimizer stalled and this part carries the most cost (orange)
   Loose,      // valid, but it can rattle or fall once the lid is closed (yellow)
+  Blocking,   // what a shown colliding sweep runs into (brighter, with a light outline)
 };
 
 // What an item belongs to, so a pick can be mapped back to the document.
 // Printed: a body of the STL export (the export preview), drawn opaque in place of the glass.
-enum class ItemRole { Enclosure, Component, Port, Fastener, Mount, Printed, Other };
+// Sweep: the swept volume of a blocked insertion (translucent red), hidden unless its part is
+// selected or hovered (showCollidingSweeps in ui/scene_builder.h); never picked, not in bounds.
+enum class ItemRole { Enclosure, Component, Port, Fastener, Mount, Printed, Sweep, Other };
+
+// What a colliding sweep runs into: a part (its boxes and screws) or the mount of one.
+struct SweepBlocker {
+  int component = -1;
+  bool mount = false;
+  bool operator==(const SweepBlocker& o) const { return component == o.component && mount == o.mount; }
+};
 
 struct SceneItem {
   ItemShape shape = ItemShape::Box;
   ItemRole role = ItemRole::Other;
   int owner = -1; // document index of the owner (component index); -1: none
-  int sub = -1;   // Fastener: the fastener index within its component; Component/Port: box index
+  int sub = -1;   // Fastener: the fastener index within its component; Component/Port: box index;
+                  // Sweep: the path segment (0: path[0] -> path[1]), -1 for a screw's sweep
   glm::vec3 a{0.0f}, b{0.0f}; // Box: min, max corner; Capsule: segment ends (local frame)
   float radius = 0.0f;        // Capsule
   std::vector<glm::vec3> vertices;            // Polytope, Mesh (local frame)
@@ -52,6 +63,7 @@ struct SceneItem {
   bool visible = true;        // false: not drawn and not picked (parts not yet in, in the animation)
   bool outline = false;       // draw the box's edges as lines
   Highlight highlight = Highlight::None;
+  std::vector<SweepBlocker> blockers; // Sweep: what it runs into (empty: only the walls)
 
   static SceneItem box(const glm::vec3& lo, const glm::vec3& hi, const glm::vec4& color);
   static SceneItem capsule(const glm::vec3& a, const glm::vec3& b, float radius, const glm::vec4& color);
@@ -85,9 +97,9 @@ struct Scene {
   bool empty() const { return items.empty() && paths.empty(); }
   bool hasEnclosure() const;
   void clear();
-  // World bounds of every item and path; false when there is nothing.
+  // World bounds of every item (sweeps aside) and path; false when there is nothing.
   bool bounds(glm::vec3& lo, glm::vec3& hi) const;
-  // Lowest z of the items (the grid sits there), 0 for an empty scene.
+  // Lowest z of the items, sweeps aside (the grid sits there), 0 for an empty scene.
   float floorZ() const;
 };
 

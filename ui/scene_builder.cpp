@@ -1,5 +1,6 @@
 #include "ui/scene_builder.h"
 
+#include "core/model/placed_geometry.h"
 #include "core/model/rotation.h"
 #include "ui/part_icon.h"
 
@@ -12,6 +13,8 @@
 #include <cstdlib>
 
 #include <limits>
+#include <map>
+#include <tuple>
 
 namespace mw::ui {
 namespace {
@@ -24,6 +27,73 @@ void addEnclosure(const Device& device, Scene& scene) {
   it.role = ItemRole::Enclosure;
   it.transparent = true;
   scene.items.push_back(std::move(it));
+}
+
+// The checker's own shape as an item: a swept box is the hull of the box at both ends of the
+// segment, a screw's sweep a capsule.
+Result<SceneItem> itemOfShape(const Shape& s, const glm::vec4& color) {
+  switch (s.kind) {
+  case ShapeKind::Box: return SceneItem::box(toGlm(s.box.lo), toGlm(s.box.hi), color);
+  case ShapeKind::SweptBox: {
+    std::vector<Vec3> pts;
+    pts.reserve(16);
+    for (const Vec3& shift : {Vec3(Vec3::Zero()), s.sweep})
+      for (int i = 0; i < 8; ++i)
+        pts.push_back(Vec3(i & 1 ? s.box.hi.x() : s.box.lo.x(), i & 2 ? s.box.hi.y() : s.box.lo.y(),
+                           i & 4 ? s.box.hi.z() : s.box.lo.z()) +
+                      shift);
+    return SceneItem::hullOf(pts, color);
+  }
+  case ShapeKind::Capsule:
+    if (s.radius <= 0) return Status::badInput("a sweep capsule without radius");
+    return SceneItem::capsule(toGlm(s.a), toGlm(s.b), float(s.radius), color);
+  case ShapeKind::Polytope:
+    if (!s.poly) return Status::badInput("a sweep polytope without vertices");
+    return SceneItem::hullOf(s.poly->vertices, color);
+  }
+  return Status::badInput("unknown shape");
+}
+
+// One Sweep item per swept shape the report names, with what it runs into.
+void addCollidingSweeps(const Device& device, const Design& design, const CheckReport& report, Scene& scene) {
+  std::map<int, PlacedComponent> placed;
+  std::map<std::tuple<int, int, int>, size_t> itemOf; // (component, segment, box) or (component, -1, screw)
+  for (const Infeasibility& i : report.issues) {
+    const bool box = i.kind == IssueKind::Insertion && i.segment >= 0 && i.box >= 0;
+    const bool screw = i.kind == IssueKind::Fastener && i.fastener >= 0;
+    if ((!box && !screw) || i.component < 0 || size_t(i.component) >= device.components.size()) continue;
+    const Placement* p = design.placementOf(i.component);
+    if (!p || p->rotation < 0 || p->path.empty()) continue;
+    auto pc = placed.find(i.component);
+    if (pc == placed.end()) {
+      pc = placed.emplace(i.component, PlacedComponent()).first;
+      placeComponent(device, i.component, p->position, p->rotation, p->path, ComponentMount(), pc->second);
+    }
+    const PlacedComponent& P = pc->second;
+    // The report belongs to this design; still, an index it names must exist here.
+    if (box && (size_t(i.segment) >= P.segmentCount() || size_t(i.box) >= P.boxes.size())) continue;
+    if (screw && size_t(i.fastener) >= P.fasteners.size()) continue;
+    const auto key = box ? std::make_tuple(i.component, i.segment, i.box) : std::make_tuple(i.component, -1, i.fastener);
+    auto at = itemOf.find(key);
+    if (at == itemOf.end()) {
+      auto it = itemOfShape(box ? P.sweep(size_t(i.segment), size_t(i.box)) : P.fasteners[size_t(i.fastener)].sweep,
+                            sweepColor());
+      if (!it) continue;
+      it->role = ItemRole::Sweep;
+      it->owner = i.component;
+      it->sub = box ? i.segment : -1;
+      it->transparent = true;
+      it->pickable = false;
+      it->visible = false;
+      at = itemOf.emplace(key, scene.items.size()).first;
+      scene.items.push_back(std::move(it).value());
+    }
+    if (i.other >= 0) {
+      auto& bl = scene.items[at->second].blockers;
+      const SweepBlocker b{i.other, i.otherMount};
+      if (std::find(bl.begin(), bl.end(), b) == bl.end()) bl.push_back(b);
+    }
+  }
 }
 
 } // namespace
@@ -48,6 +118,7 @@ glm::vec4 fastenerColor() { return {0.80f, 0.82f, 0.86f, 1.0f}; }
 glm::vec4 mountColor() { return {0.86f, 0.80f, 0.66f, 1.0f}; }
 glm::vec4 enclosureColor() { return {0.62f, 0.78f, 0.92f, 0.22f}; }
 glm::vec4 printColor() { return {0.93f, 0.90f, 0.84f, 1.0f}; }
+glm::vec4 sweepColor() { return {0.95f, 0.16f, 0.12f, 0.26f}; }
 
 void addExportPreview(const Device& device, const std::vector<PreviewBody>& bodies, bool showParts, Scene& scene) {
   auto& items = scene.items;
@@ -146,6 +217,30 @@ void buildScene(const Device& device, const Design& design, Scene& scene, const 
       scene.paths.push_back(std::move(sp));
     }
   }
+  if (opt.report) addCollidingSweeps(device, design, *opt.report, scene);
+}
+
+void showCollidingSweeps(Scene& scene, const std::vector<int>& components) {
+  auto listed = [&](int c) { return c >= 0 && std::find(components.begin(), components.end(), c) != components.end(); };
+  std::vector<SweepBlocker> blocking;
+  for (SceneItem& it : scene.items) {
+    if (it.role != ItemRole::Sweep) continue;
+    bool show = listed(it.owner);
+    for (const SweepBlocker& b : it.blockers) show = show || listed(b.component);
+    it.visible = show;
+    if (!show) continue;
+    for (const SweepBlocker& b : it.blockers)
+      if (b.component != it.owner || b.mount) blocking.push_back(b); // its own screws stay red
+  }
+  for (SceneItem& it : scene.items) {
+    if (it.owner < 0 || it.highlight == Highlight::Selected) continue;
+    const bool isMount = it.role == ItemRole::Mount;
+    const bool isPart = it.role == ItemRole::Component || it.role == ItemRole::Port || it.role == ItemRole::Fastener;
+    if (!isMount && !isPart) continue;
+    for (const SweepBlocker& b : blocking)
+      if (b.component == it.owner && b.mount == isMount) it.highlight = Highlight::Blocking;
+  }
+  ++scene.revision;
 }
 
 bool componentBounds(const Scene& scene, int component, glm::vec3& lo, glm::vec3& hi) {

@@ -46,11 +46,14 @@ std::vector<glm::vec3> featureEdges(const SceneItem& it) {
 const glm::vec4 kRed(0.93f, 0.20f, 0.18f, 1.0f);
 const glm::vec4 kOrange(0.98f, 0.60f, 0.10f, 1.0f);
 const glm::vec4 kYellow(1.0f, 0.93f, 0.0f, 1.0f);
+const glm::vec4 kBlocking(1.0f, 0.42f, 0.36f, 1.0f);
 
 render::MeshStyle styleOf(const SceneItem& it) {
   render::MeshStyle st;
   st.color = it.color;
   st.transparent = it.transparent;
+  // A sweep shares faces with its part's final box: no z-fighting, the part shows in its own colour.
+  st.behindCoplanar = it.role == ItemRole::Sweep;
   switch (it.highlight) {
   case Highlight::None: break;
   case Highlight::Hovered: st.emphasis = glm::vec4(1.0f, 1.0f, 1.0f, 0.35f); break;
@@ -66,6 +69,10 @@ render::MeshStyle styleOf(const SceneItem& it) {
   case Highlight::Loose:
     st.color = glm::vec4(glm::mix(glm::vec3(kYellow), glm::vec3(it.color), 0.05f), it.color.a);
     st.emphasis = glm::vec4(1.0f, 1.0f, 0.55f, 0.7f);
+    break;
+  case Highlight::Blocking: // what a shown sweep runs into: a lighter, glowing red
+    st.color = glm::vec4(glm::mix(glm::vec3(kBlocking), glm::vec3(it.color), 0.10f), it.color.a);
+    st.emphasis = glm::vec4(1.0f, 0.80f, 0.70f, 0.95f);
     break;
   }
   return st;
@@ -150,9 +157,14 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
     if (it.highlight == Highlight::Infeasible) col = glm::vec4(0.55f, 0.02f, 0.02f, 0.9f);
     if (it.highlight == Highlight::Loose) col = glm::vec4(0.40f, 0.33f, 0.0f, 1.0f);
     if (it.highlight == Highlight::Selected) col = glm::vec4(0.55f, 0.80f, 1.0f, 1.0f);
-    lines_.addSegments(render::boxEdges(glm::min(it.a, it.b) + off, glm::max(it.a, it.b) + off), col,
-                       it.highlight == Highlight::Selected ? 2.0f : 1.2f);
+    if (it.highlight == Highlight::Blocking) col = glm::vec4(1.0f, 0.90f, 0.84f, 1.0f);
+    const float width = it.highlight == Highlight::Blocking ? 2.6f : it.highlight == Highlight::Selected ? 2.0f : 1.2f;
+    lines_.addSegments(render::boxEdges(glm::min(it.a, it.b) + off, glm::max(it.a, it.b) + off), col, width);
   }
+  // What a shown sweep runs into, when it is a mount (a polytope): its edges, bright.
+  for (const auto& it : scene.items)
+    if (it.visible && it.highlight == Highlight::Blocking && it.shape == ItemShape::Polytope)
+      lines_.addSegments(featureEdges(it), glm::vec4(1.0f, 0.90f, 0.84f, 1.0f), 2.6f);
   if (s.view.paths && !s.anim.active) {
     for (const auto& p : scene.paths) {
       glm::vec4 col = p.color;
@@ -189,6 +201,14 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
   for (const auto& it : scene.items) {
     if (it.role != ItemRole::Enclosure || !it.visible) continue;
     overlay_.addSegments(featureEdges(it), glm::vec4(0.80f, 0.88f, 0.98f, 0.55f), 1.4f);
+  }
+  // Colliding sweeps: darker edges on the translucent red solid, so its shape reads.
+  const glm::vec4 sweepEdge(0.50f, 0.03f, 0.03f, 0.95f);
+  for (const auto& it : scene.items) {
+    if (it.role != ItemRole::Sweep || !it.visible) continue;
+    if (it.shape == ItemShape::Polytope) overlay_.addSegments(featureEdges(it), sweepEdge, 1.8f);
+    else if (it.shape == ItemShape::Capsule) overlay_.add(it.a, it.b, sweepEdge, 1.8f);
+    else if (it.shape == ItemShape::Box) overlay_.addSegments(render::boxEdges(glm::min(it.a, it.b), glm::max(it.a, it.b)), sweepEdge, 1.8f);
   }
   if (!overlay_.empty()) lineRenderer_.draw(overlay_, cam);
 

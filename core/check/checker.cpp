@@ -82,6 +82,14 @@ private:
   void add(IssueKind k, int c, int other, double amount, std::string msg, std::string reason) {
     report_.issues.push_back({k, c, other, amount, std::move(msg), std::move(reason)});
   }
+  // Where the issue just added collides (Insertion: segment and box; Fastener: the screw).
+  void locate(int segment, int box, int fastener, bool otherMount) {
+    Infeasibility& i = report_.issues.back();
+    i.segment = segment;
+    i.box = box;
+    i.fastener = fastener;
+    i.otherMount = otherMount;
+  }
 
   bool identity() {
     std::vector<int> count(dev_.components.size(), 0);
@@ -350,20 +358,25 @@ private:
               if (o > 0) {
                 add(IssueKind::Insertion, c, -1, o, "assembly: " + name + " hits a wall by " + mm(o),
                     "blocked during insertion by a wall");
+                locate(int(g), int(k), -1, false);
                 break;
               }
             }
           for (const auto& m : mountsAll) {
             double o = overlap(sw, sb, m.shape, m.bounds);
-            if (o > 0)
+            if (o > 0) {
               add(IssueKind::Insertion, c, m.owner, o, "assembly: " + name + " hits " + m.name + " by " + mm(o),
                   m.owner == c ? "blocked during insertion by its own mount" : "blocked during insertion by the mount of " + id(m.owner));
+              locate(int(g), int(k), -1, true);
+            }
           }
           for (const auto& s : done) {
             double o = overlap(sw, sb, s.shape, s.bounds);
-            if (o > 0)
+            if (o > 0) {
               add(IssueKind::Insertion, c, s.owner, o, "assembly: " + name + " hits " + s.name + " by " + mm(o),
                   "blocked during insertion by " + id(s.owner));
+              locate(int(g), int(k), -1, false);
+            }
           }
         }
       for (size_t k = 0; k < P.boxes.size(); ++k)
@@ -377,22 +390,27 @@ private:
           double o = overlap(sw, sb, walls[w], enc.walls()[w].solid.bounds);
           if (o > 0) {
             add(IssueKind::Fastener, c, -1, o, "assembly: " + name + " hits a wall by " + mm(o), screw + " hits the wall");
+            locate(-1, -1, int(k), false);
             break;
           }
         }
         for (const auto& m : mountsAll) {
           if (m.owner == c) continue;
           double o = overlap(sw, sb, m.shape, m.bounds);
-          if (o > 0)
+          if (o > 0) {
             add(IssueKind::Fastener, c, m.owner, o, "assembly: " + name + " hits " + m.name + " by " + mm(o),
                 screw + " is blocked by the mount of " + id(m.owner));
+            locate(-1, -1, int(k), true);
+          }
         }
         for (const auto& s : done) {
           if (s.owner == c && s.isBox) continue;
           double o = overlap(sw, sb, s.shape, s.bounds);
-          if (o > 0)
+          if (o > 0) {
             add(IssueKind::Fastener, c, s.owner, o, "assembly: " + name + " hits " + s.name + " by " + mm(o),
                 s.owner == c ? screw + " is blocked by another of its screws" : screw + " is blocked by " + id(s.owner));
+            locate(-1, -1, int(k), false);
+          }
         }
         done.push_back({P.fasteners[k].capsule, P.fasteners[k].capsule.bounds(), c, id(c) + " fastener " + std::to_string(k), false});
       }

@@ -33,6 +33,12 @@ struct Infeasibility {
   double amount = 0;  // penetration depth or excess in mm, when it applies
   std::string message; // the full line, as `check` prints it
   std::string reason;  // short, for a tooltip: "blocked during insertion by battery"
+  // Where an Insertion or Fastener issue collides, so the GUI can draw the very shape the checker
+  // tested (PlacedComponent::sweep(segment, box), PlacedFastener::sweep); -1 when not applicable.
+  int segment = -1;        // Insertion: path segment, 0 = path[0] -> path[1]
+  int box = -1;            // Insertion: the box of `component` swept along it
+  int fastener = -1;       // Fastener: the screw of `component` whose insertion sweep collides
+  bool otherMount = false; // Insertion / Fastener: it hits the mount of `other` (not its parts)
 };
 
 struct CheckOptions {

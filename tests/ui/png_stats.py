@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Statistics of an RGB(A) PNG with the standard library only: size, grey-level standard deviation,
 and the shares of strongly red pixels (the conflict highlight), of green ones (free insertion
-directions), of bright yellow ones (parts that rattle) and of warm white ones (printed bodies of the
-export preview). Usage: png_stats.py FILE [x0 y0 x1 y1] prints
-"width height stddev red green yellow print" (optionally over a crop, fractions of width/height)."""
+directions), of bright yellow ones (parts that rattle), of warm white ones (printed bodies of the
+export preview) and of red-tinted, unsaturated ones (a translucent red solid over the scene: a
+colliding sweep). Usage: png_stats.py FILE [x0 y0 x1 y1] prints
+"width height stddev red green yellow print tint" (optionally over a crop, fractions of width/height)."""
 import struct, sys, zlib
 
 def read_png(path):
@@ -38,7 +39,7 @@ def main():
     w, h, bpp, rows = read_png(sys.argv[1])
     x0, y0, x1, y1 = (float(v) for v in sys.argv[2:6]) if len(sys.argv) >= 6 else (0, 0, 1, 1)
     xs, xe, ys, ye = int(x0 * w), int(x1 * w), int(y0 * h), int(y1 * h)
-    n = s = s2 = red = green = yellow = printed = 0
+    n = s = s2 = red = green = yellow = printed = tint = 0
     for y in range(ys, ye, 2):
         line = rows[y]
         for x in range(xs, xe, 2):
@@ -46,11 +47,12 @@ def main():
             v = 0.299 * r + 0.587 * g + 0.114 * b
             n += 1; s += v; s2 += v * v
             if r > 150 and r > 1.8 * g and r > 1.8 * b: red += 1
+            elif r >= 90 and r > 1.3 * g and r > 1.3 * b: tint += 1
             if g > 140 and g > 1.5 * r and g > 1.5 * b: green += 1
             if r > 170 and g > 150 and b < 0.45 * min(r, g): yellow += 1
             if r > 185 and g > 175 and b > 140 and 8 <= r - b <= 70 and abs(r - g) < 25: printed += 1
     mean = s / n
     print(w, h, round(max(0.0, s2 / n - mean * mean) ** 0.5, 2), round(red / n, 5), round(green / n, 5),
-          round(yellow / n, 5), round(printed / n, 5))
+          round(yellow / n, 5), round(printed / n, 5), round(tint / n, 5))
 
 main()

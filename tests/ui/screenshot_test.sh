@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Screenshots of the real window under Xvfb with Mesa's software GL: an empty workspace, crusher
 # loaded, a red conflict, the assembly animation at t = 0.5, the insertion-direction map of a
-# part, a device with a loose part (yellow) and, when CGAL is built, the STL export preview. Each
-# PNG must be a real picture (not blank: grey-level spread), and each must show its colour: red
-# parts in the conflict shot and (almost) none in the valid example, green and red cells in the
-# map panel, yellow in the rattle shot, printed (warm white) bodies in the export preview.
+# part, a device with a loose part (yellow), the colliding sweep of a part blocked on its way in
+# and, when CGAL is built, the STL export preview. Each PNG must be a real picture (not blank:
+# grey-level spread), and each must show its colour: red parts in the conflict shot and (almost)
+# none in the valid example, green and red cells in the map panel, yellow in the rattle shot, a
+# translucent red sweep when the blocked part is selected (none without), printed (warm white)
+# bodies in the export preview.
 # Exit 77 (ctest: skipped) without xvfb-run.
 set -euo pipefail
 : "${MOUNTWISE:?path to the mountwise binary}"
@@ -49,16 +51,16 @@ shoot animation --animate 0.5 && check animation 15 0 0.01
 if [ -f "$OUT/animation.png" ] && [ -f "$OUT/example.png" ] && cmp -s "$OUT/animation.png" "$OUT/example.png"; then
   echo "FAIL animation: identical to the assembled view"; fails=$((fails + 1))
 fi
-# want NAME "CROP" EXPR: EXPR over the stats of the crop (w h sd red green yellow print_).
+# want NAME "CROP" EXPR: EXPR over the stats of the crop (w h sd red green yellow print_ tint).
 want() {
   local name="$1" crop="$2" expr="$3" s
   [ -f "$OUT/$name.png" ] || return 0 # shoot already failed
   s=$(python3 "$HERE/png_stats.py" "$OUT/$name.png" $crop) || { echo "FAIL $name: cannot read PNG"; fails=$((fails + 1)); return; }
-  read -r w h sd red green yellow print <<<"$s"
-  if python3 -c "w,h,sd,red,green,yellow,print_=$w,$h,$sd,$red,$green,$yellow,$print; import sys; sys.exit(0 if ($expr) else 1)"; then
-    echo "ok   $name: $expr  (sd $sd red $red green $green yellow $yellow print $print)"
+  read -r w h sd red green yellow print tint <<<"$s"
+  if python3 -c "w,h,sd,red,green,yellow,print_,tint=$w,$h,$sd,$red,$green,$yellow,$print,$tint; import sys; sys.exit(0 if ($expr) else 1)"; then
+    echo "ok   $name: $expr  (sd $sd red $red green $green yellow $yellow print $print tint $tint)"
   else
-    echo "FAIL $name: want $expr, got sd $sd red $red green $green yellow $yellow print $print"; fails=$((fails + 1))
+    echo "FAIL $name: want $expr, got sd $sd red $red green $green yellow $yellow print $print tint $tint"; fails=$((fails + 1))
   fi
 }
 WS="0.2 0.02 0.8 0.95"
@@ -71,6 +73,14 @@ shoot insertion-map --select part05 --insertion-map && {
 # every part screwed down.
 shoot rattle "$HERE/data/rattle.device.json" && want rattle "$WS" "yellow >= 0.004 and sd >= 15 and red <= 0.003"
 want example "$WS" "yellow <= 0.0005"
+# The example with part06 moved first in the order: part02's way down runs into it. Selected, part02
+# shows the swept volume the checker tested (a translucent red column over the scene, which must
+# not swallow it); unselected, only the two red parts.
+shoot sweep "$HERE/data/blocked.device.json" --select part02 &&
+  want sweep "$WS" "tint >= 0.03 and tint <= 0.3 and sd >= 15"
+shoot sweep-unselected "$HERE/data/blocked.device.json" &&
+  want sweep-unselected "$WS" "red >= 0.01 and tint <= 0.01 and sd >= 15"
+want example "$WS" "tint <= 0.01"
 # The STL export when CGAL is built: enclosure.stl and lid_0.stl written, the printed bodies shown.
 export_usage=$("$MOUNTWISE" export 2>&1 || true) # exit 2 either way; the message tells
 if grep -q "needs CGAL" <<<"$export_usage"; then

@@ -58,6 +58,16 @@ TEST_CASE("perturbed designs are invalid for the right reason", "[check]") {
     CheckReport r = checkDesign(d, g);
     REQUIRE(hasKind(r, IssueKind::Insertion));
     REQUIRE(r.componentsInConflict() == std::vector<int>{0, 1});
+    // Each insertion issue names the segment and the box whose sweep collides (the GUI draws it).
+    for (const auto& i : r.issues) {
+      if (i.kind != IssueKind::Insertion) continue;
+      const Placement& p = g.placements[size_t(i.component == g.placements[0].component ? 0 : 1)];
+      CHECK(i.segment >= 0);
+      CHECK(size_t(i.segment) + 1 < p.path.size());
+      CHECK(i.box >= 0);
+      CHECK(size_t(i.box) < d.components[size_t(i.component)].boxes.size());
+      CHECK(i.fastener == -1);
+    }
     expectAgreement(d, g, false);
   }
   SECTION("nudged into the other part") {
@@ -114,6 +124,13 @@ TEST_CASE("perturbed designs are invalid for the right reason", "[check]") {
     Design g = realizeDesign(d, s);
     CheckReport r = checkDesign(d, g);
     REQUIRE(hasKind(r, IssueKind::Fastener));
+    for (const auto& i : r.issues) {
+      if (i.kind != IssueKind::Fastener) continue;
+      CHECK(i.fastener >= 0);
+      CHECK(size_t(i.fastener) < d.components[size_t(i.component)].fasteners.size());
+      CHECK(i.segment == -1);
+      CHECK(i.box == -1);
+    }
     expectAgreement(d, g, false);
   }
   SECTION("a path that starts inside") {
