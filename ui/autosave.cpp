@@ -7,6 +7,7 @@
 #include "ui/editing.h"
 
 #include <chrono>
+#include <cstdlib>
 #include <ctime>
 
 namespace mw::ui {
@@ -38,7 +39,17 @@ std::string clockText(fs::file_time_type t) {
 
 } // namespace
 
-std::string autosavePathFor(const std::string& projectPath) { return projectPath + ".autosave.json"; }
+std::string untitledAutosavePath() {
+  const char* state = std::getenv("XDG_STATE_HOME");
+  if (state && *state) return std::string(state) + "/mountwise/untitled.autosave.json";
+  const char* home = std::getenv("HOME");
+  if (home && *home) return std::string(home) + "/.local/state/mountwise/untitled.autosave.json";
+  return {};
+}
+
+std::string autosavePathFor(const std::string& projectPath) {
+  return projectPath.empty() ? untitledAutosavePath() : projectPath + ".autosave.json";
+}
 
 Result<std::string> autosaveText(const Document& doc, const std::string& projectPath) {
   if (!doc.device) return Status::badInput("nothing to autosave: no enclosure");
@@ -58,6 +69,12 @@ Result<std::string> autosaveText(const Document& doc, const std::string& project
 Status writeAutosave(const Document& doc, const std::string& projectPath, const std::string& autosavePath) {
   auto text = autosaveText(doc, projectPath);
   if (!text) return text.status();
+  if (projectPath.empty()) { // the untitled sidecar lives in the user's state directory
+    std::error_code ec;
+    fs::create_directories(fs::path(autosavePath).parent_path(), ec);
+    if (ec) return Status::error(ErrorKind::Io, "cannot create '" + fs::path(autosavePath).parent_path().string() +
+                                                    "': " + ec.message());
+  }
   return writeFileAtomic(autosavePath, text.value());
 }
 
@@ -90,9 +107,10 @@ Result<Document> readAutosave(const std::string& path) {
 }
 
 void removeAutosave(const std::string& projectPath) {
-  if (projectPath.empty()) return;
+  const std::string path = autosavePathFor(projectPath);
+  if (path.empty()) return;
   std::error_code ec;
-  fs::remove(autosavePathFor(projectPath), ec);
+  fs::remove(path, ec);
 }
 
 void dropAutosave(AppState& s, const std::string& projectPath) {
@@ -103,8 +121,8 @@ void dropAutosave(AppState& s, const std::string& projectPath) {
   removeAutosave(projectPath);
 }
 
-bool AutosaveClock::due(double now, bool hasPath, bool dirty, uint64_t revision) const {
-  return hasPath && dirty && revision != writtenRevision && now - lastWrite >= interval;
+bool AutosaveClock::due(double now, bool hasTarget, bool dirty, uint64_t revision) const {
+  return hasTarget && dirty && revision != writtenRevision && now - lastWrite >= interval;
 }
 
 bool shouldOfferRecovery(std::optional<fs::file_time_type> project, std::optional<fs::file_time_type> autosave) {
@@ -117,13 +135,18 @@ RecoveryOffer checkRecovery(const std::string& projectPath) {
   RecoveryOffer r;
   r.projectPath = projectPath;
   r.autosavePath = autosavePathFor(projectPath);
-  if (projectPath.empty()) {
-    r.reason = "the project was never saved";
-    return r;
-  }
   const auto a = mtime(r.autosavePath);
   if (!a) {
-    r.reason = "no autosave";
+    r.reason = projectPath.empty() ? "no autosave of an unsaved project" : "no autosave";
+    return r;
+  }
+  if (projectPath.empty()) { // never saved: there is no project to compare with
+    if (auto doc = readAutosave(r.autosavePath); !doc) {
+      r.reason = "the autosave cannot be read: " + doc.message();
+      return r;
+    }
+    r.offer = true;
+    r.reason = "An autosave of an unsaved project from " + clockText(*a);
     return r;
   }
   // The project's newest file: the design and its device.
@@ -150,9 +173,9 @@ void tickAutosave(AppState& s, double now) {
   }
   if (s.autosaveTask.active() || !s.document || !s.document->device || s.recovery.open) return;
   const Document& doc = *s.document;
-  if (!s.autosaveClock.due(now, !doc.path.empty(), doc.dirty, s.revision)) return;
-  s.autosaveClock.wrote(now, s.revision);
   const std::string project = doc.path, path = autosavePathFor(doc.path);
+  if (!s.autosaveClock.due(now, !path.empty(), doc.dirty, s.revision)) return;
+  s.autosaveClock.wrote(now, s.revision);
   s.autosavePath = path;
   Document copy = doc; // shares the immutable device; the state is copied
   s.autosaveTask.start([copy, project, path](const CancelToken&) { return writeAutosave(copy, project, path); });
@@ -160,8 +183,9 @@ void tickAutosave(AppState& s, double now) {
 
 void offerRecovery(AppState& s, bool allowed) {
   s.recovery = RecoveryPrompt{};
-  if (!allowed || !s.document || s.document->path.empty()) return;
-  const RecoveryOffer o = checkRecovery(s.document->path);
+  if (!allowed) return;
+  // An unsaved workspace (the example, or none) offers the untitled autosave.
+  const RecoveryOffer o = checkRecovery(s.document ? s.document->path : std::string());
   if (!o.offer) return;
   s.recovery.open = true;
   s.recovery.projectPath = o.projectPath;

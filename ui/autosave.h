@@ -6,7 +6,9 @@
 // "mountwise-autosave/1", "project": ..., "device": {...}, "design": {...}}), so one atomic write
 // (writeFileAtomic: temporary file, fsync, rename) can never leave a device and a design that do
 // not belong together. The write runs on a worker (BackgroundTask) with a copy of the document.
-// Saving the project removes the sidecar, and so does discarding the changes.
+// Saving the project removes the sidecar, and so does discarding the changes. A project that was
+// never saved is autosaved too, to "$XDG_STATE_HOME/mountwise/untitled.autosave.json" (default
+// ~/.local/state), and offered when the app next starts without a project.
 //
 // On the next start (or when the project is opened again) an autosave that is newer than the
 // project files is offered for recovery: Recover loads it (marked unsaved), Discard deletes it.
@@ -26,8 +28,10 @@ struct AppState;
 
 inline constexpr double kAutosaveIntervalSeconds = 30.0;
 
-// "x.design.json" -> "x.design.json.autosave.json".
+// "x.design.json" -> "x.design.json.autosave.json"; "" (never saved) -> untitledAutosavePath().
 std::string autosavePathFor(const std::string& projectPath);
+// The one sidecar of unsaved work, in the user's state directory ("" when there is no HOME).
+std::string untitledAutosavePath();
 
 // The sidecar's bytes for a document (realized like saveDocument); `projectPath` is recorded in it.
 Result<std::string> autosaveText(const Document& doc, const std::string& projectPath);
@@ -42,13 +46,13 @@ void dropAutosave(AppState& state, const std::string& projectPath);
 
 // ---- When to write -----------------------------------------------------------------------------
 
-// Decides when an autosave is due: only a project saved before (a path), only with unsaved
-// changes made since the last autosave, and at most once per interval.
+// Decides when an autosave is due: only where there is a sidecar to write (hasTarget), only with
+// unsaved changes made since the last autosave, and at most once per interval.
 struct AutosaveClock {
   double interval = kAutosaveIntervalSeconds;
   double lastWrite = 0.0;        // seconds (any monotonic clock); the start counts as a write
   uint64_t writtenRevision = 0;  // the document revision in the last autosave
-  bool due(double now, bool hasPath, bool dirty, uint64_t revision) const;
+  bool due(double now, bool hasTarget, bool dirty, uint64_t revision) const;
   void wrote(double now, uint64_t revision) {
     lastWrite = now;
     writtenRevision = revision;
@@ -79,8 +83,9 @@ void tickAutosave(AppState& state, double now);
 // The recovery dialog's answer: Recover puts the autosave into the workspace (unsaved); Discard
 // deletes it.
 void answerRecovery(AppState& state, bool recover);
-// After a project was opened: offers its autosave if there is a newer one (no offer when
-// `allowed` is false: scripted runs never stop on a dialog).
+// After a project was opened: offers its autosave if there is a newer one; with no project (the
+// example or an empty workspace), the untitled autosave if there is one. No offer when `allowed`
+// is false: scripted runs never stop on a dialog.
 void offerRecovery(AppState& state, bool allowed = true);
 
 } // namespace mw::ui

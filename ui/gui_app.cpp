@@ -46,10 +46,15 @@ std::string findAssets() {
 }
 
 void openInitial(AppState& st, const DocumentServices& sv, const GuiOptions& opt) {
+  // Scripted runs (screenshots, benchmarks) never stop on the recovery dialog.
+  const bool mayAsk = opt.recover && opt.screenshotPath.empty() && opt.benchFrames == 0;
   std::string path = opt.devicePath;
   const bool example = path.empty() && !opt.empty;
   if (example) path = st.library.assetsDir + "/devices/example-n8.device.json";
-  if (path.empty()) return;
+  if (path.empty()) {
+    offerRecovery(st, mayAsk); // unsaved work from last time
+    return;
+  }
   auto doc = openDocument(path);
   if (!doc) {
     st.setStatus(doc.message(), true);
@@ -66,8 +71,7 @@ void openInitial(AppState& st, const DocumentServices& sv, const GuiOptions& opt
   st.setStatus(std::string("Opened ") + path +
                (st.analysis.valid ? "  (valid)" : "  (" + std::to_string(st.analysis.report.issues.size()) +
                                                       " issue(s): red parts, hover for why)"));
-  // Scripted runs (screenshots, benchmarks) never stop on the recovery dialog.
-  offerRecovery(st, opt.recover && opt.screenshotPath.empty() && opt.benchFrames == 0);
+  offerRecovery(st, mayAsk);
 }
 
 // Scripted edits for screenshots and tests, applied before the first frame.

@@ -5,10 +5,13 @@ target_link_libraries(mw_ui_tests PRIVATE mw_test_main mw_ui_logic)
 target_include_directories(mw_ui_tests PRIVATE ${MW_ROOT})
 target_compile_definitions(mw_ui_tests PRIVATE ${MW_TEST_DEFS})
 add_test(NAME ui_logic COMMAND mw_ui_tests)
+set_tests_properties(ui_logic PROPERTIES ENVIRONMENT XDG_STATE_HOME=${CMAKE_BINARY_DIR}/ui-logic-state)
 
 # GUI tests: they exit 77 (skipped) when xvfb-run or xdotool is missing.
 set(MW_GUI_TEST_ENV MOUNTWISE=$<TARGET_FILE:mountwise> MW_ASSETS_DIR=${MW_ASSETS_DIR}
-    MW_GUI_OUT=${CMAKE_BINARY_DIR}/gui-test-output)
+    MW_GUI_OUT=${CMAKE_BINARY_DIR}/gui-test-output
+    # Autosaves of unsaved work go here, not into the user's ~/.local/state.
+    XDG_STATE_HOME=${CMAKE_BINARY_DIR}/gui-test-output/state)
 add_test(NAME ui_screenshots COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.sh)
 add_test(NAME ui_end_to_end COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}

@@ -116,7 +116,7 @@ TEST_CASE("the recovery decision: offer only an autosave newer than the project"
   c.lastWrite = 100.0;
   CHECK_FALSE(c.due(110.0, true, true, 1));  // too soon
   CHECK(c.due(130.0, true, true, 1));        // 30 s later, changed
-  CHECK_FALSE(c.due(130.0, false, true, 1)); // never saved: no sidecar to write next to
+  CHECK_FALSE(c.due(130.0, false, true, 1)); // nowhere to write (no HOME for an unsaved project)
   CHECK_FALSE(c.due(130.0, true, false, 1)); // nothing unsaved
   c.wrote(130.0, 1);
   CHECK_FALSE(c.due(200.0, true, true, 1));  // no change since the last autosave
@@ -129,7 +129,6 @@ TEST_CASE("checkRecovery looks at the files: newer autosave offered, older or br
   const std::string project = dir + "/proj.design.json";
   REQUIRE(saveDocument(*s->document, project));
   CHECK_FALSE(checkRecovery(project).offer); // no autosave yet
-  CHECK(checkRecovery("").reason.find("never saved") != std::string::npos);
 
   // An edit, autosaved: the autosave is newer.
   s->document->path = project;
@@ -219,6 +218,51 @@ TEST_CASE("autosave writes the sidecar on a worker; Recover brings it back, Disc
     CHECK_FALSE(test::exists(autosavePathFor(project)));
     CHECK_FALSE(s->document->dirty);
   }
+  fs::remove_all(dir);
+}
+
+TEST_CASE("an unsaved project is autosaved to the state directory and offered at the next start") {
+  const std::string dir = tempDir("untitled");
+  ::setenv("XDG_STATE_HOME", dir.c_str(), 1);
+  const std::string sidecar = dir + "/mountwise/untitled.autosave.json";
+  CHECK(untitledAutosavePath() == sidecar);
+  CHECK(autosavePathFor("") == sidecar);
+  CHECK_FALSE(checkRecovery("").offer);
+  Vec3 moved;
+  {
+    auto s = openState(test::assetPath("devices/example-n8.device.json"));
+    s->document->path.clear(); // as the app opens the example: never saved
+    s->autosaveClock.lastWrite = 0.0;
+    setPosition(*s, 2, s->document->state.components[2].position + Vec3(0, 3, 0));
+    moved = s->document->state.components[2].position;
+    tickAutosave(*s, 1000.0);
+    REQUIRE(s->autosaveTask.active());
+    while (s->autosaveTask.running()) std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    tickAutosave(*s, 1001.0);
+    CHECK_FALSE(s->statusIsError);
+    CHECK(test::exists(sidecar));
+  }
+  {
+    // The next start with no project: the unsaved work is offered and comes back, still unsaved.
+    AppState s;
+    offerRecovery(s);
+    REQUIRE(s.recovery.open);
+    CHECK(s.recovery.reason.find("unsaved project") != std::string::npos);
+    answerRecovery(s, true);
+    REQUIRE(s.document);
+    CHECK(s.document->dirty);
+    CHECK(s.document->path.empty());
+    CHECK(s.document->state.components[2].position.isApprox(moved, 1e-9));
+    // Saving it somewhere makes the untitled autosave obsolete.
+    const std::string project = dir + "/kept.design.json";
+    apply(s, defaultServices(), Action::FileSave); // never saved: asks where
+    s.prompt.path = project;
+    submitPrompt(s, defaultServices());
+    CHECK(s.document->path == project);
+    CHECK_FALSE(s.document->dirty);
+    CHECK_FALSE(test::exists(sidecar));
+  }
+  ::unsetenv("XDG_STATE_HOME");
   fs::remove_all(dir);
 }
 

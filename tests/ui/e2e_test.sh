@@ -19,6 +19,8 @@ fi
 
 TRACE="$OUT/trace.txt"
 export MW_GUI_TRACE="$TRACE"
+# A fresh state directory: no untitled autosave of an earlier run may offer itself for recovery.
+export XDG_STATE_HOME="$OUT/state"
 "$MOUNTWISE" gui --empty --size 1600x1000 --stall-seconds 5 >"$OUT/app.log" 2>&1 &
 APP=$!
 cleanup() { kill "$APP" 2>/dev/null || true; }
