@@ -17,10 +17,12 @@ const char* kUsage =
     "                [--bench-frames N] [--no-recover]   (see docs/user-guide.md)\n"
     "  mountwise design DEVICE -o DESIGN [--seed N] [--time-limit S] [--threads K] [--method M]\n"
     "                   [--no-incremental] [--chains N] [--stall S] [--from DESIGN] [--cpu-clock]\n"
-    "                   [--reproducible] [--quiet]\n"
+    "                   [--plan-interval N] [--reproducible] [--quiet]\n"
     "  mountwise check DEVICE DESIGN [--json] [--tol MM] [--tool-access warn|error|off] [--rattle]\n"
     "  mountwise plan DEVICE DESIGN -o DESIGN2     order and paths for a fixed layout\n"
-    "  mountwise export DEVICE DESIGN --out DIR    printable STL of enclosure, mounts and lids\n";
+    "  mountwise export DEVICE DESIGN --out DIR    printable STL of enclosure, mounts and lids\n"
+    "  mountwise import MESH -o DEVICE [--wall MM] [--scale S] [--name NAME]\n"
+    "                   device file from the convex hull of an STL (mm) or glTF (m) mesh\n";
 
 bool parseNumber(const std::string& text, double& out) {
   if (text.empty()) return false;
@@ -46,6 +48,7 @@ int runCli(int argc, char** argv) {
   if (cmd == "design") return cmdDesign(argc, argv, 2);
   if (cmd == "export") return cmdExport(argc, argv, 2);
   if (cmd == "plan") return cmdPlan(argc, argv, 2);
+  if (cmd == "import") return cmdImport(argc, argv, 2);
   if (cmd == "gui") return cmdGui(argc, argv, 2);
   if (cmd == "-h" || cmd == "--help" || cmd == "help") {
     std::fputs(kUsage, stdout);

@@ -1,8 +1,8 @@
 # Libraries with no GL, GLFW or ImGui header. Sources are globbed per folder so that adding a
 # file to a concept folder needs no edit here.
 #   mw_geometry: base utilities and the convex-geometry kernels (hulls, delta, libccd reference);
-#   mw_core:     JSON and file I/O, the device model, mounts, the cost J, the checker, the optimizer,
-#                the planner and the analyses;
+#   mw_core:     JSON and file I/O (mesh import through TinyGLTF), the device model, mounts, the
+#                cost J, the checker, the optimizer, the planner and the analyses;
 #   mw_export:   the one CGAL adapter (booleans for the printable enclosure).
 file(GLOB MW_GEOMETRY_SOURCES CONFIGURE_DEPENDS base/*.cpp geometry/*.cpp)
 add_library(mw_geometry STATIC ${MW_GEOMETRY_SOURCES})
@@ -13,6 +13,9 @@ file(GLOB MW_CORE_SOURCES CONFIGURE_DEPENDS io/*.cpp model/*.cpp cost/*.cpp chec
      optim/*.cpp plan/*.cpp analysis/*.cpp)
 add_library(mw_core STATIC ${MW_CORE_SOURCES})
 target_link_libraries(mw_core PUBLIC mw_geometry)
+# core/io/mesh_import.cpp reads glTF/glb (Debian's libtinygltf-dev, a compiled library).
+find_package(TinyGLTF REQUIRED)
+target_link_libraries(mw_core PRIVATE TinyGLTF::TinyGLTF)
 if(MW_HAVE_CLP)
   target_link_libraries(mw_core PRIVATE PkgConfig::CLP)
   target_compile_definitions(mw_core PUBLIC MW_HAVE_CLP=1)

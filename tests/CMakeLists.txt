@@ -2,7 +2,7 @@ find_package(Catch2 2 REQUIRED)
 
 # Tests find their inputs through these; the shared checker is optional (tests skip without it).
 set(MW_TEST_DEFS MW_ASSETS_DIR="${MW_ASSETS_DIR}" MW_SHARED_DIR="${MW_SHARED_DIR}"
-    MW_BINARY_DIR="${CMAKE_BINARY_DIR}" MW_PYTHON="${MW_PYTHON}")
+    MW_BINARY_DIR="${CMAKE_BINARY_DIR}" MW_PYTHON="${MW_PYTHON}" MW_SOURCE_DIR="${MW_ROOT}")
 
 add_library(mw_test_main OBJECT test_main.cpp)
 target_include_directories(mw_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

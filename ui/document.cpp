@@ -3,6 +3,7 @@
 #include "core/io/device_io.h"
 #include "core/io/file_io.h"
 #include "core/io/json.h"
+#include "core/io/mesh_import.h"
 #include "core/model/rotation.h"
 #include "core/plan/planner.h"
 
@@ -239,22 +240,10 @@ Result<Enclosure> loadEnclosure(const std::string& path, std::string* name) {
         if (id == b.id) *name = b.name;
     return Enclosure::build(pts, 2.0, lids);
   }
-  const std::string ext = fs::path(path).extension().string();
-  if (ext == ".stl" || ext == ".STL" || ext == ".gltf" || ext == ".glb") {
-    auto pts = readMeshPoints(path);
-    if (!pts) return pts.status();
-    auto hull = convexHull(pts.value());
-    if (!hull) return Status::badInput(path + ": " + hull.message());
-    if (name) *name = fs::path(path).stem().string();
-    // The lid is the face whose normal points most nearly up.
-    Vec3 lid(0, 0, 1);
-    double best = -2;
-    for (const auto& n : hull->planeNormals)
-      if (n.z() > best) {
-        best = n.z();
-        lid = n;
-      }
-    return Enclosure::build(hull->vertices, 2.0, {lid});
+  if (isMeshPath(path)) {
+    auto enc = enclosureFromMesh(path); // 2 mm walls, the lid on the face pointing most up
+    if (enc && name) *name = fs::path(path).stem().string();
+    return enc;
   }
   auto text = readFile(path);
   if (!text) return text.status();

@@ -74,10 +74,8 @@ Status saveDocument(const Document& doc, const std::string& path);
 void addBuiltinEnclosures(PartLibrary& library);
 // The enclosure of a palette entry: a built-in shape, an enclosure JSON ({"hull", "wall_thickness",
 // "lids"} or a device-style {"enclosure": {...}}), or an STL or glTF mesh whose convex hull is
-// taken (2 mm walls, the lid on top).
+// taken (2 mm walls, the lid on top; core/io/mesh_import.h).
 Result<Enclosure> loadEnclosure(const std::string& path, std::string* name = nullptr);
-// Convex-hull points of a mesh file (.stl ascii/binary, .gltf/.glb through tinygltf).
-Result<std::vector<Vec3>> readMeshPoints(const std::string& path);
 
 // Adds a palette part. An enclosure replaces the current one (parts keep their poses); a component
 // gets a unique id and is placed with its centre near `where` (world), pulled inside the inner

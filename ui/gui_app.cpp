@@ -5,6 +5,7 @@
 #include "ui/gui_app.h"
 
 #include "core/io/device_io.h"
+#include "core/io/mesh_import.h"
 #include "render/framebuffer.h"
 #include "render/gl.h"
 #include "render/png_writer.h"
@@ -245,8 +246,7 @@ int runGui(const GuiOptions& opt) {
     if (busy) window.pollEvents();
     else window.waitEvents(0.25);
     for (const std::string& p : window.takeDroppedPaths()) {
-      const std::string ext = fs::path(p).extension().string();
-      if (ext == ".stl" || ext == ".STL" || ext == ".gltf" || ext == ".glb") {
+      if (isMeshPath(p)) {
         PartInfo part;
         part.kind = PartKind::Enclosure;
         part.path = p;

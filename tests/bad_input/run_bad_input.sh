@@ -53,6 +53,32 @@ expect_bad() {
   done
 }
 
+# Mesh files (tests/core/io/meshes, written by make_meshes.py) go through `mountwise import`: exit 2,
+# one message matching the pattern, no device written.
+imports=0
+expect_bad_import() {
+  local mesh=$1 pattern=$2 name=$3
+  rm -rf "$T/out.json"
+  local out rc lines
+  out=$(timeout 60 "$MOUNTWISE" import "$mesh" -o "$T/out.json" 2>&1)
+  rc=$?
+  lines=$(grep -c . <<<"$out")
+  imports=$((imports + 1))
+  if [ "$rc" != 2 ]; then
+    echo "FAIL $name (import): exit $rc, wanted 2"; echo "$out" | head -3; fails=$((fails + 1)); return
+  fi
+  if ! grep -qE -- "$pattern" <<<"$out"; then
+    echo "FAIL $name (import): message lacks /$pattern/: $out"; fails=$((fails + 1)); return
+  fi
+  if [ "$lines" != 1 ]; then
+    echo "FAIL $name (import): $lines lines, wanted one message"; echo "$out" | head -3; fails=$((fails + 1)); return
+  fi
+  if [ -e "$T/out.json" ]; then
+    echo "FAIL $name (import): bad input still wrote a file"; fails=$((fails + 1)); return
+  fi
+  pass=$((pass + 1))
+}
+
 DES="$A/example-n8.design.json"
 DEV="$A/example-n8.device.json"
 while IFS='|' read -r file pattern; do
@@ -60,6 +86,7 @@ while IFS='|' read -r file pattern; do
   case $file in
   *.device.json) expect_bad "$C/$file" "$DES" "$pattern" "$file" ;;
   *.design.json) expect_bad "$DEV" "$C/$file" "$pattern" "$file" ;;
+  *.stl | *.gltf | *.glb) expect_bad_import "$C/$file" "$pattern" "$file" ;;
   esac
 done <"$C/cases.txt"
 
@@ -81,5 +108,10 @@ expect_bad "$T/binary.json" "$DES" "malformed JSON" "binary junk"
 printf '%0.s[' $(seq 1 5000) >"$T/deep.json"
 expect_bad "$T/deep.json" "$DES" "nesting deeper" "deep nesting"
 
-echo "bad-input corpus: $pass passed, $fails failed (commands: $cmds)"
+expect_bad_import "$T/missing.stl" "cannot open" "missing mesh"
+expect_bad_import "$T" "is a directory" "directory as mesh"
+printf 'solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n' >"$T/open.stl"
+expect_bad_import "$T/open.stl" "ends inside facet 0 \(begun on line 2\): truncated" "ASCII STL cut inside a facet"
+
+echo "bad-input corpus: $pass passed, $fails failed (commands: $cmds; $imports mesh cases through import)"
 [ "$fails" = 0 ]

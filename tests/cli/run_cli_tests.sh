@@ -72,6 +72,35 @@ PY
 expect "impossible device" 2 "impossible device: .*do not fit" -- "$MOUNTWISE" design "$T/huge.json" -o "$T/x.json"
 [ ! -e "$T/x.json" ] && pass=$((pass + 1)) || { echo "FAIL bad input wrote a design"; fails=$((fails + 1)); }
 
+# import: the good meshes of tests/core/io/meshes (make_meshes.py) become device files that load.
+MESHES="$(cd "$(dirname "$0")/../core/io/meshes" && pwd)"
+for f in box.stl trapezoid.stl box.gltf octagon.glb non-manifold.stl rotated-box.stl uv-sphere.stl; do
+  rm -f "$T/imported.device.json"
+  expect "import $f" 0 "^imported .*hull vertices" -- "$MOUNTWISE" import "$MESHES/$f" -o "$T/imported.device.json"
+  if "${MW_PYTHON:-python3}" - "$T/imported.device.json" <<'PY'
+import json, sys
+d = json.load(open(sys.argv[1]))
+assert d["format"] == "device/1" and d["components"] == [] and len(d["enclosure"]["lids"]) == 1, d
+PY
+  then pass=$((pass + 1)); else echo "FAIL import $f: the device file is not device/1 with one lid and no components"; fails=$((fails + 1)); fi
+done
+expect "import box" 0 "8 hull vertices, 6 faces, 80 x 60 x 40 mm, wall 2 mm, lid \(0, 0, 1\)" -- \
+  "$MOUNTWISE" import "$MESHES/box.stl" -o "$T/box.device.json"
+expect "import --wall --scale --name" 0 "40 x 30 x 20 mm, wall 3 mm" -- \
+  "$MOUNTWISE" import "$MESHES/box.stl" -o "$T/half.device.json" --wall 3 --scale 0.5 --name half
+grep -q '"name": "half"' "$T/half.device.json" && pass=$((pass + 1)) || { echo "FAIL import --name not written"; fails=$((fails + 1)); }
+expect "import gltf in mm" 0 "62.5 x 125 x 46.875 mm" -- "$MOUNTWISE" import "$MESHES/box.gltf" -o "$T/g.device.json"
+expect "design an imported device" 0 "valid design" -- "$MOUNTWISE" design "$T/box.device.json" -o "$T/box.design.json" --time-limit 10
+expect "check an imported device" 0 "^VALID" -- "$MOUNTWISE" check "$T/box.device.json" "$T/box.design.json"
+expect "import metres hint" 2 "is the STL in metres\? Scale it by 1000" -- "$MOUNTWISE" import "$MESHES/metres.stl" -o "$T/m.json"
+expect "import metres scaled" 0 "80 x 60 x 40 mm" -- "$MOUNTWISE" import "$MESHES/metres.stl" -o "$T/m.json" --scale 1000
+expect "import bad wall" 2 "--wall: expected a positive number" -- "$MOUNTWISE" import "$MESHES/box.stl" -o "$T/x.json" --wall -1
+expect "import bad scale" 2 "--scale: expected a positive factor" -- "$MOUNTWISE" import "$MESHES/box.stl" -o "$T/x.json" --scale abc
+expect "import wall too thick" 2 "box.stl': .*wall_thickness" -- "$MOUNTWISE" import "$MESHES/box.stl" -o "$T/x.json" --wall 25
+expect "import needs -o" 2 "needs -o" -- "$MOUNTWISE" import "$MESHES/box.stl"
+expect "import needs a mesh" 2 "needs one MESH" -- "$MOUNTWISE" import -o "$T/x.json"
+[ ! -e "$T/x.json" ] && pass=$((pass + 1)) || { echo "FAIL import: bad input wrote a device"; fails=$((fails + 1)); }
+
 # Agreement with the shared checker where it exists.
 V="${MW_SHARED_DIR:-}/tools/verify_design.py"
 PY="${MW_PYTHON:-}"

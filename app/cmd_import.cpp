@@ -1,0 +1,57 @@
+// `mountwise import MESH -o DEVICE [--wall MM] [--scale S] [--name NAME] [--quiet]`: a device file
+// (format device/1, no components) whose enclosure is the convex hull of an STL or glTF mesh
+// (core/io/mesh_import.h): walls of --wall mm (2), one lid on the face that points most nearly up.
+// --scale multiplies every coordinate (file units -> mm); by default STL is millimetres and glTF
+// metres. The device is named NAME (default: the mesh's file name without extension).
+//   exit 0: DEVICE written
+//   exit 2: bad input (one message naming the file and the problem); nothing written
+#include "app/cli_args.h"
+#include "core/io/device_io.h"
+#include "core/io/file_io.h"
+#include "core/io/json.h"
+#include "core/io/mesh_import.h"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace mw::app {
+
+int cmdImport(int argc, char** argv, int first) {
+  Args a(argc, argv, first, {"-o", "--out", "--wall", "--scale", "--name"}, {"--quiet"});
+  if (!a.error.empty()) return badInput(a.error);
+  if (a.positional.size() != 1)
+    return badInput("import needs one MESH (.stl, .gltf or .glb)\n" + std::string(kUsage));
+  const std::string* out = a.get("-o");
+  if (!out) out = a.get("--out");
+  if (!out) return badInput("import needs -o DEVICE (where to write the device file)");
+  MeshImportOptions opt;
+  if (const std::string* w = a.get("--wall"))
+    if (!parseNumber(*w, opt.wallThickness) || !(opt.wallThickness > 0))
+      return badInput("--wall: expected a positive number of millimetres, got '" + *w + "'");
+  if (const std::string* s = a.get("--scale"))
+    if (!parseNumber(*s, opt.scale) || !(opt.scale > 0))
+      return badInput("--scale: expected a positive factor (file units -> mm), got '" + *s + "'");
+  const std::string& mesh = a.positional[0];
+
+  auto enc = enclosureFromMesh(mesh, opt);
+  if (!enc) return badInput(enc.message());
+  Device dev;
+  const std::string* name = a.get("--name");
+  dev.name = name ? *name : std::filesystem::path(mesh).stem().string();
+  dev.enclosure = std::move(enc).value();
+  Status w = writeFileAtomic(*out, json::write(deviceToJson(dev)));
+  if (!w) return badInput(w.message());
+  if (!a.has("--quiet")) {
+    const Aabb b = dev.enclosure.bounds();
+    const Vec3 size = b.size();
+    const Vec3 lid = dev.enclosure.lidNormals().front();
+    std::printf("imported %s: %zu hull vertices, %zu faces, %.6g x %.6g x %.6g mm, wall %g mm, lid (%.4g, "
+                "%.4g, %.4g)\n",
+                mesh.c_str(), dev.enclosure.hullPoints().size(), dev.enclosure.faces().size(), size.x(),
+                size.y(), size.z(), dev.enclosure.wallThickness(), lid.x(), lid.y(), lid.z());
+    std::printf("wrote %s (no components yet)\n", out->c_str());
+  }
+  return kExitValid;
+}
+
+} // namespace mw::app
