@@ -1,7 +1,9 @@
 #include "core/geometry/convex_hull.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <map>
 #include <string>
 #include <unordered_map>
 
@@ -489,6 +491,49 @@ std::vector<Vec3> bruteForceVertices(const std::vector<Vec3>& n, const std::vect
   return out;
 }
 
+// Nearly identical planes give dual points a rounding error apart. A hull through such a cluster
+// has sliver faces whose normals are noise, and their dual vertices land far off (or read as
+// unbounded). Each point within rel * |p| of a kept point p is dropped; points are taken farthest
+// from the origin first, so the kept one is the plane nearest the centre, the tighter of equals.
+// Relative to |p|, the test is one of the planes (angle and offset within about rel), whatever the
+// distances of the others. Deterministic.
+std::vector<Vec3> mergeNearDuplicates(const std::vector<Vec3>& q, double rel) {
+  const int m = int(q.size());
+  std::vector<int> order(m);
+  for (int i = 0; i < m; ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return q[a].squaredNorm() > q[b].squaredNorm(); });
+  // Points that close have directions within 2 rel: bucket the directions in cells of that side.
+  const double cell = 2 * rel;
+  using Cell = std::array<std::int64_t, 3>;
+  auto cellOf = [&](const Vec3& u) {
+    return Cell{std::int64_t(std::floor(u.x() / cell)), std::int64_t(std::floor(u.y() / cell)),
+                std::int64_t(std::floor(u.z() / cell))};
+  };
+  std::map<Cell, std::vector<int>> grid; // kept points by direction
+  std::vector<Vec3> kept;
+  for (int i : order) {
+    const double len = q[i].norm();
+    if (!(len > 0)) continue; // cannot happen: unit normals over positive slacks
+    const Cell c = cellOf(q[i] / len);
+    bool near = false;
+    for (int dx = -1; dx <= 1 && !near; ++dx)
+      for (int dy = -1; dy <= 1 && !near; ++dy)
+        for (int dz = -1; dz <= 1 && !near; ++dz) {
+          auto it = grid.find(Cell{c[0] + dx, c[1] + dy, c[2] + dz});
+          if (it == grid.end()) continue;
+          for (int k : it->second)
+            if ((kept[k] - q[i]).norm() <= rel * kept[k].norm()) {
+              near = true;
+              break;
+            }
+        }
+    if (near) continue;
+    grid[c].push_back(int(kept.size()));
+    kept.push_back(q[i]);
+  }
+  return kept;
+}
+
 } // namespace
 
 Result<ConvexHull> convexHull(const std::vector<Vec3>& points, const ConvexHullOptions& opt) {
@@ -548,12 +593,15 @@ Result<ConvexHull> intersectHalfspaces(const std::vector<Vec3>& normals, const s
   // Duality about c: plane i becomes the point n_i / h_i; facets of their hull are the vertices.
   std::vector<Vec3> dual(m);
   for (int i = 0; i < m; ++i) dual[i] = n[i] / (d[i] - n[i].dot(c));
-  auto dh = convexHull(dual, opt);
-  // A flat dual (e.g. planes through one apex) cannot hold the origin inside: the region is open.
-  if (!dh) return Status::badInput("half-space intersection: the half-spaces do not bound a finite region (unbounded)");
   Aabb dbox;
   for (const Vec3& q : dual) dbox.extend(q);
   const double dtol = opt.relativeTolerance * dbox.size().norm();
+  // 1e-6: well above the near duplicates of hulls of float meshes (about 1e-7 for a dense UV
+  // sphere), well below any feature worth a face.
+  dual = mergeNearDuplicates(dual, std::max(1e-6, opt.relativeTolerance));
+  auto dh = convexHull(dual, opt);
+  // A flat dual (e.g. planes through one apex) cannot hold the origin inside: the region is open.
+  if (!dh) return Status::badInput("half-space intersection: the half-spaces do not bound a finite region (unbounded)");
   std::vector<Vec3> verts;
   verts.reserve(dh->planeNormals.size());
   for (size_t k = 0; k < dh->planeNormals.size(); ++k) {

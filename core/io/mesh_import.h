@@ -29,7 +29,8 @@ struct MeshImportOptions {
   bool applyNodeTransforms = true; // glTF: place meshes by their nodes in the default scene
   double minExtent = 1.0;          // mm; a hull whose largest extent is smaller is refused (units hint)
   double maxExtent = 10000.0;      // mm; a hull whose largest extent is larger is refused; 0: no limit
-  size_t maxHullVertices = 2000;   // larger hulls are refused (the walls cost ~ faces^2); 0: no limit
+  size_t maxHullVertices = 2000;   // larger hulls are refused (seconds to build, and every query
+                                   // grows with the faces: decimate first); 0: no limit
 };
 
 // True for the extensions the importer reads: .stl, .gltf, .glb (any letter case).

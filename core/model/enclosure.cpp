@@ -70,11 +70,26 @@ Result<Enclosure> Enclosure::build(std::vector<Vec3> hullPoints, double wallThic
                             " mm leaves no inner volume (" + inner.message() + ")");
   e.inner_ = std::move(inner).value();
 
-  // Walls: the slab of the hull within the thickness of each solid face.
+  // Walls: the slab of the hull within the thickness of each solid face. Only the faces that reach
+  // into the slab bound it (a face does iff one of its vertices is in it: the face is convex), so
+  // the others are left out, which keeps the cost near linear in the face count on curved hulls.
+  std::vector<std::vector<int>> faceVerts(nf);
+  for (size_t t = 0; t < e.hull_.triangles.size(); ++t)
+    for (int v : e.hull_.triangles[t]) faceVerts[size_t(e.hull_.trianglePlane[t])].push_back(v);
+  const double reachTol = 1e-6 * (1.0 + e.diameter()); // generous: an extra plane is only redundant
   for (size_t f = 0; f < nf; ++f) {
     if (e.faces_[f].isLid) continue;
-    std::vector<Vec3> wn = e.hull_.planeNormals;
-    std::vector<double> wd = e.hull_.planeOffsets;
+    std::vector<Vec3> wn;
+    std::vector<double> wd;
+    for (size_t k = 0; k < nf; ++k) {
+      bool reaches = k == f;
+      for (size_t i = 0; i < faceVerts[k].size() && !reaches; ++i)
+        reaches = e.faces_[f].normal.dot(e.hull_.vertices[size_t(faceVerts[k][i])]) >=
+                  e.faces_[f].offset - wallThickness - reachTol;
+      if (!reaches) continue;
+      wn.push_back(e.hull_.planeNormals[k]);
+      wd.push_back(e.hull_.planeOffsets[k]);
+    }
     wn.push_back(-e.faces_[f].normal);
     wd.push_back(-(e.faces_[f].offset - wallThickness));
     // A point inside the slab: the face's vertex centroid pushed in by half the thickness.

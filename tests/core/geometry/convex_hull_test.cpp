@@ -346,3 +346,64 @@ TEST_CASE("half-space intersection errors", "[hull][halfspace]") {
   REQUIRE_FALSE(z);
   CHECK_THAT(z.message(), Contains("half-space 2"));
 }
+
+namespace {
+// The face planes of a UV sphere (radius r, seg x rings), moved inward by t.
+void uvSpherePlanes(double r, int seg, int rings, double t, std::vector<Vec3>& n, std::vector<double>& d) {
+  std::vector<Vec3> p = {Vec3(0, 0, r), Vec3(0, 0, -r)};
+  for (int j = 1; j < rings; ++j)
+    for (int i = 0; i < seg; ++i) {
+      const double th = kPi * j / rings, ph = 2 * kPi * i / seg;
+      p.push_back(r * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
+    }
+  auto h = convexHull(p);
+  REQUIRE(h);
+  REQUIRE(h->planeNormals.size() == size_t(seg * rings)); // planar quads merged, triangles at the poles
+  n = h->planeNormals;
+  d = h->planeOffsets;
+  for (double& o : d) o -= t;
+}
+} // namespace
+
+TEST_CASE("half-space intersection with near-duplicate planes", "[hull][halfspace]") {
+  // A cube whose top plane is given twice, the second tilted and shifted by 1e-9.
+  std::vector<Vec3> n = axisNormals();
+  std::vector<double> d = {1, 1, 1, 1, 1, 1};
+  n.push_back(Vec3(1e-9, 0, 1));
+  d.push_back(1 + 1e-9);
+  auto h = intersectHalfspaces(n, d);
+  REQUIRE(h);
+  CHECK(h->vertices.size() == 8);
+  CHECK(h->planeNormals.size() == 6);
+  CHECK(h->volume == Approx(8).epsilon(1e-8));
+  for (const Vec3& v : h->vertices) CHECK(v.cwiseAbs().maxCoeff() == Approx(1).epsilon(1e-8));
+
+  // The inner planes of dense UV spheres (40 x 25 and 80 x 50, radius 50, wall 2), each given a
+  // second time, tilted and shifted by 1e-7 (as hulls of float meshes give them): the polytope is
+  // that of the planes given once.
+  for (int seg : {40, 80}) {
+    INFO(seg << " segments");
+    std::vector<Vec3> sn;
+    std::vector<double> sd;
+    uvSpherePlanes(50, seg, seg * 5 / 8, 2, sn, sd);
+    auto ref = intersectHalfspaces(sn, sd);
+    REQUIRE(ref);
+    const size_t P = sn.size();
+    for (size_t k = 0; k < P; ++k) {
+      const double a = double(k);
+      sn.push_back((sn[k] + 1e-7 * Vec3(std::sin(a), std::cos(1.7 * a), std::sin(2.3 * a))).normalized());
+      sd.push_back(sd[k] + 1e-7);
+    }
+    auto dup = intersectHalfspaces(sn, sd);
+    INFO(dup.message());
+    REQUIRE(dup);
+    CHECK(dup->planeNormals.size() == P);
+    CHECK(dup->vertices.size() == ref->vertices.size());
+    CHECK(dup->volume == Approx(ref->volume).epsilon(1e-8));
+    for (const Vec3& v : dup->vertices) {
+      double worst = -kInf;
+      for (size_t k = 0; k < sn.size(); ++k) worst = std::max(worst, sn[k].dot(v) - sd[k]);
+      REQUIRE(worst == Approx(0).margin(1e-5)); // on the boundary: inside every plane, to the merge radius
+    }
+  }
+}

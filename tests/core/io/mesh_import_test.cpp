@@ -6,8 +6,10 @@
 #include "core/io/json.h"
 #include "test_common.h"
 
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <string>
 #include <unistd.h>
@@ -119,6 +121,55 @@ TEST_CASE("a curved mesh: a UV sphere", "[mesh_import]") {
   REQUIRE(enc->lidNormals()[0].z() > 0.98);
   REQUIRE(enc->walls().size() + enc->lidFaces().size() ==
           enc->faces().size()); // every solid face has its wall
+}
+
+TEST_CASE("a dense UV sphere imports with its inner volume", "[mesh_import]") {
+  // 40 x 25 segments, radius 50, as float STL: the hull's faces at tiny angles gave near-duplicate
+  // inner planes (a wrong inner volume here, a refusal at 80 x 50).
+  const int seg = 40, rings = 25;
+  auto at = [&](int i, int j) {
+    const double th = kPi * j / rings, ph = 2 * kPi * i / seg;
+    return Vec3(50 * std::sin(th) * std::cos(ph), 50 * std::sin(th) * std::sin(ph), 50 * std::cos(th));
+  };
+  std::vector<std::array<Vec3, 3>> tris;
+  for (int i = 0; i < seg; ++i)
+    for (int j = 0; j < rings; ++j) {
+      if (j > 0) tris.push_back({at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+      if (j < rings - 1) tris.push_back({at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+    }
+  std::string stl(80, ' ');
+  auto put = [&](const void* p, size_t n) { stl.append(static_cast<const char*>(p), n); };
+  const std::uint32_t count = std::uint32_t(tris.size());
+  put(&count, 4);
+  for (const auto& t : tris) {
+    const float zero[3] = {0, 0, 0};
+    put(zero, 12);
+    for (const Vec3& v : t) {
+      const float f[3] = {float(v.x()), float(v.y()), float(v.z())};
+      put(f, 12);
+    }
+    const std::uint16_t attr = 0;
+    put(&attr, 2);
+  }
+  auto enc = enclosureFromMesh(tempFile("uv-sphere-40x25.stl", stl));
+  INFO(enc.message());
+  REQUIRE(enc.isOk());
+  REQUIRE(enc->hull().vertices.size() == size_t(seg * (rings - 1) + 2));
+  requireNear(enc->bounds().lo, Vec3(-50, -50, -50), 0.2); // 25 rings: no ring at the equator
+  requireNear(enc->bounds().hi, Vec3(50, 50, 50), 0.2);
+  REQUIRE(enc->bounds().size().z() == Approx(100).epsilon(1e-6)); // pole to pole
+  // The exact sphere's planes moved in by the wall (2 mm), to float precision.
+  std::vector<Vec3> pts;
+  for (int j = 0; j <= rings; ++j)
+    for (int i = 0; i < seg; ++i) pts.push_back(at(i, j));
+  auto exact = convexHull(pts);
+  REQUIRE(exact);
+  std::vector<double> in = exact->planeOffsets;
+  for (double& o : in) o -= 2;
+  auto ref = intersectHalfspaces(exact->planeNormals, in);
+  REQUIRE(ref);
+  REQUIRE(enc->innerVolume() == Approx(ref->volume).epsilon(1e-6));
+  REQUIRE(enc->innerVolume() < enc->hull().volume);
 }
 
 TEST_CASE("scale and wall options", "[mesh_import]") {

@@ -41,6 +41,49 @@ TEST_CASE("a trapezoid's slanted walls and inner volume", "[enclosure]") {
   REQUIRE(e->innerVolume() == Approx(0.5 * (bottom + top) * h * y).epsilon(1e-6));
 }
 
+TEST_CASE("a dense UV sphere's hull has an inner volume", "[enclosure]") {
+  // 40 x 25 segments, radius 50, the radii off by up to 1e-7 (as float meshes are): the quads split
+  // into faces at tiny angles, whose inner planes are near duplicates.
+  const int seg = 40, rings = 25;
+  const double t = 2.0;
+  auto sphere = [&](double wobble) {
+    std::vector<Vec3> p = {Vec3(0, 0, 50), Vec3(0, 0, -50)};
+    for (int j = 1; j < rings; ++j)
+      for (int i = 0; i < seg; ++i) {
+        const double th = kPi * j / rings, ph = 2 * kPi * i / seg;
+        const double r = 50 + wobble * double((i * 7 + j * 13) % 5 - 2) / 2;
+        p.push_back(r * Vec3(std::sin(th) * std::cos(ph), std::sin(th) * std::sin(ph), std::cos(th)));
+      }
+    return p;
+  };
+  // Reference: the exact sphere's planes moved in (no near duplicates).
+  auto exact = convexHull(sphere(0));
+  REQUIRE(exact);
+  REQUIRE(exact->planeNormals.size() == size_t(seg * rings));
+  std::vector<double> in = exact->planeOffsets;
+  for (double& o : in) o -= t;
+  auto ref = intersectHalfspaces(exact->planeNormals, in);
+  REQUIRE(ref);
+
+  Vec3 lid = exact->planeNormals[0]; // a triangle at the north pole
+  for (const Vec3& n : exact->planeNormals)
+    if (n.z() > lid.z()) lid = n;
+  auto e = Enclosure::build(sphere(1e-7), t, {lid});
+  INFO(e.message());
+  REQUIRE(e.isOk());
+  REQUIRE(e->faces().size() > size_t(seg * rings)); // the split quads
+  REQUIRE(e->walls().size() + e->lidFaces().size() == e->faces().size());
+  REQUIRE(e->innerVolume() < e->hull().volume);
+  REQUIRE(e->innerVolume() == Approx(ref->volume).epsilon(1e-6));
+  for (const Vec3& v : e->inner().vertices) {
+    // Inside the hull, the wall thickness from its nearest face.
+    double worst = -kInf;
+    for (const auto& f : e->faces()) worst = std::max(worst, f.normal.dot(v) - f.offset);
+    REQUIRE(worst == Approx(-t).margin(1e-5));
+    REQUIRE(e->innerExcess(v) <= 1e-5);
+  }
+}
+
 TEST_CASE("enclosure errors name the field", "[enclosure]") {
   std::vector<Vec3> cube = {{0, 0, 0}, {10, 0, 0}, {0, 10, 0}, {10, 10, 0}, {0, 0, 10}, {10, 0, 10}, {0, 10, 10}, {10, 10, 10}};
   auto flat = Enclosure::build({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, 1.0, {});
