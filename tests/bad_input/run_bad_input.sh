@@ -27,29 +27,35 @@ run() { # run CMD DEVICE DESIGN
   esac
 }
 
+# judge LABEL EXIT OUTPUT PATTERN: exit 2, one line matching the pattern, and no file written.
+judge() {
+  local label=$1 rc=$2 out=$3 pattern=$4 lines
+  lines=$(grep -c . <<<"$out")
+  if [ "$rc" != 2 ]; then
+    echo "FAIL $label: exit $rc, wanted 2"; echo "$out" | head -3; fails=$((fails + 1)); return
+  fi
+  if ! grep -qE -- "$pattern" <<<"$out"; then
+    echo "FAIL $label: message lacks /$pattern/: $out"; fails=$((fails + 1)); return
+  fi
+  if [ "$lines" != 1 ]; then
+    echo "FAIL $label: $lines lines, wanted one message"; echo "$out" | head -3; fails=$((fails + 1)); return
+  fi
+  if [ -e "$T/out.json" ]; then
+    echo "FAIL $label: bad input still wrote a file"; fails=$((fails + 1)); return
+  fi
+  pass=$((pass + 1))
+}
+
 # case FILE PATTERN: a bad device (with the example's design) or a bad design (with its device).
 expect_bad() {
   local dev=$1 des=$2 pattern=$3 name=$4
   for cmd in $cmds; do
     [ "$cmd" = design ] && [ "$dev" = "$A/example-n8.device.json" ] && continue # design reads no design
     rm -rf "$T/out.json" "$T/export"
-    local out rc lines
+    local out rc
     out=$(timeout 60 bash -c "$(declare -f run); MOUNTWISE='$MOUNTWISE' T='$T' run $cmd '$dev' '$des'" 2>&1)
     rc=$?
-    lines=$(grep -c . <<<"$out")
-    if [ "$rc" != 2 ]; then
-      echo "FAIL $name ($cmd): exit $rc, wanted 2"; echo "$out" | head -3; fails=$((fails + 1)); continue
-    fi
-    if ! grep -qE -- "$pattern" <<<"$out"; then
-      echo "FAIL $name ($cmd): message lacks /$pattern/: $out"; fails=$((fails + 1)); continue
-    fi
-    if [ "$lines" != 1 ]; then
-      echo "FAIL $name ($cmd): $lines lines, wanted one message"; echo "$out" | head -3; fails=$((fails + 1)); continue
-    fi
-    if [ -e "$T/out.json" ]; then
-      echo "FAIL $name ($cmd): bad input still wrote a file"; fails=$((fails + 1)); continue
-    fi
-    pass=$((pass + 1))
+    judge "$name ($cmd)" "$rc" "$out" "$pattern"
   done
 }
 
@@ -59,24 +65,11 @@ imports=0
 expect_bad_import() {
   local mesh=$1 pattern=$2 name=$3
   rm -rf "$T/out.json"
-  local out rc lines
+  local out rc
   out=$(timeout 60 "$MOUNTWISE" import "$mesh" -o "$T/out.json" 2>&1)
   rc=$?
-  lines=$(grep -c . <<<"$out")
   imports=$((imports + 1))
-  if [ "$rc" != 2 ]; then
-    echo "FAIL $name (import): exit $rc, wanted 2"; echo "$out" | head -3; fails=$((fails + 1)); return
-  fi
-  if ! grep -qE -- "$pattern" <<<"$out"; then
-    echo "FAIL $name (import): message lacks /$pattern/: $out"; fails=$((fails + 1)); return
-  fi
-  if [ "$lines" != 1 ]; then
-    echo "FAIL $name (import): $lines lines, wanted one message"; echo "$out" | head -3; fails=$((fails + 1)); return
-  fi
-  if [ -e "$T/out.json" ]; then
-    echo "FAIL $name (import): bad input still wrote a file"; fails=$((fails + 1)); return
-  fi
-  pass=$((pass + 1))
+  judge "$name (import)" "$rc" "$out" "$pattern"
 }
 
 DES="$A/example-n8.design.json"
