@@ -99,7 +99,14 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
         const int b = order[j];
         const PlacedComponent& B = parts[size_t(b)];
         double worst = 0;
-        for (size_t q = 0; q < B.boxes.size(); ++q) worst = std::max(worst, overlap(ts, tb, B.boxShape(q), B.boxes[q]));
+        for (size_t q = 0; q < B.boxes.size(); ++q) {
+          // A screw whose head starts inside a box of its own part goes through that box by design:
+          // the box is an envelope (a board with its headers), and the real part is open above its
+          // mounting hole. Only the part's other boxes can be in the tool's way.
+          const Aabb& box = B.boxes[q];
+          if (b == c && ((f.head - box.lo).array() >= -tol).all() && ((box.hi - f.head).array() >= -tol).all()) continue;
+          worst = std::max(worst, overlap(ts, tb, B.boxShape(q), box));
+        }
         if (worst > 0) add(ToolAccessKind::Part, b, worst, (b == c ? "hits its own part by " : "hits " + id(b) + " by ") + mm(worst));
         const size_t nf = b == c ? k : B.fasteners.size();
         for (size_t q = 0; q < nf; ++q) {

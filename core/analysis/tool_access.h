@@ -3,7 +3,9 @@
 // outside its head (from the head back against the screw's direction). When the screw goes in, the
 // cylinder must be free of every part present then (earlier components, the screw's own
 // component, its earlier screws, all mounts) and of the solid walls, so that it reaches out
-// through a lid opening. The check command prints these as warnings; the optimizer may add them
+// through a lid opening. A box of the screw's own component that contains the screw's head is the
+// exception: the screw goes through it by design (boxes are envelopes: a board's box includes its
+// headers, but the board is open above its mounting holes). The check command prints these as warnings; the optimizer may add them
 // to its cost on request.
 #pragma once
 
