@@ -53,6 +53,12 @@ find_path(MW_IMGUI_BACKEND_HEADERS imgui_impl_glfw.h PATHS ${IMGUI_INCLUDE_DIRS}
 target_include_directories(mw_imgui_backends PUBLIC ${IMGUI_INCLUDE_DIRS} ${MW_IMGUI_BACKEND_HEADERS})
 target_link_libraries(mw_imgui_backends PUBLIC ${IMGUI_LINK_LIBRARIES} glfw OpenGL::GL ${CMAKE_DL_LIBS})
 target_compile_options(mw_imgui_backends PRIVATE -w)
+if(MW_SANITIZE STREQUAL "address")
+  # Debian's imgui 1.86 GL loader (imgui_impl_opengl3_loader.h) fills its 54-member proc union
+  # through `ptr[53]`: one index past that array's bound, still inside the union (fixed upstream
+  # later). Third-party code we may not patch: UBSan's bounds check is off for this one target.
+  target_compile_options(mw_imgui_backends PRIVATE -fno-sanitize=bounds)
+endif()
 
 add_library(mw_ui STATIC
   analysis_panels.cpp
