@@ -59,6 +59,12 @@ def is_num(v):
     return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
 
 
+def report_unknown_keys(obj, allowed, where, probs, hint=""):
+    for k in obj:
+        if k not in allowed:
+            probs.add(where, f"unknown key '{k}'{hint}")
+
+
 def read_vec(v, where, probs):
     if not isinstance(v, list) or len(v) != 3 or not all(is_num(x) for x in v):
         probs.add(where, "expected an array of 3 finite numbers")
@@ -270,10 +276,8 @@ def parse_component(obj, where, probs, library):
     out["id"] = cid
     allowed = COMPONENT_KEYS | METADATA_KEYS
     if library:
-        for k in obj:
-            if k not in allowed:
-                probs.add(where, f"unknown key '{k}' (the program would silently drop it; allowed: "
-                                 f"{', '.join(sorted(allowed))})")
+        report_unknown_keys(obj, allowed, where, probs,
+                            f" (the program would silently drop it; allowed: {', '.join(sorted(allowed))})")
         for k in ("name", "source"):
             if not isinstance(obj.get(k), str) or not obj.get(k).strip():
                 probs.add(where, f"'{k}' must be a non-empty string (library metadata)")
@@ -296,9 +300,7 @@ def parse_component(obj, where, probs, library):
         if not isinstance(b, dict):
             probs.add(bw, "expected an object")
             continue
-        for k in b:
-            if k not in ("min", "max", "role"):
-                probs.add(bw, f"unknown key '{k}'")
+        report_unknown_keys(b, ("min", "max", "role"), bw, probs)
         lo = read_vec(b.get("min"), bw + ".min", probs)
         hi = read_vec(b.get("max"), bw + ".max", probs)
         role = b.get("role", "body")
@@ -324,9 +326,7 @@ def parse_component(obj, where, probs, library):
         if not isinstance(f, dict):
             probs.add(fw, "expected an object")
             continue
-        for k in f:
-            if k not in ("head", "dir", "length", "radius"):
-                probs.add(fw, f"unknown key '{k}'")
+        report_unknown_keys(f, ("head", "dir", "length", "radius"), fw, probs)
         head = read_vec(f.get("head"), fw + ".head", probs)
         d = read_vec(f.get("dir"), fw + ".dir", probs)
         length, radius = f.get("length"), f.get("radius")
@@ -474,9 +474,7 @@ def parse_enclosure(obj, where, probs, library):
         probs.add(where, "expected an object")
         return None
     if library:
-        for k in obj:
-            if k not in ENCLOSURE_KEYS | {"id", "name", "note"}:
-                probs.add(where, f"unknown key '{k}'")
+        report_unknown_keys(obj, ENCLOSURE_KEYS | {"id", "name", "note"}, where, probs)
         if not isinstance(obj.get("name"), str) or not obj.get("name"):
             probs.add(where, "'name' must be a non-empty string")
     hull = obj.get("hull")

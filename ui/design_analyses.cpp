@@ -80,16 +80,9 @@ InsertionMapResult computeInsertionMap(const Device& device, const Design& desig
       std::vector<char> present(device.components.size(), 0);
       for (int b : before)
         if (b != component) present[size_t(b)] = 1;
-      const SweepHits h = world.approach(component, u.normalized(), false);
-      if (h.wall) {
-        r.currentStatus = DirectionStatus::Wall;
-      } else if (h.mountOwner >= 0) {
-        r.currentStatus = DirectionStatus::Mount;
-        r.currentBlocker = h.mountOwner;
-      } else if (auto b = h.presentBlockers(present); !b.empty()) {
-        r.currentStatus = DirectionStatus::Part;
-        r.currentBlocker = b.front();
-      }
+      const DirectionVerdict v = directionVerdict(world.approach(component, u.normalized(), false), present);
+      r.currentStatus = v.status;
+      r.currentBlocker = v.blocker;
     }
   }
   r.map = insertionDirectionMap(world, component, before, stepDeg);

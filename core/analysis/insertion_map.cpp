@@ -17,6 +17,13 @@ const char* directionStatusName(DirectionStatus s) {
   return "?";
 }
 
+DirectionVerdict directionVerdict(const SweepHits& h, const std::vector<char>& present) {
+  if (h.wall) return {DirectionStatus::Wall, -1};
+  if (h.mountOwner >= 0) return {DirectionStatus::Mount, h.mountOwner};
+  if (auto b = h.presentBlockers(present); !b.empty()) return {DirectionStatus::Part, b.front()};
+  return {};
+}
+
 int InsertionMap::freeCount() const {
   int n = 0;
   for (const auto& c : cells) n += c.status == DirectionStatus::Free;
@@ -95,16 +102,9 @@ InsertionMap insertionDirectionMap(const InsertionWorld& W, int component, const
       c.alpha = a;
       c.beta = -kPi + (j + 0.5) * 2 * kPi / m.cols;
       c.direction = approachDirection(c.alpha, c.beta);
-      SweepHits h = W.approach(component, c.direction, false);
-      if (h.wall) {
-        c.status = DirectionStatus::Wall;
-      } else if (h.mountOwner >= 0) {
-        c.status = DirectionStatus::Mount;
-        c.blocker = h.mountOwner;
-      } else if (auto b = h.presentBlockers(present); !b.empty()) {
-        c.status = DirectionStatus::Part;
-        c.blocker = b.front();
-      }
+      const DirectionVerdict v = directionVerdict(W.approach(component, c.direction, false), present);
+      c.status = v.status;
+      c.blocker = v.blocker;
     }
   }
   // Clearance: breadth-first grid distance from the blocked cells (wrapping in beta; the rows at

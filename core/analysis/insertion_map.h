@@ -27,6 +27,13 @@ enum class DirectionStatus : uint8_t {
 };
 const char* directionStatusName(DirectionStatus s);
 
+// The verdict of one approach sweep: wall first, then a mount, then the first present part.
+struct DirectionVerdict {
+  DirectionStatus status = DirectionStatus::Free;
+  int blocker = -1; // the mount's owner or the part (-1: none)
+};
+DirectionVerdict directionVerdict(const SweepHits& hits, const std::vector<char>& present);
+
 struct DirectionCell {
   Vec3 direction = Vec3::Zero(); // travel direction into the enclosure
   double alpha = 0.0, beta = 0.0; // radians

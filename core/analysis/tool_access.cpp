@@ -23,18 +23,9 @@ const char* toolAccessKindName(ToolAccessKind k) {
 Polytope screwdriverSolid(const Vec3& head, const Vec3& dir, const ToolAccessOptions& opt) {
   const Vec3 d = dir.normalized();
   const Vec3 a = head - opt.standoff * d, b = a - opt.length * d;
-  Vec3 e1, e2;
-  orthonormalBasis(d, e1, e2);
   const int sides = std::max(3, opt.sides);
   const double r = opt.radius / std::cos(kPi / sides); // circumscribed
-  std::vector<Vec3> pts;
-  for (int i = 0; i < sides; ++i) {
-    double t = 2 * kPi * (i + 0.5) / sides;
-    Vec3 off = r * (std::cos(t) * e1 + std::sin(t) * e2);
-    pts.push_back(a + off);
-    pts.push_back(b + off);
-  }
-  auto p = Polytope::fromPoints(pts);
+  auto p = Polytope::fromPoints(prismPoints(b, a, r, sides)); // b to a runs along d: the ring basis is d's
   MW_ASSERT(p.isOk(), "screwdriver prism is degenerate");
   return std::move(p).value();
 }

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace mw {
 
@@ -22,6 +23,22 @@ inline void orthonormalBasis(const Vec3& a, Vec3& e1, Vec3& e2) {
     if (std::abs(a[i]) < std::abs(a[k])) k = i;
   e1 = a.cross(Vec3::Unit(k)).normalized();
   e2 = a.cross(e1);
+}
+
+// The vertices of a prism around the segment a-b whose section is a regular `sides`-gon of
+// circumradius r, half a step off the basis axes: a ring point at a, then its twin at b.
+inline std::vector<Vec3> prismPoints(const Vec3& a, const Vec3& b, double r, int sides) {
+  Vec3 e1, e2;
+  orthonormalBasis((b - a).normalized(), e1, e2);
+  std::vector<Vec3> pts;
+  pts.reserve(size_t(2 * sides));
+  for (int i = 0; i < sides; ++i) {
+    const double t = 2 * kPi * (i + 0.5) / sides;
+    const Vec3 off = r * (std::cos(t) * e1 + std::sin(t) * e2);
+    pts.push_back(a + off);
+    pts.push_back(b + off);
+  }
+  return pts;
 }
 
 inline bool isFinite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }

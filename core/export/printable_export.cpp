@@ -90,20 +90,8 @@ Aabb boundsOf(const ConvexHull& c) {
 
 // A prism with a regular `segments`-gon section of circumradius r around the segment a-b.
 std::optional<ConvexHull> roundPrism(const Vec3& a, const Vec3& b, double r, int segments) {
-  Vec3 u = b - a;
-  double len = u.norm();
-  if (!(len > 1e-9) || !(r > 0)) return std::nullopt;
-  u /= len;
-  Vec3 e1, e2;
-  orthonormalBasis(u, e1, e2);
-  std::vector<Vec3> pts;
-  for (int i = 0; i < segments; ++i) {
-    double t = 2.0 * kPi * (i + 0.5) / segments;
-    Vec3 off = r * (std::cos(t) * e1 + std::sin(t) * e2);
-    pts.push_back(a + off);
-    pts.push_back(b + off);
-  }
-  auto h = convexHull(pts);
+  if (!((b - a).norm() > 1e-9) || !(r > 0)) return std::nullopt;
+  auto h = convexHull(prismPoints(a, b, r, segments));
   if (!h) return std::nullopt;
   return std::move(h).value();
 }

@@ -20,6 +20,15 @@ Design besideScrew(const Device& d, double gap) {
   return realizeDesign(d, st);
 }
 
+// The board in the middle, its screws straight down under the lid; the cell beside it, clear.
+Design clearLayout(const Device& d) {
+  DesignState st = initialState(d);
+  st.components[0].position = Vec3(40, 40, 12);
+  st.components[1].position = Vec3(75, 40, 2);
+  st.order = {0, 1};
+  return realizeDesign(d, st);
+}
+
 int count(const std::vector<ToolAccessIssue>& v, ToolAccessKind k) {
   int n = 0;
   for (const auto& i : v) n += i.kind == k;
@@ -30,11 +39,7 @@ int count(const std::vector<ToolAccessIssue>& v, ToolAccessKind k) {
 
 TEST_CASE("a screwdriver straight down through the lid has access", "[analysis]") {
   Device d = deviceFromJson(kSmallBox);
-  DesignState st = initialState(d);
-  st.components[0].position = Vec3(40, 40, 12);
-  st.components[1].position = Vec3(75, 40, 2);
-  st.order = {0, 1};
-  Design g = realizeDesign(d, st);
+  Design g = clearLayout(d);
   {
     CheckReport rep = checkDesign(d, g);
     for (const auto& i : rep.issues) UNSCOPED_INFO(i.message);
@@ -75,11 +80,7 @@ TEST_CASE("a part beside the screw blocks a fat screwdriver, not a thin one", "[
 
 TEST_CASE("a short screwdriver does not reach out and a sideways one hits the wall", "[analysis]") {
   Device d = deviceFromJson(kSmallBox);
-  DesignState st = initialState(d);
-  st.components[0].position = Vec3(40, 40, 12);
-  st.components[1].position = Vec3(75, 40, 2);
-  st.order = {0, 1};
-  Design g = realizeDesign(d, st);
+  Design g = clearLayout(d);
   ToolAccessOptions shorty;
   shorty.length = 20; // the heads are 28 mm below the top of the hull
   auto v = checkToolAccess(d, g, shorty);
@@ -112,13 +113,7 @@ TEST_CASE("a screw through its own part's envelope box has access; an overhang o
     json.replace(json.find(pcb), pcb.size(), boxes);
     return deviceFromJson(json.c_str());
   };
-  auto toolIssues = [](const Device& d) {
-    DesignState st = initialState(d);
-    st.components[0].position = Vec3(40, 40, 12);
-    st.components[1].position = Vec3(75, 40, 2);
-    st.order = {0, 1};
-    return checkToolAccess(d, realizeDesign(d, st), {});
-  };
+  auto toolIssues = [](const Device& d) { return checkToolAccess(d, clearLayout(d), {}); };
   // The board's box includes its 4 mm headers: the screw heads (z = 10) are inside it.
   CHECK(toolIssues(withBoard(R"({"min": [-20,-15,0], "max": [20,15,14]})")).empty());
   // A shelf of the board 2 mm above screw 1's head (a box that does not contain the head).
