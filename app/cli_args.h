@@ -39,7 +39,8 @@ struct Args {
        const std::vector<std::string>& known) {
     for (int i = first; i < argc; ++i) {
       std::string a = argv[i];
-      if (a.size() > 1 && a[0] == '-' && !(a.size() > 1 && (std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.'))) {
+      if (a.size() > 1 && a[0] == '-' &&
+          !(a.size() > 1 && (std::isdigit(static_cast<unsigned char>(a[1])) || a[1] == '.'))) {
         bool isValued = false;
         for (const auto& v : valued) isValued |= v == a;
         bool isKnown = isValued;
@@ -73,7 +74,6 @@ struct Args {
     return false;
   }
 };
-
 
 // Reads a device file and refuses impossible devices (a part that fits in no allowed rotation, a
 // lock outside the inner volume): every command treats those as bad input (exit 2).

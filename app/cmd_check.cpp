@@ -60,7 +60,8 @@ int cmdCheck(int argc, char** argv, int first) {
     for (const auto& i : rep.issues) {
       json::Value e = json::Value::object();
       e.set("kind", issueKindName(i.kind));
-      e.set("component", i.component >= 0 ? json::Value(dev->components[size_t(i.component)].id) : json::Value());
+      e.set("component",
+            i.component >= 0 ? json::Value(dev->components[size_t(i.component)].id) : json::Value());
       e.set("other", i.other >= 0 ? json::Value(dev->components[size_t(i.other)].id) : json::Value());
       e.set("amount", i.amount);
       e.set("message", i.message);
@@ -75,7 +76,8 @@ int cmdCheck(int argc, char** argv, int first) {
     std::fputs(json::write(o, {0, 0}).c_str(), stdout);
   } else {
     for (const auto& i : rep.issues) std::printf("%s\n", i.message.c_str());
-    for (const auto& m : warnings) std::printf("%s: %s\n", toolMode == "error" ? "error" : "warning", m.c_str());
+    for (const auto& m : warnings)
+      std::printf("%s: %s\n", toolMode == "error" ? "error" : "warning", m.c_str());
     if (valid)
       std::printf("VALID: fill ratio %.3f (component boxes / inner volume)\n", rep.fillRatio);
     else

@@ -34,7 +34,8 @@ bool parseCount(const std::string& s, long lo, long hi, long& out) {
 
 int cmdDesign(int argc, char** argv, int first) {
   Args a(argc, argv, first,
-         {"-o", "--seed", "--time-limit", "--threads", "--method", "--chains", "--stall", "--from", "--plan-interval"},
+         {"-o", "--seed", "--time-limit", "--threads", "--method", "--chains", "--stall", "--from",
+          "--plan-interval"},
          {"--no-incremental", "--quiet", "--reproducible", "--cpu-clock"});
   if (!a.error.empty()) return badInput(a.error);
   if (a.positional.size() != 1) return badInput("design needs one DEVICE\n" + std::string(kUsage));
@@ -50,7 +51,8 @@ int cmdDesign(int argc, char** argv, int first) {
     job.optimizer.seed = uint64_t(n);
   }
   if (const auto* s = a.get("--time-limit")) {
-    if (!parseNumber(*s, x) || !(x > 0)) return badInput("--time-limit: expected a positive number of seconds");
+    if (!parseNumber(*s, x) || !(x > 0))
+      return badInput("--time-limit: expected a positive number of seconds");
     job.timeLimit = x;
   }
   if (const auto* s = a.get("--threads")) {
@@ -70,7 +72,8 @@ int cmdDesign(int argc, char** argv, int first) {
       return badInput("--method: expected interleaved, pt, pt-bfgs or bfgs, not '" + *s + "'");
   }
   if (const auto* s = a.get("--plan-interval")) {
-    if (!parseCount(*s, 0, 1000000, n)) return badInput("--plan-interval: expected an integer from 0 (off) to 1000000");
+    if (!parseCount(*s, 0, 1000000, n))
+      return badInput("--plan-interval: expected an integer from 0 (off) to 1000000");
     job.optimizer.planInterval = int(n);
   }
   if (a.has("--no-incremental")) job.optimizer.incremental = false;
@@ -103,7 +106,8 @@ int cmdDesign(int argc, char** argv, int first) {
       if (e.kind == JobEventKind::Stalled) {
         std::string names;
         for (int c : e.components) names += (names.empty() ? "" : ", ") + device->components[size_t(c)].id;
-        std::fprintf(stderr, "%sstalled: %s; most cost in %s\n", tty ? "\n" : "", e.message.c_str(), names.c_str());
+        std::fprintf(stderr, "%sstalled: %s; most cost in %s\n", tty ? "\n" : "", e.message.c_str(),
+                     names.c_str());
       } else if (e.kind == JobEventKind::Progress && e.elapsed - lastLine >= (tty ? 0.1 : 1.0)) {
         lastLine = e.elapsed;
         std::fprintf(stderr, "%sstage %d/%d  best J %.4g  iterations %llu  %.1f s%s", tty ? "\r" : "",

@@ -26,7 +26,8 @@ int cmdExport(int, char**, int) {
 int cmdExport(int argc, char** argv, int first) {
   Args a(argc, argv, first, {"--out", "-o", "--clearance", "--pilot"}, {"--force", "--no-3mf", "--quiet"});
   if (!a.error.empty()) return badInput(a.error);
-  if (a.positional.size() != 2) return badInput("export needs DEVICE and DESIGN (and --out DIR)\n" + std::string(kUsage));
+  if (a.positional.size() != 2)
+    return badInput("export needs DEVICE and DESIGN (and --out DIR)\n" + std::string(kUsage));
   const std::string* out = a.get("--out");
   if (!out) out = a.get("-o");
   if (!out || out->empty()) return badInput("export: --out DIR is required");

@@ -17,8 +17,8 @@ namespace mw::app {
 #ifdef MW_WITH_GUI
 int cmdGui(int argc, char** argv, int first) {
   Args a(argc, argv, first,
-         {"--screenshot", "--frames", "--size", "--select", "--move", "--animate", "--stall-seconds", "--save-on-exit",
-          "--export-preview", "--bench-frames", "--threads"},
+         {"--screenshot", "--frames", "--size", "--select", "--move", "--animate", "--stall-seconds",
+          "--save-on-exit", "--export-preview", "--bench-frames", "--threads"},
          {"--empty", "--auto", "--insertion-map", "--no-recover"});
   if (!a.error.empty()) return badInput(a.error);
   ui::GuiOptions opt;
@@ -41,7 +41,8 @@ int cmdGui(int argc, char** argv, int first) {
     opt.exportPreview = *s;
   }
   opt.insertionMap = a.has("--insertion-map");
-  if (opt.insertionMap && opt.select.empty()) return badInput("--insertion-map needs --select ID (the part to map)");
+  if (opt.insertionMap && opt.select.empty())
+    return badInput("--insertion-map needs --select ID (the part to map)");
   opt.recover = !a.has("--no-recover");
   if (const auto* t = a.get("--threads")) {
     opt.threads = std::atoi(t->c_str());
@@ -79,9 +80,7 @@ int cmdGui(int argc, char** argv, int first) {
   return ui::runGui(opt);
 }
 #else
-int cmdGui(int, char**, int) {
-  return badInput("this build has no GUI (configure with -DMW_BUILD_GUI=ON)");
-}
+int cmdGui(int, char**, int) { return badInput("this build has no GUI (configure with -DMW_BUILD_GUI=ON)"); }
 #endif
 
 } // namespace mw::app

@@ -24,7 +24,8 @@ bool number(const Args& a, const char* name, double lo, double hi, double& out, 
   if (!v) return true;
   if (!parseNumber(*v, out) || out < lo || out > hi) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "%s: expected a number of degrees in [%g, %g], got '%s'", name, lo, hi, v->c_str());
+    std::snprintf(buf, sizeof buf, "%s: expected a number of degrees in [%g, %g], got '%s'", name, lo, hi,
+                  v->c_str());
     err = buf;
     return false;
   }
@@ -102,16 +103,20 @@ int cmdPlan(int argc, char** argv, int first) {
     return kExitInvalid;
   }
   if (!quiet) {
-    std::printf("assembly order (%zu parts, %d candidate directions; sweeps: %d candidate, %d arrangement, %d grid; %.3f s):\n",
+    std::printf("assembly order (%zu parts, %d candidate directions; sweeps: %d candidate, %d arrangement, "
+                "%d grid; %.3f s):\n",
                 r.steps.size(), r.candidateCount, r.sweeps, r.arrangementSweeps, r.fineSweeps, r.seconds);
     for (size_t i = 0; i < r.steps.size(); ++i)
-      std::printf("  %2zu. %-16s approach %s  %s\n", i + 1, dev->components[size_t(r.steps[i].component)].id.c_str(),
+      std::printf("  %2zu. %-16s approach %s  %s\n", i + 1,
+                  dev->components[size_t(r.steps[i].component)].id.c_str(),
                   formatDirection(r.steps[i].direction).c_str(), r.steps[i].source.c_str());
   }
   if (!r.check.valid()) {
     // The order and paths are sound, but the layout breaks other rules (overlaps, mounts, ...).
     for (const auto& i : r.check.issues) std::fprintf(stderr, "%s\n", i.message.c_str());
-    std::fprintf(stderr, "error: a plan was found but the layout itself is invalid (%zu violation(s)); wrote %s with \"valid\": false\n",
+    std::fprintf(stderr,
+                 "error: a plan was found but the layout itself is invalid (%zu violation(s)); wrote %s with "
+                 "\"valid\": false\n",
                  r.check.issues.size(), out->c_str());
     return kExitInvalid;
   }

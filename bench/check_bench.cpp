@@ -61,8 +61,10 @@ int main(int argc, char** argv) {
   int repeats = 21;
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc) repeats = std::max(1, std::atoi(argv[++i]));
-    else files.push_back(argv[i]);
+    if (!std::strcmp(argv[i], "--repeats") && i + 1 < argc)
+      repeats = std::max(1, std::atoi(argv[++i]));
+    else
+      files.push_back(argv[i]);
   }
   std::string source = files.empty() ? "" : files[0];
   auto device = files.empty() ? generatedDevice(source) : readDeviceFile(files[0]);
@@ -99,7 +101,8 @@ int main(int argc, char** argv) {
   std::printf("check_bench: device %s (%zu components)\n", source.c_str(), device->components.size());
   std::printf("  design: %s, %zu issues, valid %s\n", designSource.c_str(), report.issues.size(),
               report.valid() ? "yes" : "no");
-  std::printf("  checkDesign: median %.3f ms CPU (%.3f ms wall), min %.3f ms, over %d repeats; target < 5 ms\n",
-              median(cpu), median(wall), *std::min_element(cpu.begin(), cpu.end()), repeats);
+  std::printf(
+      "  checkDesign: median %.3f ms CPU (%.3f ms wall), min %.3f ms, over %d repeats; target < 5 ms\n",
+      median(cpu), median(wall), *std::min_element(cpu.begin(), cpu.end()), repeats);
   return 0;
 }

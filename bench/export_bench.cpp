@@ -47,7 +47,8 @@ struct Timing {
   size_t ops = 0;
 };
 
-Timing timeExport(const Device& dev, const Design& des, const ExportOptions& opt, int repeats, ExportResult* keep) {
+Timing timeExport(const Device& dev, const Design& des, const ExportOptions& opt, int repeats,
+                  ExportResult* keep) {
   std::vector<double> wall, cpu;
   Timing t;
   for (int r = 0; r < repeats; ++r) {
@@ -116,8 +117,8 @@ int main(int argc, char** argv) {
       {"chirpy", assets + "/devices/chirpy.json", ""},
   };
   std::printf("export_bench: median of %d repeats; wall and thread-CPU seconds of buildPrintable\n", repeats);
-  std::printf("%-11s %-18s %5s %6s %8s %8s  %8s %8s %6s  %7s  %s\n", "device", "design", "ops", "tris", "wall s",
-              "cpu s", "1-by-1 s", "cpu s", "ratio", "write s", "bodies (mm^3)");
+  std::printf("%-11s %-18s %5s %6s %8s %8s  %8s %8s %6s  %7s  %s\n", "device", "design", "ops", "tris",
+              "wall s", "cpu s", "1-by-1 s", "cpu s", "ratio", "write s", "bodies (mm^3)");
   for (auto& c : cases) {
     auto dev = readDeviceFile(c.device);
     if (!dev) {
@@ -168,8 +169,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "%s: %s\n", c.name.c_str(), st.message().c_str());
       return 1;
     }
-    std::printf("%-11s %-18s %5zu %6zu %8.3f %8.3f  %8.3f %8.3f %5.1fx  %7.3f  %s\n", c.name.c_str(), origin.c_str(),
-                tb.ops, tris, tb.wall, tb.cpu, ts.wall, ts.cpu, ts.cpu / std::max(tb.cpu, 1e-9), write, bodies.c_str());
+    std::printf("%-11s %-18s %5zu %6zu %8.3f %8.3f  %8.3f %8.3f %5.1fx  %7.3f  %s\n", c.name.c_str(),
+                origin.c_str(), tb.ops, tris, tb.wall, tb.cpu, ts.wall, ts.cpu,
+                ts.cpu / std::max(tb.cpu, 1e-9), write, bodies.c_str());
     std::fflush(stdout);
   }
   return 0;

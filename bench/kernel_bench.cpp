@@ -14,9 +14,9 @@
 #include "tests/core/geometry/random_shapes.h"
 
 #include <algorithm>
-#include <ctime>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <functional>
 #include <string>
 #include <vector>
@@ -82,8 +82,8 @@ int main(int argc, char** argv) {
       {"box-box", Kind::Box, Kind::Box},
       {"swept-box vs box", Kind::SweptBox, Kind::Box},
       {"capsule vs box", Kind::Capsule, Kind::Box},
-      {"mount-piece vs box", Kind::Polytope, Kind::Box},         // 8-16 vertex hull
-      {"tilted pillar vs box", Kind::OrientedBox, Kind::Box},    // mount_builder's non-axis piece
+      {"mount-piece vs box", Kind::Polytope, Kind::Box},      // 8-16 vertex hull
+      {"tilted pillar vs box", Kind::OrientedBox, Kind::Box}, // mount_builder's non-axis piece
       // Not in the goal, for the checker's other polytope pairs: sweeps and screws vs mount pieces.
       {"swept-box vs mount-piece", Kind::SweptBox, Kind::Polytope},
       {"capsule vs mount-piece", Kind::Capsule, Kind::Polytope},
@@ -94,8 +94,10 @@ int main(int argc, char** argv) {
   loose.distTolerance = 1e-6;
   const CcdOptions tight; // the reference settings of ccd_reference.h
 
-  std::printf("kernel_bench: %d pairs per type (fixed seed); timing: first %d of them, median of %d repeats,\n"
-              "thread CPU time\n\n", nPairs, std::min(nPairs, 1000), repeats);
+  std::printf(
+      "kernel_bench: %d pairs per type (fixed seed); timing: first %d of them, median of %d repeats,\n"
+      "thread CPU time\n\n",
+      nPairs, std::min(nPairs, 1000), repeats);
   struct Row {
     const char* name;
     double overlapPct, fastNs, belowNs, ccdNs, ccdDefNs;
@@ -117,7 +119,9 @@ int main(int argc, char** argv) {
     Row row{pt.name, 0, 0, 0, 0, 0, {}, {}, {}};
 
     const std::vector<std::pair<Shape, Shape>> hot(pairs.begin(), pairs.begin() + std::min<size_t>(n, 1000));
-    row.overlapPct = 100.0 * double(std::count_if(exact.begin(), exact.begin() + long(hot.size()), [](double e) { return e < 0; })) /
+    row.overlapPct = 100.0 *
+                     double(std::count_if(exact.begin(), exact.begin() + long(hot.size()),
+                                          [](double e) { return e < 0; })) /
                      double(hot.size());
     auto ccdPass = [&hot](const CcdOptions& opt) {
       return [&hot, &opt] {
@@ -144,8 +148,10 @@ int main(int argc, char** argv) {
     for (size_t i = 0; i < n; ++i) {
       const auto& [a, b] = pairs[i];
       row.fast.add(std::abs(signedDistance(a, b) - exact[i]));
-      if (std::abs(exact[i]) > 1e-6 && (signedDistanceBelow(a, b, 0.0) < 0) != (exact[i] < 0)) ++row.fast.wrongSide;
-      for (auto [acc, opt] : {std::pair<Accuracy*, const CcdOptions*>{&row.ccd, &tight}, {&row.ccdDef, &loose}}) {
+      if (std::abs(exact[i]) > 1e-6 && (signedDistanceBelow(a, b, 0.0) < 0) != (exact[i] < 0))
+        ++row.fast.wrongSide;
+      for (auto [acc, opt] :
+           {std::pair<Accuracy*, const CcdOptions*>{&row.ccd, &tight}, {&row.ccdDef, &loose}}) {
         const CcdResult r = ccdPenetration(a, b, *opt);
         if (std::abs(exact[i]) > 1e-6 && r.intersect != (exact[i] < 0)) ++acc->wrongSide;
         if (exact[i] < 0 && r.intersect) acc->add(std::abs(r.depth + exact[i]), -exact[i]);
@@ -155,21 +161,25 @@ int main(int argc, char** argv) {
   }
 
   std::printf("Speed (ns/query; ratio = libccd / fast, goal >= 10)\n");
-  std::printf("%-24s %5s | %8s %8s | %8s %8s | %7s %7s %7s\n", "pair type", "ovl%", "fast", "fast<0", "ccd", "ccd-def",
-              "ccd/f", "ccd/f<0", "def/f");
+  std::printf("%-24s %5s | %8s %8s | %8s %8s | %7s %7s %7s\n", "pair type", "ovl%", "fast", "fast<0", "ccd",
+              "ccd-def", "ccd/f", "ccd/f<0", "def/f");
   for (const Row& r : rows)
-    std::printf("%-24s %5.1f | %8.1f %8.1f | %8.1f %8.1f | %7.1f %7.1f %7.1f\n", r.name, r.overlapPct, r.fastNs,
-                r.belowNs, r.ccdNs, r.ccdDefNs, r.ccdNs / r.fastNs, r.ccdNs / r.belowNs, r.ccdDefNs / r.fastNs);
-  std::printf("\nAccuracy vs the exact reference (mm; wrong = overlap/apart verdict differs, |exact| > 1e-6)\n");
-  std::printf("%-24s | %9s %9s %5s | %9s %9s %5s %6s | %9s %9s %5s %6s\n", "pair type", "fast max", "fast mean",
-              "wrong", "ccd max", "ccd mean", "wrong", ">1e-6", "def max", "def mean", "wrong", ">1e-6");
+    std::printf("%-24s %5.1f | %8.1f %8.1f | %8.1f %8.1f | %7.1f %7.1f %7.1f\n", r.name, r.overlapPct,
+                r.fastNs, r.belowNs, r.ccdNs, r.ccdDefNs, r.ccdNs / r.fastNs, r.ccdNs / r.belowNs,
+                r.ccdDefNs / r.fastNs);
+  std::printf(
+      "\nAccuracy vs the exact reference (mm; wrong = overlap/apart verdict differs, |exact| > 1e-6)\n");
+  std::printf("%-24s | %9s %9s %5s | %9s %9s %5s %6s | %9s %9s %5s %6s\n", "pair type", "fast max",
+              "fast mean", "wrong", "ccd max", "ccd mean", "wrong", ">1e-6", "def max", "def mean", "wrong",
+              ">1e-6");
   for (const Row& r : rows)
-    std::printf("%-24s | %9.2e %9.2e %5d | %9.2e %9.2e %5d %6d | %9.2e %9.2e %5d %6d\n", r.name, r.fast.maxErr,
-                r.fast.mean(), r.fast.wrongSide, r.ccd.maxErr, r.ccd.mean(), r.ccd.wrongSide, r.ccd.over6,
-                r.ccdDef.maxErr, r.ccdDef.mean(), r.ccdDef.wrongSide, r.ccdDef.over6);
-  std::printf("\nfast = signedDistance (distance too); fast<0 = signedDistanceBelow(cap 0), libccd's information.\n"
-              "ccd = libccd GJK+EPA at the reference tolerances (epa 1e-9); ccd-def / def = libccd's defaults\n"
-              "(epa 1e-4). libccd errors are over the overlapping pairs it reports as such (depth only);\n"
-              ">1e-6 counts those off by more than 1e-6 relative. The fast path's are over all pairs.\n");
+    std::printf("%-24s | %9.2e %9.2e %5d | %9.2e %9.2e %5d %6d | %9.2e %9.2e %5d %6d\n", r.name,
+                r.fast.maxErr, r.fast.mean(), r.fast.wrongSide, r.ccd.maxErr, r.ccd.mean(), r.ccd.wrongSide,
+                r.ccd.over6, r.ccdDef.maxErr, r.ccdDef.mean(), r.ccdDef.wrongSide, r.ccdDef.over6);
+  std::printf(
+      "\nfast = signedDistance (distance too); fast<0 = signedDistanceBelow(cap 0), libccd's information.\n"
+      "ccd = libccd GJK+EPA at the reference tolerances (epa 1e-9); ccd-def / def = libccd's defaults\n"
+      "(epa 1e-4). libccd errors are over the overlapping pairs it reports as such (depth only);\n"
+      ">1e-6 counts those off by more than 1e-6 relative. The fast path's are over all pairs.\n");
   return 0;
 }

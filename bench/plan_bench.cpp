@@ -10,8 +10,8 @@
 // side by side.
 // Prints medians (ms) and the ratio to the 8-part case measured in the same run.
 #include "core/analysis/immobilization.h"
-#include "core/analysis/lp_solver.h"
 #include "core/analysis/insertion_map.h"
+#include "core/analysis/lp_solver.h"
 #include "core/analysis/tool_access.h"
 #include "core/check/checker.h"
 #include "core/io/device_io.h"
@@ -69,7 +69,8 @@ bool tiledExample(int k, Device& dev, Design& des) {
   const Aabb b = d->enclosure.bounds();
   const double w = b.size().x();
   std::vector<Vec3> hull;
-  for (const auto& v : d->enclosure.hullPoints()) hull.push_back(v.x() > b.center().x() ? Vec3(v.x() + (k - 1) * w, v.y(), v.z()) : v);
+  for (const auto& v : d->enclosure.hullPoints())
+    hull.push_back(v.x() > b.center().x() ? Vec3(v.x() + (k - 1) * w, v.y(), v.z()) : v);
   auto enc = Enclosure::build(hull, d->enclosure.wallThickness(), d->enclosure.lidNormals());
   if (!enc) return false;
   dev = Device();
@@ -159,13 +160,17 @@ int main(int argc, char** argv) {
       continue;
     }
     if (i + 1 >= argc) break;
-    if (a == "--designs") designs = argv[++i];
-    else if (a == "--reps") reps = std::max(1, std::atoi(argv[++i]));
-    else if (a == "--design-time") designTime = std::atof(argv[++i]);
+    if (a == "--designs")
+      designs = argv[++i];
+    else if (a == "--reps")
+      reps = std::max(1, std::atoi(argv[++i]));
+    else if (a == "--design-time")
+      designTime = std::atof(argv[++i]);
   }
   std::printf("LP backend: %s\n", lpBackendName());
-  std::printf("%-5s %-22s %6s | %9s %9s %8s | %9s %9s %5s %5s %5s | %9s | %9s\n", "parts", "layout", "valid", "plan ms",
-              "scr. ms", "sweeps", "immob ms", "loose ms", "vars", "rows", "LPs", "map2 ms", "tool ms");
+  std::printf("%-5s %-22s %6s | %9s %9s %8s | %9s %9s %5s %5s %5s | %9s | %9s\n", "parts", "layout", "valid",
+              "plan ms", "scr. ms", "sweeps", "immob ms", "loose ms", "vars", "rows", "LPs", "map2 ms",
+              "tool ms");
   double base[4] = {0, 0, 0, 0};
   struct Row {
     int n;
@@ -219,12 +224,13 @@ int main(int argc, char** argv) {
     double map = medianMs(reps, [&] { (void)insertionDirectionMap(world, lastPart, before, 2.0); });
     size_t toolIssues = 0;
     double tool = medianMs(reps, [&] { toolIssues = checkToolAccess(dev, des, {}).size(); });
-    std::printf("%-5d %-22s %6s | %9.2f %9.2f %8d | %9.2f %9.2f %5d %5d %5d | %9.2f | %9.2f\n", n, how.c_str(),
-                valid ? "yes" : "no", plan, scr, sweeps, immob, immobLoose, loose.variables, loose.constraints,
-                loose.lpSolves, map, tool);
-    std::printf("      plans found: %s; movable parts: %zu of %zu screwed, %zu unscrewed; tool-access warnings: %zu\n",
-                allFound ? "all" : "NOT ALL", im.movableParts().size(), im.parts.size(), loose.movableParts().size(),
-                toolIssues);
+    std::printf("%-5d %-22s %6s | %9.2f %9.2f %8d | %9.2f %9.2f %5d %5d %5d | %9.2f | %9.2f\n", n,
+                how.c_str(), valid ? "yes" : "no", plan, scr, sweeps, immob, immobLoose, loose.variables,
+                loose.constraints, loose.lpSolves, map, tool);
+    std::printf("      plans found: %s; movable parts: %zu of %zu screwed, %zu unscrewed; tool-access "
+                "warnings: %zu\n",
+                allFound ? "all" : "NOT ALL", im.movableParts().size(), im.parts.size(),
+                loose.movableParts().size(), toolIssues);
     rows.push_back({n, plan, scr, immobLoose, map});
   }
   std::printf("packed boxes without screws (held by contacts only):\n");
@@ -235,8 +241,9 @@ int main(int argc, char** argv) {
     Design g = realizeDesign(d, st);
     ImmobilizationReport r;
     double ms = medianMs(reps, [&] { r = analyzeImmobilization(d, g); });
-    std::printf("  %2zu parts: %8.2f ms  %zu contacts, %d vars, %d rows, %d LPs, immobilized: %s\n", d.components.size(), ms,
-                r.contacts.size(), r.variables, r.constraints, r.lpSolves, r.immobilized() ? "yes" : "NO");
+    std::printf("  %2zu parts: %8.2f ms  %zu contacts, %d vars, %d rows, %d LPs, immobilized: %s\n",
+                d.components.size(), ms, r.contacts.size(), r.variables, r.constraints, r.lpSolves,
+                r.immobilized() ? "yes" : "NO");
   }
   if (!rows.empty()) {
     base[0] = rows[0].plan;
@@ -245,7 +252,8 @@ int main(int argc, char** argv) {
     base[3] = rows[0].map;
     std::printf("ratios to 8 parts (plan, scrambled plan, unscrewed immobilization, map):\n");
     for (const auto& r : rows)
-      std::printf("  %2d: %5.2f %5.2f %5.2f %5.2f\n", r.n, r.plan / base[0], r.scr / base[1], r.immob / base[2], r.map / base[3]);
+      std::printf("  %2d: %5.2f %5.2f %5.2f %5.2f\n", r.n, r.plan / base[0], r.scr / base[1],
+                  r.immob / base[2], r.map / base[3]);
   }
   return 0;
 }

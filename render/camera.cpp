@@ -37,7 +37,9 @@ void Camera::pan(float dx, float dy) {
   target_ += (-dx * s) * right() + (dy * s) * up();
 }
 
-void Camera::zoom(float wheelSteps) { setDistance(distance_ * std::pow(1.0f - options_.zoomStep, wheelSteps)); }
+void Camera::zoom(float wheelSteps) {
+  setDistance(distance_ * std::pow(1.0f - options_.zoomStep, wheelSteps));
+}
 
 void Camera::fitToBounds(const glm::vec3& lo, const glm::vec3& hi) {
   target_ = 0.5f * (lo + hi);

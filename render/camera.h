@@ -11,12 +11,12 @@
 namespace mw::render {
 
 struct CameraOptions {
-  float fovyDegrees = 35.0f;   // vertical field of view; narrow, so boxes keep looking like boxes
-  float orbitSpeed = 0.008f;   // radians per pixel of drag
-  float zoomStep = 0.12f;      // fraction of the distance per wheel notch
-  float minDistance = 5.0f;    // mm: closer than this the near plane cuts the target
-  float maxDistance = 2.0e4f;  // mm
-  float fitMargin = 1.15f;     // fitToBounds leaves this much air around the bounding sphere
+  float fovyDegrees = 35.0f;     // vertical field of view; narrow, so boxes keep looking like boxes
+  float orbitSpeed = 0.008f;     // radians per pixel of drag
+  float zoomStep = 0.12f;        // fraction of the distance per wheel notch
+  float minDistance = 5.0f;      // mm: closer than this the near plane cuts the target
+  float maxDistance = 2.0e4f;    // mm
+  float fitMargin = 1.15f;       // fitToBounds leaves this much air around the bounding sphere
   float maxPitchDegrees = 89.0f; // short of the pole, where the z-up view basis degenerates
 };
 

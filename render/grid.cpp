@@ -85,8 +85,8 @@ void Grid::draw(const Camera& camera, const GridOptions& o) {
   program_.use();
   // Centre on the target, snapped to major lines so the pattern does not swim while panning.
   const float major = o.spacing * float(o.majorEvery);
-  glm::vec3 centre(std::round(camera.target().x / major) * major, std::round(camera.target().y / major) * major,
-                   o.height);
+  glm::vec3 centre(std::round(camera.target().x / major) * major,
+                   std::round(camera.target().y / major) * major, o.height);
   program_.set("uViewProj", camera.viewProjection());
   program_.set("uCentre", centre);
   program_.set("uRadius", o.fadeRadius);

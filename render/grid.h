@@ -9,10 +9,10 @@
 namespace mw::render {
 
 struct GridOptions {
-  float height = 0.0f;        // z of the plane (the scene's floor)
-  float spacing = 10.0f;      // mm between minor lines
-  int majorEvery = 5;         // every 5th line is major (50 mm)
-  float fadeRadius = 600.0f;  // mm from the camera target where the grid has faded out
+  float height = 0.0f;       // z of the plane (the scene's floor)
+  float spacing = 10.0f;     // mm between minor lines
+  int majorEvery = 5;        // every 5th line is major (50 mm)
+  float fadeRadius = 600.0f; // mm from the camera target where the grid has faded out
   glm::vec4 minorColor{0.60f, 0.64f, 0.70f, 0.20f};
   glm::vec4 majorColor{0.66f, 0.70f, 0.78f, 0.42f};
   glm::vec4 xAxisColor{0.86f, 0.36f, 0.34f, 0.85f};

@@ -122,22 +122,28 @@ void LineBatch::upload() {
   if (segments > capacitySegments_) {
     // Grow geometrically; the index pattern only depends on the count, so rebuild it only here.
     capacitySegments_ = std::max(segments, 2 * capacitySegments_);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(capacitySegments_ * 4 * sizeof(Vertex)), nullptr, GL_DYNAMIC_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(capacitySegments_ * 4 * sizeof(Vertex)), nullptr,
+                 GL_DYNAMIC_DRAW);
     std::vector<uint32_t> idx;
     idx.reserve(capacitySegments_ * 6);
     for (uint32_t s = 0; s < capacitySegments_; ++s)
       for (uint32_t k : {0u, 1u, 3u, 0u, 3u, 2u}) idx.push_back(4 * s + k);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(uint32_t)), idx.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(idx.size() * sizeof(uint32_t)), idx.data(),
+                 GL_STATIC_DRAW);
     const auto stride = GLsizei(sizeof(Vertex));
     glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, a)));
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(Vertex, a)));
     glEnableVertexAttribArray(1);
-    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, b)));
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(Vertex, b)));
     glEnableVertexAttribArray(2);
-    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, color)));
+    glVertexAttribPointer(2, 4, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(Vertex, color)));
     glEnableVertexAttribArray(3);
-    glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<const void*>(offsetof(Vertex, corner)));
+    glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, stride,
+                          reinterpret_cast<const void*>(offsetof(Vertex, corner)));
   }
   glBufferSubData(GL_ARRAY_BUFFER, 0, GLsizeiptr(vertices_.size() * sizeof(Vertex)), vertices_.data());
   glBindVertexArray(0);
@@ -160,8 +166,10 @@ void LineRenderer::draw(LineBatch& batch, const Camera& camera, const LineStyle&
   program_.set("uViewport", camera.viewport());
   program_.set("uDepthBias", style.depthBias);
   program_.set("uOpacity", style.opacity);
-  if (style.depthTest) glEnable(GL_DEPTH_TEST);
-  else glDisable(GL_DEPTH_TEST);
+  if (style.depthTest)
+    glEnable(GL_DEPTH_TEST);
+  else
+    glDisable(GL_DEPTH_TEST);
   glDepthMask(GL_FALSE); // lines never hide what is drawn after them
   glDisable(GL_CULL_FACE);
   glEnable(GL_BLEND);

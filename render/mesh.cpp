@@ -60,8 +60,8 @@ Mesh Mesh::upload(const MeshData& data) {
   }
   glGenBuffers(1, &m.ebo_);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ebo_);
-  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.indices.size() * sizeof(uint32_t)), data.indices.data(),
-               GL_STATIC_DRAW);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(data.indices.size() * sizeof(uint32_t)),
+               data.indices.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
   m.indexCount_ = GLsizei(data.indices.size());

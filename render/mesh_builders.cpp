@@ -77,7 +77,6 @@ MeshData capsuleMesh(const glm::vec3& a, const glm::vec3& b, float radius, const
   return m;
 }
 
-
 namespace {
 // Flat shading: each triangle gets its own three vertices carrying the face normal.
 void appendFlatTriangle(MeshData& m, const glm::vec3& p0, const glm::vec3& p1, const glm::vec3& p2,
@@ -91,14 +90,16 @@ void appendFlatTriangle(MeshData& m, const glm::vec3& p0, const glm::vec3& p1, c
 }
 } // namespace
 
-MeshData polytopeMesh(const std::vector<glm::vec3>& vertices, const std::vector<std::array<int, 3>>& triangles) {
+MeshData polytopeMesh(const std::vector<glm::vec3>& vertices,
+                      const std::vector<std::array<int, 3>>& triangles) {
   MeshData m;
   if (vertices.empty() || triangles.empty()) return m;
   glm::vec3 centroid(0.0f);
   for (const auto& p : vertices) centroid += p;
   centroid /= float(vertices.size());
   for (const auto& t : triangles) {
-    for (int k : t) MW_ASSERT(k >= 0 && size_t(k) < vertices.size(), "polytopeMesh: triangle index out of range");
+    for (int k : t)
+      MW_ASSERT(k >= 0 && size_t(k) < vertices.size(), "polytopeMesh: triangle index out of range");
     glm::vec3 p0 = vertices[size_t(t[0])], p1 = vertices[size_t(t[1])], p2 = vertices[size_t(t[2])];
     glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
     const float len = glm::length(n);
@@ -113,13 +114,15 @@ MeshData polytopeMesh(const std::vector<glm::vec3>& vertices, const std::vector<
   return m;
 }
 
-MeshData triangleMesh(const std::vector<glm::vec3>& vertices, const std::vector<std::array<int, 3>>& triangles) {
+MeshData triangleMesh(const std::vector<glm::vec3>& vertices,
+                      const std::vector<std::array<int, 3>>& triangles) {
   MeshData m;
   m.positions.reserve(3 * triangles.size());
   m.normals.reserve(3 * triangles.size());
   m.indices.reserve(3 * triangles.size());
   for (const auto& t : triangles) {
-    for (int k : t) MW_ASSERT(k >= 0 && size_t(k) < vertices.size(), "triangleMesh: triangle index out of range");
+    for (int k : t)
+      MW_ASSERT(k >= 0 && size_t(k) < vertices.size(), "triangleMesh: triangle index out of range");
     const glm::vec3 p0 = vertices[size_t(t[0])], p1 = vertices[size_t(t[1])], p2 = vertices[size_t(t[2])];
     glm::vec3 n = glm::cross(p1 - p0, p2 - p0);
     const float len = glm::length(n);
@@ -133,7 +136,9 @@ MeshData triangleMesh(const std::vector<glm::vec3>& vertices, const std::vector<
 std::vector<glm::vec3> boxEdges(const glm::vec3& lo, const glm::vec3& hi) {
   std::vector<glm::vec3> e;
   e.reserve(24);
-  auto corner = [&](int i) { return glm::vec3(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z); };
+  auto corner = [&](int i) {
+    return glm::vec3(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
+  };
   for (int i = 0; i < 8; ++i) {
     for (int bit : {1, 2, 4}) {
       if (i & bit) continue;

@@ -17,16 +17,19 @@ struct CapsuleMeshOptions {
   int rings = 5;     // per hemisphere, pole to equator
 };
 // Capsule around segment a-b; a == b gives a sphere.
-MeshData capsuleMesh(const glm::vec3& a, const glm::vec3& b, float radius, const CapsuleMeshOptions& opt = {});
+MeshData capsuleMesh(const glm::vec3& a, const glm::vec3& b, float radius,
+                     const CapsuleMeshOptions& opt = {});
 
 // A convex polytope from its triangles (for example those of mw::convexHull). Flat shaded: the
 // normal of each triangle comes from its vertices, and triangles are flipped to face away from
 // the centroid, so the winding of the input does not matter.
-MeshData polytopeMesh(const std::vector<glm::vec3>& vertices, const std::vector<std::array<int, 3>>& triangles);
+MeshData polytopeMesh(const std::vector<glm::vec3>& vertices,
+                      const std::vector<std::array<int, 3>>& triangles);
 
 // Any triangle mesh (an exported STL body: not convex, with holes), flat shaded, keeping the
 // input's winding (counter-clockwise seen from outside). Degenerate triangles are left out.
-MeshData triangleMesh(const std::vector<glm::vec3>& vertices, const std::vector<std::array<int, 3>>& triangles);
+MeshData triangleMesh(const std::vector<glm::vec3>& vertices,
+                      const std::vector<std::array<int, 3>>& triangles);
 
 // Line segments of a box's 12 edges (pairs of points), for outlines.
 std::vector<glm::vec3> boxEdges(const glm::vec3& lo, const glm::vec3& hi);

@@ -11,9 +11,9 @@ namespace mw::render {
 
 struct MeshData {
   std::vector<glm::vec3> positions;
-  std::vector<glm::vec3> normals;  // one per position, unit
-  std::vector<glm::vec4> colors;   // empty, or one per position (then it overrides the draw colour)
-  std::vector<uint32_t> indices;   // triangles, counter-clockwise seen from outside
+  std::vector<glm::vec3> normals; // one per position, unit
+  std::vector<glm::vec4> colors;  // empty, or one per position (then it overrides the draw colour)
+  std::vector<uint32_t> indices;  // triangles, counter-clockwise seen from outside
 
   size_t triangleCount() const { return indices.size() / 3; }
   bool empty() const { return indices.empty(); }

@@ -15,17 +15,17 @@ namespace mw::render {
 
 struct MeshStyle {
   glm::vec4 color{0.72f, 0.74f, 0.78f, 1.0f}; // used when the mesh has no vertex colours
-  bool transparent = false;                    // the alpha of `color` is then the surface opacity
-  glm::vec4 emphasis{0.0f};                    // rgb glow added at silhouettes, a = strength (0: none)
-  bool behindCoplanar = false;                 // depth-biased back: a surface it shares stays in front
+  bool transparent = false;                   // the alpha of `color` is then the surface opacity
+  glm::vec4 emphasis{0.0f};                   // rgb glow added at silhouettes, a = strength (0: none)
+  bool behindCoplanar = false;                // depth-biased back: a surface it shares stays in front
 };
 
 struct LightingOptions {
-  float ambient = 0.42f;   // hemisphere ambient, sky half
-  float ground = 0.28f;    // hemisphere ambient, ground half: undersides stay readable
-  float key = 0.62f;       // key light from the camera's upper left
-  float fill = 0.18f;      // fill light from the lower right
-  float specular = 0.18f;  // small highlight: tells flat faces apart
+  float ambient = 0.42f;  // hemisphere ambient, sky half
+  float ground = 0.28f;   // hemisphere ambient, ground half: undersides stay readable
+  float key = 0.62f;      // key light from the camera's upper left
+  float fill = 0.18f;     // fill light from the lower right
+  float specular = 0.18f; // small highlight: tells flat faces apart
   float shininess = 40.0f;
 };
 

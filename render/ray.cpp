@@ -13,7 +13,8 @@ std::optional<float> hitBox(const Ray& ray, const glm::vec3& lo, const glm::vec3
   float t1 = std::numeric_limits<float>::infinity();
   for (int k = 0; k < 3; ++k) {
     if (std::abs(ray.dir[k]) < 1e-12f) {
-      if (ray.origin[k] < lo[k] || ray.origin[k] > hi[k]) return std::nullopt; // parallel and outside the slab
+      if (ray.origin[k] < lo[k] || ray.origin[k] > hi[k])
+        return std::nullopt; // parallel and outside the slab
       continue;
     }
     float inv = 1.0f / ray.dir[k];

@@ -10,11 +10,15 @@ namespace {
 
 std::string infoLog(GLuint object, bool isProgram) {
   GLint len = 0;
-  if (isProgram) glGetProgramiv(object, GL_INFO_LOG_LENGTH, &len);
-  else glGetShaderiv(object, GL_INFO_LOG_LENGTH, &len);
+  if (isProgram)
+    glGetProgramiv(object, GL_INFO_LOG_LENGTH, &len);
+  else
+    glGetShaderiv(object, GL_INFO_LOG_LENGTH, &len);
   std::string log(size_t(std::max(len, 1)), '\0');
-  if (isProgram) glGetProgramInfoLog(object, len, nullptr, log.data());
-  else glGetShaderInfoLog(object, len, nullptr, log.data());
+  if (isProgram)
+    glGetProgramInfoLog(object, len, nullptr, log.data());
+  else
+    glGetShaderInfoLog(object, len, nullptr, log.data());
   log.resize(std::strlen(log.c_str()));
   return log;
 }
@@ -92,9 +96,15 @@ GLint ShaderProgram::location(const char* name) {
 
 void ShaderProgram::set(const char* name, int v) { glUniform1i(location(name), v); }
 void ShaderProgram::set(const char* name, float v) { glUniform1f(location(name), v); }
-void ShaderProgram::set(const char* name, const glm::vec2& v) { glUniform2fv(location(name), 1, glm::value_ptr(v)); }
-void ShaderProgram::set(const char* name, const glm::vec3& v) { glUniform3fv(location(name), 1, glm::value_ptr(v)); }
-void ShaderProgram::set(const char* name, const glm::vec4& v) { glUniform4fv(location(name), 1, glm::value_ptr(v)); }
+void ShaderProgram::set(const char* name, const glm::vec2& v) {
+  glUniform2fv(location(name), 1, glm::value_ptr(v));
+}
+void ShaderProgram::set(const char* name, const glm::vec3& v) {
+  glUniform3fv(location(name), 1, glm::value_ptr(v));
+}
+void ShaderProgram::set(const char* name, const glm::vec4& v) {
+  glUniform4fv(location(name), 1, glm::value_ptr(v));
+}
 void ShaderProgram::set(const char* name, const glm::mat4& v) {
   glUniformMatrix4fv(location(name), 1, GL_FALSE, glm::value_ptr(v));
 }

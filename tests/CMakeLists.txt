@@ -45,3 +45,7 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountw
 # The bad-input corpus (issue 7) through every command that is built.
 add_test(NAME bad_input COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountwise>
          MW_ASSETS_DIR=${MW_ASSETS_DIR} bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_bad_input.sh)
+
+# Formatting (.clang-format, docs/style.md); skipped (exit 77) only where clang-format is missing.
+add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh)
+set_tests_properties(format PROPERTIES SKIP_RETURN_CODE 77)

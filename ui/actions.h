@@ -19,10 +19,10 @@ enum class Action {
   ToolRotate, // manual mode: rotation widget
   Automatic,  // start the optimizer (automatic design mode)
   PauseResume,
-  Stop,       // stop the optimizer and keep its best design
-  Plan,       // assembly order and paths for the current layout
+  Stop,         // stop the optimizer and keep its best design
+  Plan,         // assembly order and paths for the current layout
   InsertionMap, // the selected part's free and blocked straight insertion directions
-  Animate,    // play the assembly plan
+  Animate,      // play the assembly plan
   ViewFit,
   ViewTop,
   ViewFront,

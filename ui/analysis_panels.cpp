@@ -60,11 +60,13 @@ void drawCheckWarnings(PanelContext& ctx) {
   if (st.extras.componentCount == doc.componentCount() && x.ran) {
     if (!x.loose.empty()) {
       char h[64];
-      std::snprintf(h, sizeof h, "%zu PART%s CAN RATTLE (yellow)", x.loose.size(), x.loose.size() == 1 ? "" : "S");
+      std::snprintf(h, sizeof h, "%zu PART%s CAN RATTLE (yellow)", x.loose.size(),
+                    x.loose.size() == 1 ? "" : "S");
       heading(h, kYellowText);
       for (const auto& p : x.loose) {
-        if (ImGui::Selectable((componentLabel(doc, p.component) + "##loose" + std::to_string(p.component)).c_str(),
-                              st.selection.contains(p.component)))
+        if (ImGui::Selectable(
+                (componentLabel(doc, p.component) + "##loose" + std::to_string(p.component)).c_str(),
+                st.selection.contains(p.component)))
           selectComponent(st, p.component);
         ImGui::Indent();
         ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
@@ -128,8 +130,10 @@ void drawExportPanel(PanelContext& ctx) {
       ImGui::TableNextColumn();
       ImGui::TextDisabled("%.1f cm3", b.volume / 1000.0);
       ImGui::TableNextColumn();
-      if (b.pieces == 1) ImGui::TextDisabled("one piece");
-      else ImGui::TextColored(kOrangeText, "%d pieces", b.pieces);
+      if (b.pieces == 1)
+        ImGui::TextDisabled("one piece");
+      else
+        ImGui::TextColored(kOrangeText, "%d pieces", b.pieces);
     }
     ImGui::EndTable();
   }
@@ -154,11 +158,13 @@ void drawInsertionMapPanel(PanelContext& ctx) {
   const Rect& ws = ctx.layout.workspace;
   const float s = ctx.uiScale;
   const int sel = selectedComponent(st);
-  ImGui::SetNextWindowPos(ImVec2(ws.right() - 12.0f * s, ws.bottom() - 12.0f * s), ImGuiCond_Always, ImVec2(1.0f, 1.0f));
+  ImGui::SetNextWindowPos(ImVec2(ws.right() - 12.0f * s, ws.bottom() - 12.0f * s), ImGuiCond_Always,
+                          ImVec2(1.0f, 1.0f));
   ImGui::SetNextWindowBgAlpha(0.92f);
   bool open = true;
   const std::string title =
-      (sel >= 0 ? "Insertion directions: " + componentLabel(doc, sel) : std::string("Insertion directions")) + "###imap";
+      (sel >= 0 ? "Insertion directions: " + componentLabel(doc, sel) : std::string("Insertion directions")) +
+      "###imap";
   ImGui::Begin(title.c_str(), &open, kOverlayFlags);
   if (!open) {
     closeInsertionMap(st);
@@ -172,7 +178,8 @@ void drawInsertionMapPanel(PanelContext& ctx) {
   }
   const bool current = mv.component == sel && mv.result.ok;
   if (!current) {
-    ImGui::TextDisabled(mv.result.error.empty() || mv.component != sel ? "Computing..." : mv.result.error.c_str());
+    ImGui::TextDisabled(mv.result.error.empty() || mv.component != sel ? "Computing..."
+                                                                       : mv.result.error.c_str());
     ImGui::End();
     return;
   }
@@ -189,8 +196,8 @@ void drawInsertionMapPanel(PanelContext& ctx) {
       const DirectionStatus k = m.at(i, j).status;
       int e = j + 1;
       while (e < m.cols && m.at(i, e).status == k) ++e;
-      dl->AddRectFilled(ImVec2(o.x + cw * float(j), o.y + chh * float(i)), ImVec2(o.x + cw * float(e), o.y + chh * float(i + 1)),
-                        toU32(directionColor(k)));
+      dl->AddRectFilled(ImVec2(o.x + cw * float(j), o.y + chh * float(i)),
+                        ImVec2(o.x + cw * float(e), o.y + chh * float(i + 1)), toU32(directionColor(k)));
       j = e;
     }
   }
@@ -217,7 +224,8 @@ void drawInsertionMapPanel(PanelContext& ctx) {
   ImGui::InvisibleButton("##map", ImVec2(W, H));
   if (ImGui::IsItemHovered()) {
     const ImVec2 mp = ImGui::GetIO().MousePos;
-    const int j = std::clamp(int((mp.x - o.x) / cw), 0, m.cols - 1), i = std::clamp(int((mp.y - o.y) / chh), 0, m.rows - 1);
+    const int j = std::clamp(int((mp.x - o.x) / cw), 0, m.cols - 1),
+              i = std::clamp(int((mp.y - o.y) / chh), 0, m.rows - 1);
     const int cell = i * m.cols + j;
     ImGui::SetTooltip("%s", cellText(m, cell, *doc.device).c_str());
     if (ImGui::IsItemClicked(0) && m.cells[size_t(cell)].status == DirectionStatus::Free &&
@@ -247,7 +255,8 @@ void drawInsertionMapPanel(PanelContext& ctx) {
     if (q) ImGui::SameLine();
     const ImVec2 c = ImGui::GetCursorScreenPos();
     const float b = ImGui::GetTextLineHeight() * 0.8f;
-    dl->AddRectFilled(ImVec2(c.x, c.y + 0.1f * b), ImVec2(c.x + b, c.y + 1.1f * b), toU32(directionColor(legend[q].k)), 2.0f);
+    dl->AddRectFilled(ImVec2(c.x, c.y + 0.1f * b), ImVec2(c.x + b, c.y + 1.1f * b),
+                      toU32(directionColor(legend[q].k)), 2.0f);
     ImGui::Dummy(ImVec2(b + 2.0f * s, b));
     ImGui::SameLine();
     ImGui::TextDisabled("%s", legend[q].label);
@@ -259,19 +268,24 @@ void drawInsertionMapPanel(PanelContext& ctx) {
     if (r.currentStatus == DirectionStatus::Free)
       ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.50f, 1.0f), "Its approach is free.");
     else if (r.currentBlocker >= 0)
-      ImGui::TextColored(kRedText, "Its approach meets %s%s.", r.currentStatus == DirectionStatus::Mount ? "the mount of " : "",
+      ImGui::TextColored(kRedText, "Its approach meets %s%s.",
+                         r.currentStatus == DirectionStatus::Mount ? "the mount of " : "",
                          componentLabel(doc, r.currentBlocker).c_str());
-    else ImGui::TextColored(kRedText, "Its approach meets a wall.");
+    else
+      ImGui::TextColored(kRedText, "Its approach meets a wall.");
   }
   ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + W + labelW);
   if (m.fastenersFixedBlocked || !m.fastenerBlockers.empty())
     ImGui::TextColored(kRedText, "Its screws are blocked%s%s: no direction helps.",
-                       m.fastenerBlockers.empty() ? " by a wall or mount" : " by ", names(doc, m.fastenerBlockers).c_str());
+                       m.fastenerBlockers.empty() ? " by a wall or mount" : " by ",
+                       names(doc, m.fastenerBlockers).c_str());
   if (m.slideFixedBlocked || !m.slideBlockers.empty())
-    ImGui::TextColored(kRedText, "Its slide is blocked%s%s.", m.slideBlockers.empty() ? " by a wall or mount" : " by ",
+    ImGui::TextColored(kRedText, "Its slide is blocked%s%s.",
+                       m.slideBlockers.empty() ? " by a wall or mount" : " by ",
                        names(doc, m.slideBlockers).c_str());
-  ImGui::TextDisabled("White ring: its approach; small ring: the most open direction. Click a green cell to go in that "
-                      "way. On the sphere a cell sits where the part comes from.");
+  ImGui::TextDisabled(
+      "White ring: its approach; small ring: the most open direction. Click a green cell to go in that "
+      "way. On the sphere a cell sits where the part comes from.");
   ImGui::PopTextWrapPos();
   ImGui::End();
 }

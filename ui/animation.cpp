@@ -12,11 +12,11 @@
 namespace mw::ui {
 namespace {
 
-constexpr double kInsertBase = 1.2;   // seconds per part, plus its path length at kSpeed
-constexpr double kSpeed = 250.0;      // mm per second
-constexpr double kScrewTime = 0.45;   // seconds per screw
-constexpr double kLidTime = 1.2;      // closing the lids
-constexpr float kScrewLead = 25.0f;   // mm a screw starts above its hole
+constexpr double kInsertBase = 1.2; // seconds per part, plus its path length at kSpeed
+constexpr double kSpeed = 250.0;    // mm per second
+constexpr double kScrewTime = 0.45; // seconds per screw
+constexpr double kLidTime = 1.2;    // closing the lids
+constexpr float kScrewLead = 25.0f; // mm a screw starts above its hole
 
 double smooth(double u) { return u * u * (3.0 - 2.0 * u); }
 
@@ -97,8 +97,10 @@ AssemblyTimeline buildTimeline(const Device& device, const Design& design) {
   lids.start = t;
   lids.end = t + kLidTime;
   const auto lf = device.enclosure.lidFaces();
-  if (lf.size() == 1) lids.text = "Close the " + faceName(device.enclosure, lf[0]) + " lid";
-  else lids.text = "Close the " + std::to_string(lf.size()) + " lids";
+  if (lf.size() == 1)
+    lids.text = "Close the " + faceName(device.enclosure, lf[0]) + " lid";
+  else
+    lids.text = "Close the " + std::to_string(lf.size()) + " lids";
   tl.steps.push_back(lids);
   tl.duration = lids.end;
   return tl;
@@ -136,15 +138,18 @@ void resetPose(Scene& scene) {
   ++scene.revision;
 }
 
-void poseScene(Scene& scene, const Device& device, const Design& design, const AssemblyTimeline& tl, double time,
-               float explode) {
+void poseScene(Scene& scene, const Device& device, const Design& design, const AssemblyTimeline& tl,
+               double time, float explode) {
   // Per component: insertion step, screw step.
   std::map<int, const AnimStep*> insert, screws;
   const AnimStep* lids = nullptr;
   for (const auto& s : tl.steps) {
-    if (s.kind == AnimStep::Insert) insert[s.component] = &s;
-    else if (s.kind == AnimStep::Screws) screws[s.component] = &s;
-    else lids = &s;
+    if (s.kind == AnimStep::Insert)
+      insert[s.component] = &s;
+    else if (s.kind == AnimStep::Screws)
+      screws[s.component] = &s;
+    else
+      lids = &s;
   }
   const Aabb eb = device.enclosure.bounds();
   const glm::vec3 centre = toGlm(0.5 * (eb.lo + eb.hi));

@@ -14,15 +14,15 @@ namespace mw::ui {
 
 struct AnimStep {
   enum Kind { Insert, Screws, CloseLids } kind = Insert;
-  int component = -1;    // Insert, Screws
-  double start = 0.0;    // seconds on the timeline
+  int component = -1; // Insert, Screws
+  double start = 0.0; // seconds on the timeline
   double end = 0.0;
-  std::string text;      // "Insert battery from the top lid"
+  std::string text; // "Insert battery from the top lid"
 };
 
 struct AssemblyTimeline {
   std::vector<AnimStep> steps;
-  double duration = 0.0; // seconds at speed 1
+  double duration = 0.0;            // seconds at speed 1
   int stepAt(double seconds) const; // index of the step playing at that time, -1 before/after all
 };
 
@@ -34,7 +34,7 @@ int entryLid(const Enclosure& enclosure, const std::vector<Vec3>& path);
 AssemblyTimeline buildTimeline(const Device& device, const Design& design);
 
 struct AnimationState {
-  bool active = false;  // the animation panel is open and the scene is posed by it
+  bool active = false; // the animation panel is open and the scene is posed by it
   bool playing = false;
   double time = 0.0;    // seconds on the timeline
   float speed = 1.0f;   // 0.25 .. 4
@@ -48,8 +48,8 @@ struct AnimationState {
 // inserted sits along its path, screws slide in along their axes, the enclosure turns opaque as the
 // lids close. `explode` pushes parts outward from the enclosure's centre. Changes transforms and
 // visibility only (not the geometry revision).
-void poseScene(Scene& scene, const Device& device, const Design& design, const AssemblyTimeline& tl, double time,
-               float explode);
+void poseScene(Scene& scene, const Device& device, const Design& design, const AssemblyTimeline& tl,
+               double time, float explode);
 // Back to the assembled pose (every item visible, identity transforms).
 void resetPose(Scene& scene);
 

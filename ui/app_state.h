@@ -7,13 +7,13 @@
 #include "render/mesh_data.h"
 #include "ui/actions.h"
 #include "ui/animation.h"
-#include "ui/autosave.h"
 #include "ui/automatic.h"
+#include "ui/autosave.h"
 #include "ui/background.h"
 #include "ui/design_analyses.h"
+#include "ui/document.h"
 #include "ui/export_runner.h"
 #include "ui/gizmo.h"
-#include "ui/document.h"
 #include "ui/part_library.h"
 #include "ui/scene.h"
 #include "ui/undo_history.h"
@@ -77,13 +77,13 @@ struct ExtrasState {
 // The insertion-direction map of one component (panel + sphere around the part).
 struct InsertionMapView {
   bool open = false;
-  int component = -1;                 // of `result`
-  uint64_t revision = ~uint64_t(0);   // document revision of `result`
+  int component = -1;               // of `result`
+  uint64_t revision = ~uint64_t(0); // document revision of `result`
   int requestedComponent = -1;
   uint64_t requested = ~uint64_t(0);
   InsertionMapResult result;
-  render::MeshData sphere;            // unit sphere around the origin, a colour per cell
-  uint64_t sphereRevision = 0;        // bumped when `sphere` changes (the view re-uploads)
+  render::MeshData sphere;     // unit sphere around the origin, a colour per cell
+  uint64_t sphereRevision = 0; // bumped when `sphere` changes (the view re-uploads)
   BackgroundTask<InsertionMapResult> task;
   bool computing() const { return task.active(); }
 };
@@ -112,29 +112,29 @@ struct AppState {
 
   Scene scene;
   Selection selection;
-  int hoveredItem = -1;                 // scene item under the pointer
+  int hoveredItem = -1;                  // scene item under the pointer
   std::vector<int> infeasibleComponents; // from the last check: drawn red
-  Analysis analysis;                    // the realized design and its check (after every edit)
-  bool checkPending = false;            // a drag moved parts: check again when it ends
-  AutoRunner runner;                    // automatic mode: the optimizer job
-  bool previewPending = false;          // a snapshot arrived that the workspace does not show yet
-  double lastPreview = 0.0;             // when the workspace last took one (steady clock, s)
-  AssemblyTimeline timeline;            // of analysis.design
+  Analysis analysis;                     // the realized design and its check (after every edit)
+  bool checkPending = false;             // a drag moved parts: check again when it ends
+  AutoRunner runner;                     // automatic mode: the optimizer job
+  bool previewPending = false;           // a snapshot arrived that the workspace does not show yet
+  double lastPreview = 0.0;              // when the workspace last took one (steady clock, s)
+  AssemblyTimeline timeline;             // of analysis.design
   AnimationState anim;
-  Gizmo gizmo;                          // on the selected component (Select/Move: arrows, Rotate: rings)
-  uint64_t revision = 0;                // bumped by every documentChanged: keys the background results
+  Gizmo gizmo;           // on the selected component (Select/Move: arrows, Rotate: rings)
+  uint64_t revision = 0; // bumped by every documentChanged: keys the background results
 
-  ExtrasState extras;                   // rattle / tool access, after each check
-  InsertionMapView insertion;           // the map of the selected part, when open
-  ExportRunner exporter;                // File > Export STL on its worker
-  ExportPreview preview;                // its result in the workspace
-  bool exportAnyway = false;            // the export prompt's "even though the check fails"
+  ExtrasState extras;         // rattle / tool access, after each check
+  InsertionMapView insertion; // the map of the selected part, when open
+  ExportRunner exporter;      // File > Export STL on its worker
+  ExportPreview preview;      // its result in the workspace
+  bool exportAnyway = false;  // the export prompt's "even though the check fails"
   PlanNotice planNotice;
 
   AutosaveClock autosaveClock;
-  BackgroundTask<Status> autosaveTask;  // the sidecar write, on a worker
-  std::string autosavePath;             // the sidecar written last (empty: none yet)
-  RecoveryPrompt recovery;              // "recover the autosave?" at start
+  BackgroundTask<Status> autosaveTask; // the sidecar write, on a worker
+  std::string autosavePath;            // the sidecar written last (empty: none yet)
+  RecoveryPrompt recovery;             // "recover the autosave?" at start
 
   render::Camera camera;
   PartLibrary library;

@@ -6,7 +6,8 @@ namespace mw::ui {
 
 Status AutoRunner::start(const Document& doc) {
   if (!doc.device) return Status::badInput("Add an enclosure first");
-  if (doc.device->components.empty()) return Status::badInput("Add components first: there is nothing to place");
+  if (doc.device->components.empty())
+    return Status::badInput("Add components first: there is nothing to place");
   stop();
   status_ = AutoStatus{};
   status_.active = true;
@@ -62,19 +63,27 @@ AutoRunner::Poll AutoRunner::poll() {
     case JobEventKind::Stalled: {
       status_.stalled = e.components;
       char buf[160];
-      std::snprintf(buf, sizeof buf, "No improvement for a while at stage %d of %d: the highlighted parts carry the most cost. "
-                    "Pause and move them, then resume.", e.progress.stage, e.progress.stages);
+      std::snprintf(
+          buf, sizeof buf,
+          "No improvement for a while at stage %d of %d: the highlighted parts carry the most cost. "
+          "Pause and move them, then resume.",
+          e.progress.stage, e.progress.stages);
       status_.notice = e.message.empty() ? buf : e.message;
       break;
     }
-    case JobEventKind::StageDone: status_.stalled.clear(); break;
+    case JobEventKind::StageDone:
+      status_.stalled.clear();
+      break;
     case JobEventKind::Finished:
       status_.jobState = e.jobState;
       out.finished = true;
       status_.stalled.clear();
-      status_.notice = e.jobState == JobState::Converged ? "Found a valid design" : std::string("Optimizer stopped: ") + jobStateName(e.jobState);
+      status_.notice = e.jobState == JobState::Converged
+                           ? "Found a valid design"
+                           : std::string("Optimizer stopped: ") + jobStateName(e.jobState);
       break;
-    case JobEventKind::Progress: break;
+    case JobEventKind::Progress:
+      break;
     }
   }
   if (!out.finished && job_->finished() && status_.jobState == JobState::Running) {

@@ -13,15 +13,15 @@
 namespace mw::ui {
 
 struct AutoStatus {
-  bool active = false;    // a job exists (running, paused or just finished)
+  bool active = false; // a job exists (running, paused or just finished)
   bool paused = false;
   JobState jobState = JobState::Idle;
   int stage = 0, stages = 0;
   double bestCost = 0.0;
   double elapsed = 0.0;
   uint64_t iterations = 0;
-  std::string notice;            // the stall notice, or how the job ended
-  std::vector<int> stalled;      // costliest components of the last stall, most first
+  std::string notice;       // the stall notice, or how the job ended
+  std::vector<int> stalled; // costliest components of the last stall, most first
 };
 
 class AutoRunner {

@@ -27,8 +27,9 @@ std::optional<fs::file_time_type> mtime(const std::string& path) {
 
 std::string clockText(fs::file_time_type t) {
   // file_time_type's clock has no portable to_time_t in C++17: go through the offset to now.
-  const auto sys = std::chrono::system_clock::now() +
-                   std::chrono::duration_cast<std::chrono::system_clock::duration>(t - fs::file_time_type::clock::now());
+  const auto sys =
+      std::chrono::system_clock::now() +
+      std::chrono::duration_cast<std::chrono::system_clock::duration>(t - fs::file_time_type::clock::now());
   const std::time_t tt = std::chrono::system_clock::to_time_t(sys);
   std::tm tm{};
   localtime_r(&tt, &tm);
@@ -72,8 +73,9 @@ Status writeAutosave(const Document& doc, const std::string& projectPath, const 
   if (projectPath.empty()) { // the untitled sidecar lives in the user's state directory
     std::error_code ec;
     fs::create_directories(fs::path(autosavePath).parent_path(), ec);
-    if (ec) return Status::error(ErrorKind::Io, "cannot create '" + fs::path(autosavePath).parent_path().string() +
-                                                    "': " + ec.message());
+    if (ec)
+      return Status::error(ErrorKind::Io, "cannot create '" + fs::path(autosavePath).parent_path().string() +
+                                              "': " + ec.message());
   }
   return writeFileAtomic(autosavePath, text.value());
 }
@@ -125,7 +127,8 @@ bool AutosaveClock::due(double now, bool hasTarget, bool dirty, uint64_t revisio
   return hasTarget && dirty && revision != writtenRevision && now - lastWrite >= interval;
 }
 
-bool shouldOfferRecovery(std::optional<fs::file_time_type> project, std::optional<fs::file_time_type> autosave) {
+bool shouldOfferRecovery(std::optional<fs::file_time_type> project,
+                         std::optional<fs::file_time_type> autosave) {
   if (!autosave) return false;
   if (!project) return true;
   return *autosave > *project;
@@ -178,7 +181,8 @@ void tickAutosave(AppState& s, double now) {
   s.autosaveClock.wrote(now, s.revision);
   s.autosavePath = path;
   Document copy = doc; // shares the immutable device; the state is copied
-  s.autosaveTask.start([copy, project, path](const CancelToken&) { return writeAutosave(copy, project, path); });
+  s.autosaveTask.start(
+      [copy, project, path](const CancelToken&) { return writeAutosave(copy, project, path); });
 }
 
 void offerRecovery(AppState& s, bool allowed) {
@@ -218,7 +222,8 @@ void answerRecovery(AppState& s, bool recover) {
   if (hadDoc) s.history.record("Recover the autosave", before); // Undo goes back to the saved project
   s.selection.clear();
   documentChanged(s);
-  s.setStatus("Recovered the autosave: unsaved changes are back (Ctrl+S keeps them, Ctrl+Z shows the saved project)");
+  s.setStatus(
+      "Recovered the autosave: unsaved changes are back (Ctrl+S keeps them, Ctrl+Z shows the saved project)");
 }
 
 } // namespace mw::ui

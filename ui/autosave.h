@@ -50,8 +50,8 @@ void dropAutosave(AppState& state, const std::string& projectPath);
 // unsaved changes made since the last autosave, and at most once per interval.
 struct AutosaveClock {
   double interval = kAutosaveIntervalSeconds;
-  double lastWrite = 0.0;        // seconds (any monotonic clock); the start counts as a write
-  uint64_t writtenRevision = 0;  // the document revision in the last autosave
+  double lastWrite = 0.0;       // seconds (any monotonic clock); the start counts as a write
+  uint64_t writtenRevision = 0; // the document revision in the last autosave
   bool due(double now, bool hasTarget, bool dirty, uint64_t revision) const;
   void wrote(double now, uint64_t revision) {
     lastWrite = now;

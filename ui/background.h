@@ -37,7 +37,7 @@ public:
       st->done.store(true, std::memory_order_release);
     });
   }
-  bool active() const { return state_ != nullptr; }  // started and not yet taken
+  bool active() const { return state_ != nullptr; } // started and not yet taken
   bool running() const { return state_ && !state_->done.load(std::memory_order_acquire); }
   bool finished() const { return state_ && state_->done.load(std::memory_order_acquire); }
   // After finished(): the result; the task becomes inactive.

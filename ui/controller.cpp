@@ -69,10 +69,17 @@ void setView(AppState& s, float yawDeg, float pitchDeg) {
 // Performs an action whose unsaved-changes question, if any, has been answered.
 void perform(AppState& s, const DocumentServices& services, Action a) {
   switch (a) {
-  case Action::FileNew: startNewDocument(s, services); return;
-  case Action::FileOpen: openPrompt(s, Action::FileOpen); return;
-  case Action::Quit: s.quitRequested = true; return;
-  default: return;
+  case Action::FileNew:
+    startNewDocument(s, services);
+    return;
+  case Action::FileOpen:
+    openPrompt(s, Action::FileOpen);
+    return;
+  case Action::Quit:
+    s.quitRequested = true;
+    return;
+  default:
+    return;
   }
 }
 
@@ -102,8 +109,10 @@ const char* disabledReason(const AppState& s, const DocumentServices& sv, Action
   case Action::ViewToggleEnclosure:
   case Action::ViewToggleSweeps:
   case Action::HelpControls:
-  case Action::HelpAbout: return "";
-  case Action::FileOpen: return sv.open ? "" : "Reading device files is not connected in this build yet";
+  case Action::HelpAbout:
+    return "";
+  case Action::FileOpen:
+    return sv.open ? "" : "Reading device files is not connected in this build yet";
   case Action::FileSave:
   case Action::FileSaveAs:
     if (!hasDoc(s)) return noDoc;
@@ -111,7 +120,8 @@ const char* disabledReason(const AppState& s, const DocumentServices& sv, Action
   case Action::ExportStl:
     if (!hasDoc(s)) return noDoc;
     if (!s.document->hasEnclosure) return "Add an enclosure first";
-    if (!ExportRunner::available()) return "STL export needs CGAL: this build has none (install libcgal-dev and rebuild)";
+    if (!ExportRunner::available())
+      return "STL export needs CGAL: this build has none (install libcgal-dev and rebuild)";
     if (s.exporter.active()) return "An export is running";
     return running ? busy : "";
   case Action::Undo:
@@ -120,7 +130,8 @@ const char* disabledReason(const AppState& s, const DocumentServices& sv, Action
   case Action::Redo:
     if (running) return busy;
     return s.history.canRedo() ? "" : "Nothing to redo";
-  case Action::ToolSelect: return "";
+  case Action::ToolSelect:
+    return "";
   case Action::ToolMove:
   case Action::ToolRotate:
     if (!hasDoc(s)) return noDoc;
@@ -131,8 +142,10 @@ const char* disabledReason(const AppState& s, const DocumentServices& sv, Action
     if (!s.document->hasEnclosure) return "Add an enclosure first";
     if (s.document->componentCount() == 0) return "Add components first";
     return "";
-  case Action::PauseResume: return s.automatic == AutoState::Idle ? "Start automatic design first" : "";
-  case Action::Stop: return s.automatic == AutoState::Idle ? "Start automatic design first" : "";
+  case Action::PauseResume:
+    return s.automatic == AutoState::Idle ? "Start automatic design first" : "";
+  case Action::Stop:
+    return s.automatic == AutoState::Idle ? "Start automatic design first" : "";
   case Action::Delete:
     if (running) return busy;
     return selectedComponent(s) >= 0 ? "" : "Select a component first";
@@ -150,25 +163,38 @@ const char* disabledReason(const AppState& s, const DocumentServices& sv, Action
     if (!hasDoc(s)) return noDoc;
     if (running) return busy;
     return selectedComponent(s) >= 0 ? "" : "Select one part first";
-  case Action::Count: break;
+  case Action::Count:
+    break;
   }
   return "Unknown action";
 }
 
 bool isChecked(const AppState& s, Action a) {
   switch (a) {
-  case Action::ToolSelect: return s.tool == Tool::Select;
-  case Action::ToolMove: return s.tool == Tool::Move;
-  case Action::ToolRotate: return s.tool == Tool::Rotate;
-  case Action::Automatic: return s.automatic != AutoState::Idle;
-  case Action::PauseResume: return s.automatic == AutoState::Paused;
-  case Action::Animate: return s.animating;
-  case Action::InsertionMap: return s.insertion.open;
-  case Action::ViewToggleGrid: return s.view.grid;
-  case Action::ViewTogglePaths: return s.view.paths;
-  case Action::ViewToggleEnclosure: return s.view.enclosure;
-  case Action::ViewToggleSweeps: return s.view.sweeps;
-  default: return false;
+  case Action::ToolSelect:
+    return s.tool == Tool::Select;
+  case Action::ToolMove:
+    return s.tool == Tool::Move;
+  case Action::ToolRotate:
+    return s.tool == Tool::Rotate;
+  case Action::Automatic:
+    return s.automatic != AutoState::Idle;
+  case Action::PauseResume:
+    return s.automatic == AutoState::Paused;
+  case Action::Animate:
+    return s.animating;
+  case Action::InsertionMap:
+    return s.insertion.open;
+  case Action::ViewToggleGrid:
+    return s.view.grid;
+  case Action::ViewTogglePaths:
+    return s.view.paths;
+  case Action::ViewToggleEnclosure:
+    return s.view.enclosure;
+  case Action::ViewToggleSweeps:
+    return s.view.sweeps;
+  default:
+    return false;
   }
 }
 
@@ -190,26 +216,40 @@ void apply(AppState& s, const DocumentServices& sv, Action a) {
     perform(s, sv, a);
     return;
   case Action::FileSave:
-    if (s.document->path.empty()) openPrompt(s, Action::FileSaveAs);
-    else saveTo(s, sv, s.document->path);
+    if (s.document->path.empty())
+      openPrompt(s, Action::FileSaveAs);
+    else
+      saveTo(s, sv, s.document->path);
     return;
-  case Action::FileSaveAs: openPrompt(s, Action::FileSaveAs); return;
-  case Action::ExportStl: openPrompt(s, Action::ExportStl); return;
+  case Action::FileSaveAs:
+    openPrompt(s, Action::FileSaveAs);
+    return;
+  case Action::ExportStl:
+    openPrompt(s, Action::ExportStl);
+    return;
   case Action::Undo:
   case Action::Redo: {
     const bool undo = a == Action::Undo;
     const std::string label = undo ? s.history.undoLabel() : s.history.redoLabel();
-    if (undo) s.history.undo(*s.document);
-    else s.history.redo(*s.document);
+    if (undo)
+      s.history.undo(*s.document);
+    else
+      s.history.redo(*s.document);
     if (s.automatic == AutoState::Paused) s.document->syncFlags();
     s.document->dirty = true;
     refreshScene(s, sv);
     s.setStatus(std::string(undo ? "Undid " : "Redid ") + (label.empty() ? "edit" : label));
     return;
   }
-  case Action::ToolSelect: s.tool = Tool::Select; return;
-  case Action::ToolMove: s.tool = Tool::Move; return;
-  case Action::ToolRotate: s.tool = Tool::Rotate; return;
+  case Action::ToolSelect:
+    s.tool = Tool::Select;
+    return;
+  case Action::ToolMove:
+    s.tool = Tool::Move;
+    return;
+  case Action::ToolRotate:
+    s.tool = Tool::Rotate;
+    return;
   case Action::Automatic: {
     Status st = startAutomatic(s);
     if (!st) {
@@ -220,14 +260,18 @@ void apply(AppState& s, const DocumentServices& sv, Action a) {
     return;
   }
   case Action::PauseResume:
-    if (s.automatic == AutoState::Running) pauseAutomatic(s);
-    else resumeAutomatic(s);
+    if (s.automatic == AutoState::Running)
+      pauseAutomatic(s);
+    else
+      resumeAutomatic(s);
     return;
   case Action::Stop:
     stopAutomatic(s, true);
     s.setStatus("Stopped the optimizer: its best design so far is in the workspace (Undo brings back yours)");
     return;
-  case Action::Delete: removeComponent(s, selectedComponent(s)); return;
+  case Action::Delete:
+    removeComponent(s, selectedComponent(s));
+    return;
   case Action::Plan: {
     if (s.checkPending) documentChanged(s);
     const Document before = *s.document;
@@ -244,22 +288,35 @@ void apply(AppState& s, const DocumentServices& sv, Action a) {
     s.history.record("Plan the assembly", before);
     s.document->dirty = true;
     refreshScene(s, sv);
-    s.setStatus(outcome.summary.empty() ? std::string("Planned the assembly") : outcome.summary + " (Ctrl+Z undoes)",
+    s.setStatus(outcome.summary.empty() ? std::string("Planned the assembly")
+                                        : outcome.summary + " (Ctrl+Z undoes)",
                 outcome.checkIssues > 0);
     return;
   }
   case Action::InsertionMap:
-    if (s.insertion.open) closeInsertionMap(s);
-    else openInsertionMap(s);
+    if (s.insertion.open)
+      closeInsertionMap(s);
+    else
+      openInsertionMap(s);
     return;
   case Action::Animate:
-    if (s.anim.active) stopAnimation(s);
-    else startAnimation(s);
+    if (s.anim.active)
+      stopAnimation(s);
+    else
+      startAnimation(s);
     return;
-  case Action::ViewFit: frameScene(s); return;
-  case Action::ViewTop: setView(s, -90.0f, 89.0f); return;
-  case Action::ViewFront: setView(s, -90.0f, 0.0f); return;
-  case Action::ViewIso: setView(s, -60.0f, 28.0f); return;
+  case Action::ViewFit:
+    frameScene(s);
+    return;
+  case Action::ViewTop:
+    setView(s, -90.0f, 89.0f);
+    return;
+  case Action::ViewFront:
+    setView(s, -90.0f, 0.0f);
+    return;
+  case Action::ViewIso:
+    setView(s, -60.0f, 28.0f);
+    return;
   case Action::ViewToggleGrid:
     s.view.grid = !s.view.grid;
     s.sceneDirty = true;
@@ -276,9 +333,14 @@ void apply(AppState& s, const DocumentServices& sv, Action a) {
     s.view.sweeps = !s.view.sweeps;
     refreshHighlights(s);
     return;
-  case Action::HelpControls: s.showControls = true; return;
-  case Action::HelpAbout: s.showAbout = true; return;
-  case Action::Count: return;
+  case Action::HelpControls:
+    s.showControls = true;
+    return;
+  case Action::HelpAbout:
+    s.showAbout = true;
+    return;
+  case Action::Count:
+    return;
   }
 }
 
@@ -328,7 +390,9 @@ void submitPrompt(AppState& s, const DocumentServices& sv) {
     s.prompt = PathPrompt{};
     return;
   }
-  default: s.prompt = PathPrompt{}; return;
+  default:
+    s.prompt = PathPrompt{};
+    return;
   }
 }
 
@@ -350,7 +414,8 @@ void answerDiscard(AppState& s, const DocumentServices& sv, bool discard) {
 
 void dropPart(AppState& s, const DocumentServices& sv, const PartInfo& part, const glm::vec3& where) {
   if (!sv.addPart) {
-    s.setStatus("Adding '" + part.name + "' needs the device model, which is not connected in this build yet");
+    s.setStatus("Adding '" + part.name +
+                "' needs the device model, which is not connected in this build yet");
     return;
   }
   if (s.automatic == AutoState::Running) {
@@ -372,7 +437,8 @@ void dropPart(AppState& s, const DocumentServices& sv, const PartInfo& part, con
   if (first) frameScene(s);
   if (part.kind == PartKind::Component && s.document->componentCount() > 0)
     selectComponent(s, s.document->componentCount() - 1);
-  s.setStatus("Added " + part.name + (s.analysis.valid ? "" : "  (red parts are in conflict: hover them to see why)"));
+  s.setStatus("Added " + part.name +
+              (s.analysis.valid ? "" : "  (red parts are in conflict: hover them to see why)"));
 }
 
 void refreshScene(AppState& s, const DocumentServices&) { documentChanged(s, true); }
@@ -390,13 +456,15 @@ void applyHighlights(Scene& scene, const Selection& sel, int hovered, const std:
     if ((it.role == ItemRole::Component || it.role == ItemRole::Port || it.role == ItemRole::Fastener) &&
         std::find(loose.begin(), loose.end(), it.owner) != loose.end())
       h = Highlight::Loose;
-    if (!isEnclosure && std::find(costly.begin(), costly.end(), it.owner) != costly.end()) h = Highlight::Costly;
+    if (!isEnclosure && std::find(costly.begin(), costly.end(), it.owner) != costly.end())
+      h = Highlight::Costly;
     if (!isEnclosure && std::find(infeasible.begin(), infeasible.end(), it.owner) != infeasible.end())
       h = Highlight::Infeasible;
     // Selection wins over infeasible: the user is working on that part and needs to see which it is.
     if ((isEnclosure && sel.enclosure) || (!isEnclosure && it.owner >= 0 && sel.contains(it.owner)))
       h = Highlight::Selected;
-    else if (int(i) == hovered && h == Highlight::None) h = Highlight::Hovered;
+    else if (int(i) == hovered && h == Highlight::None)
+      h = Highlight::Hovered;
     it.highlight = h;
   }
   // Hovering one piece of a component highlights all of it.

@@ -26,14 +26,16 @@ void answerDiscard(AppState& state, const DocumentServices& services, bool disca
 
 // A palette part dropped on the workspace at `where` (world, on the ground plane). Starts a new
 // document when none is open.
-void dropPart(AppState& state, const DocumentServices& services, const PartInfo& part, const glm::vec3& where);
+void dropPart(AppState& state, const DocumentServices& services, const PartInfo& part,
+              const glm::vec3& where);
 
 // Re-analyzes the document (check included), rebuilds the scene and re-applies highlights.
 void refreshScene(AppState& state, const DocumentServices& services);
 // Sets each item's highlight from the selection, the hovered item and the infeasible components.
 // Precedence: selected, infeasible (red), costly (orange), loose (yellow: rattles), hovered.
-void applyHighlights(Scene& scene, const Selection& selection, int hoveredItem, const std::vector<int>& infeasible,
-                     const std::vector<int>& costly = {}, const std::vector<int>& loose = {});
+void applyHighlights(Scene& scene, const Selection& selection, int hoveredItem,
+                     const std::vector<int>& infeasible, const std::vector<int>& costly = {},
+                     const std::vector<int>& loose = {});
 // Points the camera at the whole scene, or at a 200 mm work area when it is empty.
 void frameScene(AppState& state);
 

@@ -61,7 +61,8 @@ std::string looseText(const LoosePart& p, bool detail) {
   return t;
 }
 
-InsertionMapResult computeInsertionMap(const Device& device, const Design& design, int component, double stepDeg) {
+InsertionMapResult computeInsertionMap(const Device& device, const Design& design, int component,
+                                       double stepDeg) {
   InsertionMapResult r;
   if (component < 0 || size_t(component) >= device.components.size()) {
     r.error = "no such component";
@@ -93,10 +94,14 @@ InsertionMapResult computeInsertionMap(const Device& device, const Design& desig
 
 glm::vec4 directionColor(DirectionStatus s) {
   switch (s) {
-  case DirectionStatus::Free: return {0.25f, 0.80f, 0.35f, 1.0f};
-  case DirectionStatus::Part: return {0.90f, 0.22f, 0.20f, 1.0f};
-  case DirectionStatus::Wall: return {0.45f, 0.20f, 0.18f, 1.0f};
-  case DirectionStatus::Mount: return {0.93f, 0.55f, 0.18f, 1.0f};
+  case DirectionStatus::Free:
+    return {0.25f, 0.80f, 0.35f, 1.0f};
+  case DirectionStatus::Part:
+    return {0.90f, 0.22f, 0.20f, 1.0f};
+  case DirectionStatus::Wall:
+    return {0.45f, 0.20f, 0.18f, 1.0f};
+  case DirectionStatus::Mount:
+    return {0.93f, 0.55f, 0.18f, 1.0f};
   }
   return {0.5f, 0.5f, 0.5f, 1.0f};
 }
@@ -117,17 +122,22 @@ std::string cellText(const InsertionMap& m, int cell, const Device& device) {
   if (cell < 0 || size_t(cell) >= m.cells.size()) return "";
   const DirectionCell& c = m.cells[size_t(cell)];
   char head[96];
-  std::snprintf(head, sizeof head, "elevation %.0f, heading %.0f deg: ", c.alpha * 180 / kPi, c.beta * 180 / kPi);
+  std::snprintf(head, sizeof head, "elevation %.0f, heading %.0f deg: ", c.alpha * 180 / kPi,
+                c.beta * 180 / kPi);
   auto name = [&](int k) {
     if (k < 0 || size_t(k) >= device.components.size()) return std::string("a part");
     const Component& comp = device.components[size_t(k)];
     return comp.name.empty() ? comp.id : comp.name;
   };
   switch (c.status) {
-  case DirectionStatus::Free: return head + std::string("free (click to go in this way)");
-  case DirectionStatus::Wall: return head + std::string("meets a solid wall");
-  case DirectionStatus::Mount: return head + std::string("meets the mount of ") + name(c.blocker);
-  case DirectionStatus::Part: return head + std::string("blocked by ") + name(c.blocker) + " (inserted before)";
+  case DirectionStatus::Free:
+    return head + std::string("free (click to go in this way)");
+  case DirectionStatus::Wall:
+    return head + std::string("meets a solid wall");
+  case DirectionStatus::Mount:
+    return head + std::string("meets the mount of ") + name(c.blocker);
+  case DirectionStatus::Part:
+    return head + std::string("blocked by ") + name(c.blocker) + " (inserted before)";
   }
   return head;
 }
@@ -149,7 +159,7 @@ render::MeshData insertionSphere(const InsertionMap& m, const glm::vec3& centre,
       const DirectionStatus st = m.at(i, j).status;
       glm::vec4 col = directionColor(st);
       // Free cells dense, walls faint: the way in stands out and the part stays visible.
-      col.a = st == DirectionStatus::Free ? std::min(1.0f, 1.5f * alpha)
+      col.a = st == DirectionStatus::Free   ? std::min(1.0f, 1.5f * alpha)
               : st == DirectionStatus::Wall ? 0.4f * alpha
                                             : alpha;
       const glm::vec3 n[4] = {at(a0, b0), at(a0, b1), at(a1, b1), at(a1, b0)};

@@ -24,12 +24,12 @@ namespace mw::ui {
 
 struct LoosePart {
   int component = -1;
-  bool canDrop = false;     // falls with gravity (a downward translation is free)
-  std::string description;  // "free to translate along (0, 0, 1)"
+  bool canDrop = false;    // falls with gravity (a downward translation is free)
+  std::string description; // "free to translate along (0, 0, 1)"
 };
 
 struct DesignExtras {
-  bool ran = false;               // false: not computed (no device, or the layout is not a fixed layout)
+  bool ran = false; // false: not computed (no device, or the layout is not a fixed layout)
   bool immobilizationAvailable = false;
   std::string immobilizationNote; // why it did not run (no LP solver, ...)
   std::vector<LoosePart> loose;   // parts that can rattle or fall, by component
@@ -52,7 +52,7 @@ std::string looseText(const LoosePart& p, bool detail = false);
 
 struct InsertionMapResult {
   bool ok = false;
-  std::string error;   // why there is no map (the layout is not a fixed layout)
+  std::string error; // why there is no map (the layout is not a fixed layout)
   InsertionMap map;
   double currentAlpha = 0.0, currentBeta = 0.0; // the component's approach in the analyzed design
   // That exact direction judged like a cell (the grid only samples cell centres, which a tight
@@ -74,6 +74,7 @@ std::string cellText(const InsertionMap& map, int cell, const Device& device);
 
 // The sphere drawn around the part: a latitude-longitude mesh with a colour per map cell. A cell
 // with travel direction u sits at centre - radius * u: where the part comes from.
-render::MeshData insertionSphere(const InsertionMap& map, const glm::vec3& centre, float radius, float alpha = 0.55f);
+render::MeshData insertionSphere(const InsertionMap& map, const glm::vec3& centre, float radius,
+                                 float alpha = 0.55f);
 
 } // namespace mw::ui

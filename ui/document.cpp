@@ -27,7 +27,8 @@ bool endsWith(const std::string& s, const std::string& suffix) {
 }
 
 std::string designPathFor(const std::string& devicePath) {
-  if (endsWith(devicePath, ".device.json")) return devicePath.substr(0, devicePath.size() - 12) + ".design.json";
+  if (endsWith(devicePath, ".device.json"))
+    return devicePath.substr(0, devicePath.size() - 12) + ".design.json";
   if (endsWith(devicePath, ".json")) return devicePath.substr(0, devicePath.size() - 5) + ".design.json";
   return devicePath + ".design.json";
 }
@@ -56,10 +57,8 @@ struct Builtin {
   const char* id;
   const char* name;
 };
-const Builtin kBuiltins[] = {{"box", "Box"},
-                             {"trapezoid", "Trapezoid"},
-                             {"hexagonal_prism", "Hexagonal prism"},
-                             {"owl", "Owl"}};
+const Builtin kBuiltins[] = {
+    {"box", "Box"}, {"trapezoid", "Trapezoid"}, {"hexagonal_prism", "Hexagonal prism"}, {"owl", "Owl"}};
 
 void ring(std::vector<Vec3>& pts, int n, double rx, double ry, double z, double phase = 0.0) {
   for (int i = 0; i < n; ++i) {
@@ -163,7 +162,8 @@ Analysis analyze(const Document& doc) {
 }
 
 std::string devicePathFor(const std::string& designPath) {
-  if (endsWith(designPath, ".design.json")) return designPath.substr(0, designPath.size() - 12) + ".device.json";
+  if (endsWith(designPath, ".design.json"))
+    return designPath.substr(0, designPath.size() - 12) + ".device.json";
   if (endsWith(designPath, ".json")) return designPath.substr(0, designPath.size() - 5) + ".device.json";
   return designPath + ".device.json";
 }
@@ -323,7 +323,8 @@ Result<int> addPart(Document& doc, const PartInfo& part, const glm::vec3& where)
 Status planDocument(Document& doc, PlanOutcome& out) {
   out = PlanOutcome{};
   if (!doc.device) return Status::badInput("Add an enclosure first");
-  if (doc.device->components.empty()) return Status::badInput("Add components first: there is nothing to plan");
+  if (doc.device->components.empty())
+    return Status::badInput("Add components first: there is nothing to plan");
   const Device& dev = *doc.device;
   auto name = [&](int c) {
     if (c < 0 || size_t(c) >= dev.components.size()) return std::string("?");
@@ -337,9 +338,11 @@ Status planDocument(Document& doc, PlanOutcome& out) {
   if (found) {
     doc.state = state;
     out.checkIssues = int(r.check.issues.size());
-    out.summary = "Planned the assembly: " + std::to_string(r.steps.size()) + " parts, order and paths updated";
+    out.summary =
+        "Planned the assembly: " + std::to_string(r.steps.size()) + " parts, order and paths updated";
     if (out.checkIssues > 0)
-      out.summary += "; the check still reports " + std::to_string(out.checkIssues) + " issue(s) in the layout itself";
+      out.summary +=
+          "; the check still reports " + std::to_string(out.checkIssues) + " issue(s) in the layout itself";
     return Status::ok();
   }
   std::string text = "No assembly plan: ";
@@ -352,12 +355,15 @@ Status planDocument(Document& doc, PlanOutcome& out) {
       text += " is blocked by walls or mounts in every direction";
     } else if (!p.blockers.empty()) {
       text += " is blocked by ";
-      for (size_t k = 0; k < p.blockers.size(); ++k) text += (k ? (k + 1 == p.blockers.size() ? " and " : ", ") : "") + name(p.blockers[k]);
+      for (size_t k = 0; k < p.blockers.size(); ++k)
+        text += (k ? (k + 1 == p.blockers.size() ? " and " : ", ") : "") + name(p.blockers[k]);
     } else {
       text += " is stuck";
     }
   }
-  if (r.stuck.empty()) text += r.explanation.empty() ? "the planner found none" : r.explanation.substr(0, r.explanation.find('\n'));
+  if (r.stuck.empty())
+    text +=
+        r.explanation.empty() ? "the planner found none" : r.explanation.substr(0, r.explanation.find('\n'));
   out.summary = text;
   std::stringstream in(r.explanation);
   for (std::string line; std::getline(in, line);)

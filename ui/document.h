@@ -28,14 +28,14 @@ namespace mw::ui {
 class Scene;
 
 struct Document {
-  std::string path;              // the design file it was read from or saved to; empty: never saved
-  std::string name = "Untitled"; // shown in the status bar
-  bool dirty = false;            // changed since the last save
-  bool hasEnclosure = false;     // device != nullptr (kept as a flag for the action rules)
-  bool hasPlan = false;          // at least one component: the realized design has paths to animate
+  std::string path;                     // the design file it was read from or saved to; empty: never saved
+  std::string name = "Untitled";        // shown in the status bar
+  bool dirty = false;                   // changed since the last save
+  bool hasEnclosure = false;            // device != nullptr (kept as a flag for the action rules)
+  bool hasPlan = false;                 // at least one component: the realized design has paths to animate
   std::shared_ptr<const Device> device; // null until an enclosure is added
-  DesignState state;             // indexed by device->components
-  std::string enclosureName;     // "Box 120 x 80 x 50", for the inspector
+  DesignState state;                    // indexed by device->components
+  std::string enclosureName;            // "Box 120 x 80 x 50", for the inspector
 
   int componentCount() const { return device ? int(device->components.size()) : 0; }
   void syncFlags() {
@@ -46,11 +46,11 @@ struct Document {
 
 // The realized design and its check: what the workspace draws, red parts included.
 struct Analysis {
-  bool valid = false;     // a device exists and the check found nothing
-  Design design;          // paths and mounts built from the state
+  bool valid = false; // a device exists and the check found nothing
+  Design design;      // paths and mounts built from the state
   CheckReport report;
   std::vector<int> conflicts; // report.componentsInConflict()
-  double seconds = 0.0;   // time the check took (shown in the status bar for big devices)
+  double seconds = 0.0;       // time the check took (shown in the status bar for big devices)
   // Issues naming `component` (as the part or the other part), for the hover tooltip.
   std::vector<const Infeasibility*> issuesOf(int component) const;
 };

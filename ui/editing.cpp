@@ -49,8 +49,10 @@ void rebuildScene(AppState& s, const Design& design) {
   buildScene(*d.device, design, s.scene, o);
   if (s.preview.active) addExportPreview(*d.device, s.preview.bodies, s.preview.showParts, s.scene);
   s.timeline = buildTimeline(*d.device, design);
-  if (s.anim.active) poseScene(s.scene, *d.device, design, s.timeline, s.anim.time, s.anim.explode);
-  else if (s.anim.explode > 0) poseScene(s.scene, *d.device, design, s.timeline, s.timeline.duration, s.anim.explode);
+  if (s.anim.active)
+    poseScene(s.scene, *d.device, design, s.timeline, s.anim.time, s.anim.explode);
+  else if (s.anim.explode > 0)
+    poseScene(s.scene, *d.device, design, s.timeline, s.timeline.duration, s.anim.explode);
 }
 
 } // namespace
@@ -69,7 +71,8 @@ std::vector<int> sweepsShown(const AppState& s) {
   out = s.selection.components;
   if (s.hoveredItem >= 0 && size_t(s.hoveredItem) < s.scene.items.size()) {
     const SceneItem& it = s.scene.items[size_t(s.hoveredItem)];
-    if (it.owner >= 0 && it.role != ItemRole::Enclosure && it.role != ItemRole::Sweep) out.push_back(it.owner);
+    if (it.owner >= 0 && it.role != ItemRole::Enclosure && it.role != ItemRole::Sweep)
+      out.push_back(it.owner);
   }
   return out;
 }
@@ -120,7 +123,8 @@ void documentChanged(AppState& s, bool check) {
 }
 
 void showPreview(AppState& s, const DesignState& preview) {
-  if (!s.document || !s.document->device || preview.components.size() != s.document->device->components.size())
+  if (!s.document || !s.document->device ||
+      preview.components.size() != s.document->device->components.size())
     return;
   const Design d = realizeDesign(*s.document->device, preview);
   s.analysis.design = d;
@@ -162,7 +166,8 @@ bool setRotation(AppState& s, int c, int r) {
     return false;
   }
   if (!isAllowed(comp.rotations, r)) {
-    s.setStatus(componentLabel(*s.document, c) + " may not turn that way (allowed: " + rotationSetName(comp.rotations) + ")");
+    s.setStatus(componentLabel(*s.document, c) +
+                " may not turn that way (allowed: " + rotationSetName(comp.rotations) + ")");
     return false;
   }
   const ComponentState& cur = s.document->state.components[size_t(c)];
@@ -186,17 +191,18 @@ bool rotateAbout(AppState& s, int c, int axis, int turns) {
     if (r >= 0 && isAllowed(comp.rotations, r) && !comp.lock.rotation) return setRotation(s, c, r);
   }
   static const char* names[] = {"x", "y", "z"};
-  s.setStatus(componentLabel(*s.document, c) + (comp.lock.rotation ? ": the rotation is locked"
-                                                                   : std::string(" only turns within its allowed set (") +
-                                                                         rotationSetName(comp.rotations) + "), not about " +
-                                                                         names[axis]));
+  s.setStatus(componentLabel(*s.document, c) +
+              (comp.lock.rotation ? ": the rotation is locked"
+                                  : std::string(" only turns within its allowed set (") +
+                                        rotationSetName(comp.rotations) + "), not about " + names[axis]));
   return false;
 }
 
 void setLock(AppState& s, int c, int dof, bool locked) {
   if (!validComponent(s, c) || dof < 0 || dof > 3) return;
   static const char* names[] = {"x", "y", "z", "rotation"};
-  commitEdit(s, std::string(locked ? "Lock " : "Unlock ") + names[dof] + " of " + componentLabel(*s.document, c),
+  commitEdit(s,
+             std::string(locked ? "Lock " : "Unlock ") + names[dof] + " of " + componentLabel(*s.document, c),
              [&](Document& d) {
                auto dev = std::make_shared<Device>(*d.device);
                Component& comp = dev->components[size_t(c)];
@@ -204,10 +210,18 @@ void setLock(AppState& s, int c, int dof, bool locked) {
                std::optional<double> v;
                if (locked && dof < 3) v = cs.position[dof];
                switch (dof) {
-               case 0: comp.lock.x = v; break;
-               case 1: comp.lock.y = v; break;
-               case 2: comp.lock.z = v; break;
-               default: comp.lock.rotation = locked ? std::optional<int>(cs.rotation) : std::nullopt; break;
+               case 0:
+                 comp.lock.x = v;
+                 break;
+               case 1:
+                 comp.lock.y = v;
+                 break;
+               case 2:
+                 comp.lock.z = v;
+                 break;
+               default:
+                 comp.lock.rotation = locked ? std::optional<int>(cs.rotation) : std::nullopt;
+                 break;
                }
                d.device = std::move(dev);
              });
@@ -263,8 +277,10 @@ void selectComponent(AppState& s, int c, bool additive) {
   if (c >= 0) {
     auto& v = s.selection.components;
     auto it = std::find(v.begin(), v.end(), c);
-    if (it == v.end()) v.push_back(c);
-    else if (additive) v.erase(it);
+    if (it == v.end())
+      v.push_back(c);
+    else if (additive)
+      v.erase(it);
   }
   updateGizmo(s);
   refreshHighlights(s);
@@ -281,7 +297,8 @@ void updateGizmo(AppState& s) {
   if (c < 0 || !validComponent(s, c) || s.runner.running() || s.anim.active) return;
   glm::vec3 lo, hi;
   if (!componentBounds(s.scene, c, lo, hi)) return;
-  s.gizmo = makeGizmo(s.camera, s.tool == Tool::Rotate ? GizmoKind::Rotate : GizmoKind::Translate, c, 0.5f * (lo + hi));
+  s.gizmo = makeGizmo(s.camera, s.tool == Tool::Rotate ? GizmoKind::Rotate : GizmoKind::Translate, c,
+                      0.5f * (lo + hi));
   const Lock& lock = s.document->device->components[size_t(c)].lock;
   for (int k = 0; k < 3; ++k) s.gizmo.locked[size_t(k)] = lock.locksPosition(k);
   s.gizmo.hot = hot;
@@ -315,8 +332,8 @@ void endHandleDrag(AppState& s, HandleDrag& d) {
   if (s.document && d.component >= 0 && d.component < s.document->componentCount()) {
     const Vec3 p = s.document->state.components[size_t(d.component)].position;
     char buf[128];
-    std::snprintf(buf, sizeof buf, "Moved %s to (%.1f, %.1f, %.1f)", componentLabel(*s.document, d.component).c_str(),
-                  p.x(), p.y(), p.z());
+    std::snprintf(buf, sizeof buf, "Moved %s to (%.1f, %.1f, %.1f)",
+                  componentLabel(*s.document, d.component).c_str(), p.x(), p.y(), p.z());
     s.setStatus(buf);
   }
 }
@@ -387,9 +404,10 @@ void pollAutomatic(AppState& s) {
     } else if (s.document) {
       documentChanged(s);
     }
-    s.setStatus(js == JobState::Converged ? (s.analysis.valid ? "Automatic design found a valid design"
-                                                              : "The optimizer converged; the check still reports issues")
-                                          : notice,
+    s.setStatus(js == JobState::Converged
+                    ? (s.analysis.valid ? "Automatic design found a valid design"
+                                        : "The optimizer converged; the check still reports issues")
+                    : notice,
                 js != JobState::Converged);
     return;
   }
@@ -397,7 +415,8 @@ void pollAutomatic(AppState& s) {
   // the design and rebuilds the scene's meshes on this thread, and snapshots can come every few
   // milliseconds. The last snapshot is always shown (a pending one goes up at the next chance).
   s.previewPending = s.previewPending || p.newSnapshot;
-  const double now = std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  const double now =
+      std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   bool shown = false;
   if (s.previewPending && s.automatic == AutoState::Running && now - s.lastPreview >= 1.0 / kPreviewHz) {
     if (const DesignState* st = s.runner.preview()) {
@@ -429,8 +448,10 @@ void stopAnimation(AppState& s) {
   s.anim.playing = false;
   s.animating = false;
   if (s.document && s.document->device && s.anim.explode > 0)
-    poseScene(s.scene, *s.document->device, s.analysis.design, s.timeline, s.timeline.duration, s.anim.explode);
-  else resetPose(s.scene);
+    poseScene(s.scene, *s.document->device, s.analysis.design, s.timeline, s.timeline.duration,
+              s.anim.explode);
+  else
+    resetPose(s.scene);
   updateGizmo(s);
   refreshHighlights(s);
   s.requestRedraw(true);

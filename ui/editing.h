@@ -50,7 +50,7 @@ void removeComponent(AppState& s, int component);
 
 // ---- Selection ---------------------------------------------------------------------------------
 void selectComponent(AppState& s, int component, bool additive = false); // -1 clears
-int selectedComponent(const AppState& s); // the single selection, or -1
+int selectedComponent(const AppState& s);                                // the single selection, or -1
 // Rebuilds the gizmo for the single selected component (none in automatic mode while running).
 void updateGizmo(AppState& s);
 
@@ -59,7 +59,7 @@ struct HandleDrag {
   bool active = false;
   int component = -1;
   int axis = 0;
-  float startT = 0.0f;  // axis parameter of the press
+  float startT = 0.0f; // axis parameter of the press
   Vec3 startPosition = Vec3::Zero();
 };
 // Records undo once at the press.

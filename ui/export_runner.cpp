@@ -68,7 +68,9 @@ void ExportRunner::cancel() {
   impl_->readBack.cancel();
 }
 
-bool ExportRunner::active() const { return impl_->job != nullptr || impl_->readBack.active() || impl_->ready; }
+bool ExportRunner::active() const {
+  return impl_->job != nullptr || impl_->readBack.active() || impl_->ready;
+}
 
 double ExportRunner::progress() const {
   if (impl_->readBack.active() || impl_->ready) return 1.0;
@@ -103,7 +105,8 @@ bool ExportRunner::poll() {
       o.warnings = r->warnings;
       o.seconds = r->seconds;
       std::vector<std::pair<std::string, std::string>> stl;
-      for (const auto& b : r->bodies) stl.emplace_back(b.name, (std::filesystem::path(m.directory) / (b.name + ".stl")).string());
+      for (const auto& b : r->bodies)
+        stl.emplace_back(b.name, (std::filesystem::path(m.directory) / (b.name + ".stl")).string());
       m.job.reset();
       m.readBack.start([o = std::move(o), stl = std::move(stl)](const CancelToken& token) mutable {
         for (const auto& [name, path] : stl) {
@@ -149,7 +152,8 @@ ExportRunner::ExportRunner() : impl_(std::make_unique<Impl>()) {}
 ExportRunner::~ExportRunner() = default;
 bool ExportRunner::available() { return false; }
 Status ExportRunner::start(const Device&, const Design&, const std::string&, bool) {
-  return Status::badInput("STL export needs CGAL: this build has no mw_export (install libcgal-dev and rebuild)");
+  return Status::badInput(
+      "STL export needs CGAL: this build has no mw_export (install libcgal-dev and rebuild)");
 }
 void ExportRunner::cancel() {}
 bool ExportRunner::active() const { return false; }

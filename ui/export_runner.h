@@ -22,22 +22,22 @@ namespace mw::ui {
 
 // One exported body as read back from its STL file.
 struct PreviewBody {
-  std::string name;  // "enclosure", "lid_0", ...
-  std::string file;  // the STL it was read from
+  std::string name; // "enclosure", "lid_0", ...
+  std::string file; // the STL it was read from
   std::vector<glm::vec3> vertices;
   std::vector<std::array<int, 3>> triangles; // winding as in the file (outward)
-  double volume = 0.0; // mm^3
-  int pieces = 0;      // edge-connected pieces
+  double volume = 0.0;                       // mm^3
+  int pieces = 0;                            // edge-connected pieces
 };
 
 struct ExportOutcome {
   bool ok = false;
-  std::string message;               // why not, when !ok ("cancelled", a CGAL step, a file error)
+  std::string message; // why not, when !ok ("cancelled", a CGAL step, a file error)
   std::string directory;
-  std::vector<PreviewBody> bodies;   // enclosure first, then the lids
-  std::vector<std::string> files;    // everything written (STL files and print.3mf)
+  std::vector<PreviewBody> bodies; // enclosure first, then the lids
+  std::vector<std::string> files;  // everything written (STL files and print.3mf)
   std::vector<std::string> warnings;
-  double seconds = 0.0;              // geometry and booleans
+  double seconds = 0.0; // geometry and booleans
 };
 
 class ExportRunner {
@@ -52,11 +52,12 @@ public:
 
   // Starts exporting `design` (realized from the document) into `directory`. `requireValid`
   // false exports a design the checker rejects.
-  Status start(const Device& device, const Design& design, const std::string& directory, bool requireValid = true);
+  Status start(const Device& device, const Design& design, const std::string& directory,
+               bool requireValid = true);
   void cancel();
 
-  bool active() const;      // started, outcome not yet taken
-  double progress() const;  // 0 .. 1
+  bool active() const;       // started, outcome not yet taken
+  double progress() const;   // 0 .. 1
   std::string stage() const; // "fusing mounts", "reading back enclosure.stl", ...
   double elapsed() const;    // seconds since start
   // Once a frame: true once, when the outcome is ready (then take it).

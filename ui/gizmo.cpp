@@ -60,7 +60,8 @@ int pickGizmo(const Gizmo& g, const render::Camera& cam, const glm::vec2& px, co
     } else {
       const auto pts = g.ring(axis, 48);
       for (size_t i = 1; i < pts.size(); ++i)
-        d = std::min(d, segmentDistance(px, glm::vec2(cam.project(pts[i - 1])), glm::vec2(cam.project(pts[i]))));
+        d = std::min(d,
+                     segmentDistance(px, glm::vec2(cam.project(pts[i - 1])), glm::vec2(cam.project(pts[i]))));
     }
     if (d < bestD) {
       bestD = d;

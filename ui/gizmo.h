@@ -20,10 +20,10 @@ struct Gizmo {
   bool visible = false;
   GizmoKind kind = GizmoKind::Translate;
   int component = -1;
-  glm::vec3 origin{0.0f};     // world: the centre of the component's boxes
-  float length = 40.0f;       // world length of an arrow (about 90 px on screen)
+  glm::vec3 origin{0.0f};                            // world: the centre of the component's boxes
+  float length = 40.0f;                              // world length of an arrow (about 90 px on screen)
   std::array<bool, 3> locked{{false, false, false}}; // per axis: drawn grey, not draggable
-  int hot = -1;               // axis under the pointer or being dragged
+  int hot = -1;                                      // axis under the pointer or being dragged
 
   glm::vec3 tip(int axis) const;
   // A ring of `n` points around `axis` (Rotate).
@@ -40,7 +40,8 @@ Gizmo makeGizmo(const render::Camera& camera, GizmoKind kind, int component, con
                 const GizmoOptions& opt = {});
 
 // Axis under a viewport pixel, or -1 (locked axes are skipped for Translate).
-int pickGizmo(const Gizmo& g, const render::Camera& camera, const glm::vec2& viewportPx, const GizmoOptions& opt = {});
+int pickGizmo(const Gizmo& g, const render::Camera& camera, const glm::vec2& viewportPx,
+              const GizmoOptions& opt = {});
 
 // Parameter along the line origin + t * axis closest to the ray (for dragging an arrow); false when
 // the ray is nearly parallel to the axis.

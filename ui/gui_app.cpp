@@ -20,8 +20,8 @@
 
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
-#include <imgui.h>
 #include <glm/trigonometric.hpp>
+#include <imgui.h>
 
 #include <algorithm>
 #include <chrono>
@@ -70,8 +70,9 @@ void openInitial(AppState& st, const DocumentServices& sv, const GuiOptions& opt
   refreshScene(st, sv);
   frameScene(st);
   st.setStatus(std::string("Opened ") + path +
-               (st.analysis.valid ? "  (valid)" : "  (" + std::to_string(st.analysis.report.issues.size()) +
-                                                      " issue(s): red parts, hover for why)"));
+               (st.analysis.valid ? "  (valid)"
+                                  : "  (" + std::to_string(st.analysis.report.issues.size()) +
+                                        " issue(s): red parts, hover for why)"));
   offerRecovery(st, mayAsk);
 }
 
@@ -116,7 +117,8 @@ struct FrameBench {
   }
   void print(const char* mode, int components) const {
     std::printf("frame_bench mode=%s components=%d frames=%zu median_ms=%.2f p95_ms=%.2f max_ms=%.2f "
-                "logic_median_ms=%.2f poll_median_ms=%.3f poll_max_ms=%.3f optimizer_running_frames=%d optimizer_restarts=%d\n",
+                "logic_median_ms=%.2f poll_median_ms=%.3f poll_max_ms=%.3f optimizer_running_frames=%d "
+                "optimizer_restarts=%d\n",
                 mode, components, frameMs.size(), quantile(frameMs, 0.5), quantile(frameMs, 0.95),
                 quantile(frameMs, 1.0), quantile(logicMs, 0.5), quantile(pollMs, 0.5), quantile(pollMs, 1.0),
                 runningFrames, restarts);
@@ -140,7 +142,8 @@ glm::vec3 dropPoint(const AppState& st, const Rect& ws, glm::vec2 pos) {
 
 // MW_GUI_TRACE=FILE: the end-to-end test reads where things are and what state the app is in
 // (palette rows, gizmo handles in window pixels; automatic mode, validity, animation time).
-void writeTrace(const std::string& path, const AppState& st, const PanelContext& ctx, const Rect& ws, int frame) {
+void writeTrace(const std::string& path, const AppState& st, const PanelContext& ctx, const Rect& ws,
+                int frame) {
   std::string t = "frame " + std::to_string(frame) + "\n";
   char buf[256];
   for (const auto& [i, c] : ctx.rowCentres) {
@@ -150,7 +153,8 @@ void writeTrace(const std::string& path, const AppState& st, const PanelContext&
   if (st.gizmo.visible) {
     for (int a = 0; a < 3; ++a) {
       const glm::vec3 o = st.camera.project(st.gizmo.origin), e = st.camera.project(st.gizmo.tip(a));
-      std::snprintf(buf, sizeof buf, "handle %d %.1f %.1f %.1f %.1f\n", a, o.x + ws.x, o.y + ws.y, e.x + ws.x, e.y + ws.y);
+      std::snprintf(buf, sizeof buf, "handle %d %.1f %.1f %.1f %.1f\n", a, o.x + ws.x, o.y + ws.y, e.x + ws.x,
+                    e.y + ws.y);
       t += buf;
     }
   }
@@ -160,14 +164,19 @@ void writeTrace(const std::string& path, const AppState& st, const PanelContext&
     std::snprintf(buf, sizeof buf, "selected %d %.3f %.3f %.3f\n", sel, p.x(), p.y(), p.z());
     t += buf;
   }
-  std::snprintf(buf, sizeof buf, "enclosure %d\ncomponents %d\nauto %s\nvalid %d\npending %d\nanim %d %d %.3f\ndirty %d\nprompt %d\n",
-                st.document && st.document->hasEnclosure ? 1 : 0, st.document ? st.document->componentCount() : 0,
-                st.automatic == AutoState::Idle ? "idle" : st.automatic == AutoState::Running ? "running" : "paused",
-                st.analysis.valid ? 1 : 0, st.checkPending ? 1 : 0, st.anim.active ? 1 : 0, st.anim.playing ? 1 : 0,
-                st.anim.time, st.document && st.document->dirty ? 1 : 0, st.prompt.isOpen() ? 1 : 0);
+  std::snprintf(
+      buf, sizeof buf,
+      "enclosure %d\ncomponents %d\nauto %s\nvalid %d\npending %d\nanim %d %d %.3f\ndirty %d\nprompt %d\n",
+      st.document && st.document->hasEnclosure ? 1 : 0, st.document ? st.document->componentCount() : 0,
+      st.automatic == AutoState::Idle      ? "idle"
+      : st.automatic == AutoState::Running ? "running"
+                                           : "paused",
+      st.analysis.valid ? 1 : 0, st.checkPending ? 1 : 0, st.anim.active ? 1 : 0, st.anim.playing ? 1 : 0,
+      st.anim.time, st.document && st.document->dirty ? 1 : 0, st.prompt.isOpen() ? 1 : 0);
   t += buf;
   t += "status " + st.status + "\n";
-  std::snprintf(buf, sizeof buf, "export %d\npreview %d\nimap %d %d\nloose %zu\ntools %zu\nrecovery %d\nbusy %d\n",
+  std::snprintf(buf, sizeof buf,
+                "export %d\npreview %d\nimap %d %d\nloose %zu\ntools %zu\nrecovery %d\nbusy %d\n",
                 st.exporter.active() ? 1 : 0, st.preview.active ? 1 : 0, st.insertion.open ? 1 : 0,
                 st.insertion.result.ok ? st.insertion.result.map.freeCount() : -1, loosePartsShown(st).size(),
                 st.extras.data.toolIssues.size(), st.recovery.open ? 1 : 0, backgroundBusy(st) ? 1 : 0);
@@ -241,10 +250,12 @@ int runGui(const GuiOptions& opt) {
   bool wasRunning = false;
   while (!window.shouldClose() && !state.quitRequested) {
     const auto frameStart = std::chrono::steady_clock::now();
-    const bool busy = shot || bench || trace || state.runner.active() || state.anim.playing || state.framesOwed > 0 ||
-                      backgroundBusy(state);
-    if (busy) window.pollEvents();
-    else window.waitEvents(0.25);
+    const bool busy = shot || bench || trace || state.runner.active() || state.anim.playing ||
+                      state.framesOwed > 0 || backgroundBusy(state);
+    if (busy)
+      window.pollEvents();
+    else
+      window.waitEvents(0.25);
     for (const std::string& p : window.takeDroppedPaths()) {
       if (isMeshPath(p)) {
         PartInfo part;
@@ -267,8 +278,10 @@ int runGui(const GuiOptions& opt) {
         part.kind = PartKind::Enclosure;
         part.path = p;
         part.name = fs::path(p).stem().string();
-        if (loadEnclosure(p)) dropPart(state, services, part, glm::vec3(0.0f));
-        else state.setStatus("Cannot open " + p + ": " + doc.message(), true);
+        if (loadEnclosure(p))
+          dropPart(state, services, part, glm::vec3(0.0f));
+        else
+          state.setStatus("Cannot open " + p + ": " + doc.message(), true);
       }
     }
     const auto now = std::chrono::steady_clock::now();
@@ -282,7 +295,8 @@ int runGui(const GuiOptions& opt) {
       state.camera.setViewport(layout.workspace.w, layout.workspace.h);
       updateGizmo(state);
     }
-    PanelContext ctx{state, services, layout, layer->fonts(), uiScale, glInfo, {}, std::nullopt, false, {}, {}};
+    PanelContext ctx{state, services, layout, layer->fonts(), uiScale, glInfo, {}, std::nullopt,
+                     false, {},       {}};
     ctx.keyPresses = window.takeKeyPresses();
     drawToolPanel(ctx);
     drawPartsPanel(ctx);
@@ -325,13 +339,15 @@ int runGui(const GuiOptions& opt) {
     const auto pollStart = std::chrono::steady_clock::now();
     pollAutomatic(state);
     pollBackground(state);
-    const double pollMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - pollStart).count();
+    const double pollMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - pollStart).count();
     if (wasRunning && !state.runner.active()) {
       frameScene(state);
       // The bench measures frames with the optimizer at work: start it again when it finishes.
       if (bench && opt.automatic && frame < opt.frames + opt.benchFrames) {
         stopAutomatic(state, false);
-        if (state.document && state.document->device) state.document->state = initialState(*state.document->device);
+        if (state.document && state.document->device)
+          state.document->state = initialState(*state.document->device);
         documentChanged(state);
         apply(state, services, Action::Automatic);
         ++benchStats.restarts;
@@ -341,7 +357,8 @@ int runGui(const GuiOptions& opt) {
     tickAnimation(state, dt);
 
     // Draw.
-    const double logicMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
+    const double logicMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
     const glm::ivec2 fb = window.framebufferSize();
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fb.x, fb.y);
@@ -360,7 +377,8 @@ int runGui(const GuiOptions& opt) {
     if (bench) {
       glFinish(); // count the GL work of this frame, not of the next one
       window.swapBuffers();
-      const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
       if (frame > opt.frames) {
         benchStats.frameMs.push_back(ms);
         benchStats.pollMs.push_back(pollMs);
@@ -368,7 +386,8 @@ int runGui(const GuiOptions& opt) {
         benchStats.runningFrames += state.runner.running() ? 1 : 0;
       }
       if (frame >= opt.frames + opt.benchFrames) {
-        benchStats.print(opt.automatic ? "running" : "idle", state.document ? state.document->componentCount() : 0);
+        benchStats.print(opt.automatic ? "running" : "idle",
+                         state.document ? state.document->componentCount() : 0);
         break;
       }
       continue;
@@ -376,9 +395,11 @@ int runGui(const GuiOptions& opt) {
     if (shot && frame >= opt.frames) {
       // With --auto, wait (bounded) for the optimizer to finish so the picture shows its result;
       // likewise for the export, the insertion map and the rattle check on their workers.
-      const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - shotStart).count();
+      const double waited =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - shotStart).count();
       // framesOwed: panels that just appeared settle their size within a few frames.
-      const bool waiting = (opt.automatic && state.runner.active()) || backgroundBusy(state) || state.framesOwed > 0;
+      const bool waiting =
+          (opt.automatic && state.runner.active()) || backgroundBusy(state) || state.framesOwed > 0;
       if (!(waiting && waited < 600.0)) {
         if (!opt.exportPreview.empty() && !state.preview.active) {
           std::fprintf(stderr, "mountwise gui: --export-preview: no preview (%s)\n", state.status.c_str());

@@ -10,7 +10,7 @@
 namespace mw::ui {
 
 struct GuiMove {
-  std::string id;  // component id
+  std::string id; // component id
   Vec3 position = Vec3::Zero();
 };
 

@@ -8,12 +8,15 @@ namespace {
 
 constexpr float kPi = 3.14159265f;
 
-ImVec2 at(ImVec2 p, float s, float x, float y) { return ImVec2(p.x + x * s, p.y + y * s); } // unit coordinates
+ImVec2 at(ImVec2 p, float s, float x, float y) {
+  return ImVec2(p.x + x * s, p.y + y * s);
+} // unit coordinates
 
 void arrowHead(ImDrawList* dl, ImVec2 tip, ImVec2 dir, float len, ImU32 col) {
   const ImVec2 n(-dir.y, dir.x);
-  dl->AddTriangleFilled(tip, ImVec2(tip.x - dir.x * len + n.x * len * 0.6f, tip.y - dir.y * len + n.y * len * 0.6f),
-                        ImVec2(tip.x - dir.x * len - n.x * len * 0.6f, tip.y - dir.y * len - n.y * len * 0.6f), col);
+  dl->AddTriangleFilled(
+      tip, ImVec2(tip.x - dir.x * len + n.x * len * 0.6f, tip.y - dir.y * len + n.y * len * 0.6f),
+      ImVec2(tip.x - dir.x * len - n.x * len * 0.6f, tip.y - dir.y * len - n.y * len * 0.6f), col);
 }
 
 } // namespace
@@ -44,7 +47,8 @@ void drawPartIcon(ImDrawList* dl, ImVec2 p, float s, PartIcon icon) {
   case PartIcon::Board: { // PCB with a chip and a pin header
     dl->AddRectFilled(at(p, s, 0.14f, 0.22f), at(p, s, 0.86f, 0.78f), col, s * 0.06f);
     dl->AddRectFilled(at(p, s, 0.40f, 0.40f), at(p, s, 0.64f, 0.64f), ink, s * 0.03f);
-    for (int i = 0; i < 5; ++i) dl->AddCircleFilled(at(p, s, 0.24f + 0.13f * float(i), 0.30f), s * 0.035f, ink);
+    for (int i = 0; i < 5; ++i)
+      dl->AddCircleFilled(at(p, s, 0.24f + 0.13f * float(i), 0.30f), s * 0.035f, ink);
     break;
   }
   case PartIcon::Motor: { // can with a shaft
@@ -141,8 +145,8 @@ void drawActionIcon(ImDrawList* dl, ImVec2 p, float s, Action a, ImU32 col, bool
     dl->PathArcTo(c, r, kPi * 0.15f, a1, 20);
     dl->PathStroke(col, 0, t);
     const ImVec2 tip(c.x + std::cos(a1) * r, c.y + std::sin(a1) * r);
-    arrowHead(dl, ImVec2(tip.x + s * 0.06f, tip.y + s * 0.02f), ImVec2(std::sin(a1) * -1.0f, std::cos(a1)), s * 0.16f,
-              col);
+    arrowHead(dl, ImVec2(tip.x + s * 0.06f, tip.y + s * 0.02f), ImVec2(std::sin(a1) * -1.0f, std::cos(a1)),
+              s * 0.16f, col);
     break;
   }
   case Action::Automatic: { // play triangle with a spark
@@ -200,7 +204,9 @@ void drawActionIcon(ImDrawList* dl, ImVec2 p, float s, Action a, ImU32 col, bool
     dl->AddCircleFilled(at(p, s, 0.5f, 0.5f), s * 0.08f, col, 12);
     break;
   }
-  default: dl->AddCircleFilled(at(p, s, 0.5f, 0.5f), s * 0.12f, col, 12); break;
+  default:
+    dl->AddCircleFilled(at(p, s, 0.5f, 0.5f), s * 0.12f, col, 12);
+    break;
   }
 }
 

@@ -51,8 +51,8 @@ void applyTheme(float s) {
   style.WindowMenuButtonPosition = ImGuiDir_None;
 
   ImVec4* c = style.Colors;
-  const ImVec4 bg(0.118f, 0.126f, 0.141f, 1.0f);      // panels
-  const ImVec4 bgDeep(0.090f, 0.096f, 0.108f, 1.0f);  // menu and status bars
+  const ImVec4 bg(0.118f, 0.126f, 0.141f, 1.0f);     // panels
+  const ImVec4 bgDeep(0.090f, 0.096f, 0.108f, 1.0f); // menu and status bars
   const ImVec4 frame(0.176f, 0.188f, 0.212f, 1.0f);
   const ImVec4 frameHover(0.224f, 0.239f, 0.271f, 1.0f);
   const ImVec4 accent(0.259f, 0.525f, 0.957f, 1.0f);

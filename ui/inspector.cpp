@@ -9,8 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 namespace mw::ui {
@@ -165,7 +165,8 @@ void drawInspector(PanelContext& ctx) {
     int current = -1;
     for (int f : enc.lidFaces())
       if ((-enc.faces()[size_t(f)].normal - u).norm() < 1e-3) current = f;
-    std::string curLabel = current >= 0 ? "from the " + (faceName(enc, current)) + " lid" : std::string("custom angles");
+    std::string curLabel =
+        current >= 0 ? "from the " + (faceName(enc, current)) + " lid" : std::string("custom angles");
     ImGui::TextDisabled("Goes in");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-1.0f);
@@ -178,7 +179,8 @@ void drawInspector(PanelContext& ctx) {
     }
     float ab[2] = {float(cs.alpha * 180.0 / kPi), float(cs.beta * 180.0 / kPi)};
     ImGui::SetNextItemWidth(-1.0f);
-    if (ImGui::DragFloat2("##ab", ab, 0.5f, -180.0f, 180.0f, "%.0f deg") && ImGui::IsItemDeactivatedAfterEdit()) {
+    if (ImGui::DragFloat2("##ab", ab, 0.5f, -180.0f, 180.0f, "%.0f deg") &&
+        ImGui::IsItemDeactivatedAfterEdit()) {
     }
     if (ImGui::IsItemDeactivatedAfterEdit()) setApproach(st, c, ab[0] * kPi / 180.0, ab[1] * kPi / 180.0);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("alpha (elevation; -90 is straight down), beta (heading)");
@@ -207,13 +209,14 @@ void drawAutomaticPanel(PanelContext& ctx) {
   ImGui::SetNextWindowPos(ImVec2(ws.x + 0.5f * ws.w, ws.y + 12.0f * s), ImGuiCond_Always, ImVec2(0.5f, 0.0f));
   ImGui::SetNextWindowBgAlpha(0.88f);
   ImGui::Begin("Automatic design", nullptr,
-               ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
-                   ImGuiWindowFlags_NoCollapse);
+               ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove |
+                   ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse);
   ImGui::Text("Stage %d of %d   best cost %.4g   %.1f s   %s", a.stage, a.stages, a.bestCost, a.elapsed,
               a.paused ? "PAUSED" : "running");
   const float frac = a.stages > 0 ? float(std::max(0, a.stage - 1)) / float(a.stages) : 0.0f;
   ImGui::ProgressBar(frac, ImVec2(420.0f * s, 0.0f), "");
-  if (ImGui::Button(a.paused ? "Resume" : "Pause", ImVec2(100.0f * s, 0))) ctx.actions.push_back(Action::PauseResume);
+  if (ImGui::Button(a.paused ? "Resume" : "Pause", ImVec2(100.0f * s, 0)))
+    ctx.actions.push_back(Action::PauseResume);
   ImGui::SameLine();
   if (ImGui::Button("Stop, keep best", ImVec2(140.0f * s, 0))) ctx.actions.push_back(Action::Stop);
   if (a.paused) {
@@ -239,7 +242,8 @@ void drawAnimationPanel(PanelContext& ctx) {
   const Rect& ws = ctx.layout.workspace;
   const float s = ctx.uiScale;
   const float w = std::min(ws.w - 24.0f * s, 620.0f * s);
-  ImGui::SetNextWindowPos(ImVec2(ws.x + 0.5f * ws.w, ws.bottom() - 12.0f * s), ImGuiCond_Always, ImVec2(0.5f, 1.0f));
+  ImGui::SetNextWindowPos(ImVec2(ws.x + 0.5f * ws.w, ws.bottom() - 12.0f * s), ImGuiCond_Always,
+                          ImVec2(0.5f, 1.0f));
   ImGui::SetNextWindowSize(ImVec2(w, 0.0f));
   ImGui::SetNextWindowBgAlpha(0.9f);
   ImGui::Begin("Assembly", nullptr,
@@ -247,7 +251,8 @@ void drawAnimationPanel(PanelContext& ctx) {
                    ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoResize);
   AnimationState& an = st.anim;
   if (ImGui::Button(an.playing ? "Pause" : "Play", ImVec2(70.0f * s, 0))) {
-    if (an.playing) an.playing = false;
+    if (an.playing)
+      an.playing = false;
     else {
       if (an.time >= st.timeline.duration) setAnimationTime(st, 0.0);
       an.playing = true;
@@ -272,7 +277,8 @@ void drawAnimationPanel(PanelContext& ctx) {
   ImGui::SetNextItemWidth(160.0f * s);
   if (ImGui::SliderFloat("Exploded view", &an.explode, 0.0f, 1.0f, "%.2f")) setAnimationTime(st, an.time);
   const int cur = st.timeline.stepAt(an.time);
-  ImGui::BeginChild("##steps", ImVec2(0, std::min(160.0f * s, 22.0f * s * float(st.timeline.steps.size() + 1))), true);
+  ImGui::BeginChild("##steps",
+                    ImVec2(0, std::min(160.0f * s, 22.0f * s * float(st.timeline.steps.size() + 1))), true);
   for (size_t i = 0; i < st.timeline.steps.size(); ++i) {
     const AnimStep& step = st.timeline.steps[i];
     char label[200];

@@ -115,7 +115,8 @@ bool waitForBackground(AppState& s, double seconds) {
 }
 
 std::vector<int> loosePartsShown(const AppState& s) {
-  if (!s.document || s.automatic == AutoState::Running || s.extras.componentCount != s.document->componentCount())
+  if (!s.document || s.automatic == AutoState::Running ||
+      s.extras.componentCount != s.document->componentCount())
     return {};
   return s.extras.data.looseComponents();
 }
@@ -184,7 +185,8 @@ void showExportPreview(AppState& s, ExportOutcome o) {
   char buf[96];
   std::snprintf(buf, sizeof buf, " (%zu bodies, %zu triangles, %.1f s)", p.bodies.size(), tris, p.seconds);
   std::string names;
-  for (const auto& b : p.bodies) names += (names.empty() ? "" : ", ") + std::filesystem::path(b.file).filename().string();
+  for (const auto& b : p.bodies)
+    names += (names.empty() ? "" : ", ") + std::filesystem::path(b.file).filename().string();
   s.setStatus("Exported " + names + " to " + p.directory + buf);
 }
 

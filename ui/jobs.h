@@ -25,7 +25,7 @@ bool waitForBackground(AppState& state, double seconds);
 std::vector<int> loosePartsShown(const AppState& state);
 
 // ---- Insertion-direction map -------------------------------------------------------------------
-void openInsertionMap(AppState& state);  // for the selected component
+void openInsertionMap(AppState& state); // for the selected component
 void closeInsertionMap(AppState& state);
 // The sphere's placement in the workspace for the map's component (false: none to draw).
 bool insertionSphereFrame(const AppState& state, glm::vec3& centre, float& radius);

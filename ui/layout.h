@@ -12,9 +12,9 @@ struct Rect {
 };
 
 struct LayoutOptions {
-  float leftWidth = 300.0f;      // tool panel, before UI scaling
-  float rightWidth = 300.0f;     // parts palette
-  float statusHeight = 28.0f;    // status bar
+  float leftWidth = 300.0f;         // tool panel, before UI scaling
+  float rightWidth = 300.0f;        // parts palette
+  float statusHeight = 28.0f;       // status bar
   float minWorkspaceWidth = 240.0f; // narrow windows shrink the side panels first
 };
 

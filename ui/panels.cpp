@@ -19,10 +19,9 @@
 namespace mw::ui {
 namespace {
 
-constexpr ImGuiWindowFlags kPanelFlags = ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize |
-                                         ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoCollapse |
-                                         ImGuiWindowFlags_NoSavedSettings |
-                                         ImGuiWindowFlags_NoBringToFrontOnFocus;
+constexpr ImGuiWindowFlags kPanelFlags =
+    ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
 
 const ImVec4 kAccent(0.259f, 0.525f, 0.957f, 1.0f);
 const ImVec4 kError(0.96f, 0.42f, 0.40f, 1.0f);
@@ -69,8 +68,10 @@ void toolButton(PanelContext& ctx, Action a, const char* labelOverride = nullptr
   const bool hovered = ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled);
   ImDrawList* dl = ImGui::GetWindowDrawList();
   const ImVec2 q(p.x + size.x, p.y + size.y);
-  if (checked) dl->AddRectFilled(p, q, ImGui::GetColorU32(ImVec4(kAccent.x, kAccent.y, kAccent.z, 0.30f)), 4.0f * s);
-  else if (hovered && enabled) dl->AddRectFilled(p, q, ImGui::GetColorU32(ImGuiCol_FrameBgHovered), 4.0f * s);
+  if (checked)
+    dl->AddRectFilled(p, q, ImGui::GetColorU32(ImVec4(kAccent.x, kAccent.y, kAccent.z, 0.30f)), 4.0f * s);
+  else if (hovered && enabled)
+    dl->AddRectFilled(p, q, ImGui::GetColorU32(ImGuiCol_FrameBgHovered), 4.0f * s);
   if (checked) dl->AddRectFilled(p, ImVec2(p.x + 3.0f * s, q.y), ImGui::GetColorU32(kAccent), 2.0f * s);
   const ImU32 ink = ImGui::GetColorU32(enabled ? ImGuiCol_Text : ImGuiCol_TextDisabled);
   const float icon = 18.0f * s;
@@ -80,8 +81,8 @@ void toolButton(PanelContext& ctx, Action a, const char* labelOverride = nullptr
   dl->AddText(ImVec2(p.x + 38.0f * s, p.y + 0.5f * (size.y - th)), ink, label);
   if (info.shortcutText[0]) {
     const float w = ImGui::CalcTextSize(info.shortcutText).x;
-    dl->AddText(ImVec2(q.x - w - 10.0f * s, p.y + 0.5f * (size.y - th)), ImGui::GetColorU32(ImGuiCol_TextDisabled),
-                info.shortcutText);
+    dl->AddText(ImVec2(q.x - w - 10.0f * s, p.y + 0.5f * (size.y - th)),
+                ImGui::GetColorU32(ImGuiCol_TextDisabled), info.shortcutText);
   }
   if (hovered) {
     const char* why = disabledReason(ctx.state, ctx.services, a);
@@ -94,7 +95,8 @@ std::string titleCase(std::string s) {
   bool start = true;
   for (char& c : s) {
     if (c == '_' || c == '-') c = ' ';
-    if (start && std::isalpha(static_cast<unsigned char>(c))) c = char(std::toupper(static_cast<unsigned char>(c)));
+    if (start && std::isalpha(static_cast<unsigned char>(c)))
+      c = char(std::toupper(static_cast<unsigned char>(c)));
     start = c == ' ';
   }
   return s;
@@ -149,12 +151,14 @@ void partRow(PanelContext& ctx, int index) {
     ImGui::EndTooltip();
   }
   ImDrawList* dl = ImGui::GetWindowDrawList();
-  drawPartIcon(dl, ImVec2(p.x + 4.0f * s, p.y + 0.5f * (rowH - icon)), icon, partIconFor(part.category, part.id));
+  drawPartIcon(dl, ImVec2(p.x + 4.0f * s, p.y + 0.5f * (rowH - icon)), icon,
+               partIconFor(part.category, part.id));
   const float tx = p.x + icon + 14.0f * s, lh = ImGui::GetTextLineHeight();
   const float top = p.y + 0.5f * (rowH - 2.0f * lh - 1.0f * s);
   dl->PushClipRect(p, ImVec2(p.x + ImGui::GetContentRegionAvail().x, p.y + rowH), true);
   dl->AddText(ImVec2(tx, top), ImGui::GetColorU32(ImGuiCol_Text), part.name.c_str());
-  dl->AddText(ImVec2(tx, top + lh + 1.0f * s), ImGui::GetColorU32(ImGuiCol_TextDisabled), formatSize(part.size).c_str());
+  dl->AddText(ImVec2(tx, top + lh + 1.0f * s), ImGui::GetColorU32(ImGuiCol_TextDisabled),
+              formatSize(part.size).c_str());
   dl->PopClipRect();
   ImGui::PopID();
 }
@@ -282,7 +286,8 @@ void drawPartsPanel(PanelContext& ctx) {
   ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize("Rescan").x -
                   2.0f * ImGui::GetStyle().FramePadding.x);
   if (ImGui::SmallButton("Rescan")) ctx.rescanLibrary = true;
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Read %s/enclosures and /components again", lib.assetsDir.c_str());
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Read %s/enclosures and /components again", lib.assetsDir.c_str());
   static std::string filter; // UI-only text: no one else needs it
   ImGui::SetNextItemWidth(-1.0f);
   ImGui::InputTextWithHint("##filter", "Filter by name or category", &filter);
@@ -294,7 +299,8 @@ void drawPartsPanel(PanelContext& ctx) {
   if (ImGui::CollapsingHeader("Enclosures")) {
     if (enclosures == 0) ImGui::TextDisabled("None in assets/enclosures yet");
     for (size_t i = 0; i < lib.parts.size(); ++i)
-      if (lib.parts[i].kind == PartKind::Enclosure && matchesFilter(lib.parts[i], filter)) partRow(ctx, int(i));
+      if (lib.parts[i].kind == PartKind::Enclosure && matchesFilter(lib.parts[i], filter))
+        partRow(ctx, int(i));
   }
   ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("Components")) {
@@ -337,28 +343,35 @@ void drawStatusBar(PanelContext& ctx) {
   placeWindow(ctx.layout.status);
   ImGui::PushStyleColor(ImGuiCol_WindowBg, kDeep);
   ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(10.0f * ctx.uiScale, 0.0f));
-  ImGui::Begin("Status", nullptr, kPanelFlags | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  ImGui::Begin("Status", nullptr,
+               kPanelFlags | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
   const float h = ImGui::GetWindowHeight(), lh = ImGui::GetTextLineHeight();
   ImGui::SetCursorPosY(0.5f * (h - lh));
-  if (st.statusIsError) ImGui::TextColored(kError, "%s", st.status.c_str());
-  else ImGui::TextUnformatted(st.status.c_str());
+  if (st.statusIsError)
+    ImGui::TextColored(kError, "%s", st.status.c_str());
+  else
+    ImGui::TextUnformatted(st.status.c_str());
 
   const char* tool = st.tool == Tool::Select ? "Select" : st.tool == Tool::Move ? "Move" : "Rotate";
   std::string right = std::string("Tool: ") + tool;
-  if (st.automatic != AutoState::Idle) right += st.automatic == AutoState::Running ? "  |  Optimizing" : "  |  Paused";
+  if (st.automatic != AutoState::Idle)
+    right += st.automatic == AutoState::Running ? "  |  Optimizing" : "  |  Paused";
   if (st.document && st.document->device && st.automatic == AutoState::Idle)
-    right += st.checkPending ? "  |  checking" : st.analysis.valid ? "  |  VALID" : "  |  " + std::to_string(st.analysis.report.issues.size()) + " issue(s)";
+    right += st.checkPending     ? "  |  checking"
+             : st.analysis.valid ? "  |  VALID"
+                                 : "  |  " + std::to_string(st.analysis.report.issues.size()) + " issue(s)";
   if (st.document) {
     right += "  |  " + st.document->name + (st.document->dirty ? " *" : "");
   } else {
     right += "  |  No design";
   }
   char parts[48];
-  std::snprintf(parts, sizeof parts, "  |  %d enclosures, %d components", st.library.count(PartKind::Enclosure),
-                st.library.count(PartKind::Component));
+  std::snprintf(parts, sizeof parts, "  |  %d enclosures, %d components",
+                st.library.count(PartKind::Enclosure), st.library.count(PartKind::Component));
   right += parts;
   const float w = ImGui::CalcTextSize(right.c_str()).x;
-  ImGui::SameLine(std::max(ImGui::GetWindowWidth() - w - 10.0f * ctx.uiScale, ImGui::GetCursorPosX() + 20.0f));
+  ImGui::SameLine(
+      std::max(ImGui::GetWindowWidth() - w - 10.0f * ctx.uiScale, ImGui::GetCursorPosX() + 20.0f));
   ImGui::SetCursorPosY(0.5f * (h - lh));
   ImGui::TextDisabled("%s", right.c_str());
   ImGui::End();
@@ -374,7 +387,8 @@ void drawWorkspaceOverlay(PanelContext& ctx) {
   const ImGuiPayload* payload = ImGui::GetDragDropPayload();
   const bool dragging = payload && payload->IsDataType(kPartPayload);
   const ImVec2 mouse = ImGui::GetIO().MousePos;
-  const bool overWorkspace = ws.contains(mouse.x, mouse.y) && !ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow);
+  const bool overWorkspace =
+      ws.contains(mouse.x, mouse.y) && !ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow);
 
   if (!st.scene.hasEnclosure()) {
     const ImVec2 c(ws.x + 0.5f * ws.w, ws.y + 0.5f * ws.h);
@@ -388,7 +402,7 @@ void drawWorkspaceOverlay(PanelContext& ctx) {
     centredText(dl, big, big->FontSize, ImVec2(c.x, c.y - 14.0f * s), IM_COL32(226, 230, 236, 235),
                 "Drag an enclosure here");
     const char* sub = st.library.count(PartKind::Enclosure) > 0 ? "from the Parts palette on the right"
-                                                                 : "(assets/enclosures has no enclosures yet)";
+                                                                : "(assets/enclosures has no enclosures yet)";
     ImFont* reg = ctx.fonts.regular;
     centredText(dl, reg, reg->FontSize, ImVec2(c.x, c.y + 18.0f * s), IM_COL32(170, 176, 186, 220), sub);
   }
@@ -398,7 +412,8 @@ void drawWorkspaceOverlay(PanelContext& ctx) {
     if (ImGui::IsMouseReleased(0)) {
       int index = -1;
       std::memcpy(&index, payload->Data, sizeof index);
-      if (index >= 0 && size_t(index) < st.library.parts.size()) ctx.drop = PartDrop{index, glm::vec2(mouse.x, mouse.y)};
+      if (index >= 0 && size_t(index) < st.library.parts.size())
+        ctx.drop = PartDrop{index, glm::vec2(mouse.x, mouse.y)};
     }
   }
   axesGizmo(ctx, dl);
@@ -410,15 +425,19 @@ void drawWorkspaceOverlay(PanelContext& ctx) {
     if (owner >= 0) {
       const auto issues = st.analysis.issuesOf(owner);
       const auto loose = loosePartsShown(st);
-      const LoosePart* lp = std::find(loose.begin(), loose.end(), owner) != loose.end() ? st.extras.data.looseOf(owner) : nullptr;
+      const LoosePart* lp = std::find(loose.begin(), loose.end(), owner) != loose.end()
+                                ? st.extras.data.looseOf(owner)
+                                : nullptr;
       const auto tools = st.automatic == AutoState::Running ? std::vector<const ToolAccessIssue*>{}
                                                             : st.extras.data.toolIssuesOf(owner);
       ImGui::BeginTooltip();
       ImGui::TextUnformatted(componentLabel(*st.document, owner).c_str());
       if (lp) ImGui::TextColored(ImVec4(0.98f, 0.86f, 0.30f, 1.0f), "%s", looseText(*lp, true).c_str());
-      for (const auto* t : tools) ImGui::TextColored(ImVec4(1.0f, 0.70f, 0.30f, 1.0f), "%s", t->message.c_str());
+      for (const auto* t : tools)
+        ImGui::TextColored(ImVec4(1.0f, 0.70f, 0.30f, 1.0f), "%s", t->message.c_str());
       if (issues.empty()) {
-        if (!lp && tools.empty()) ImGui::TextDisabled(st.automatic == AutoState::Running ? "optimizing" : "no conflict");
+        if (!lp && tools.empty())
+          ImGui::TextDisabled(st.automatic == AutoState::Running ? "optimizing" : "no conflict");
       } else {
         for (const auto* i : issues) {
           std::string text = i->reason.empty() ? i->message : i->reason;
@@ -449,7 +468,8 @@ void drawDialogs(PanelContext& ctx) {
       ImGui::SetNextItemWidth(520.0f * s);
       if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
       bool submit = ImGui::InputText("##path", &st.prompt.path, ImGuiInputTextFlags_EnterReturnsTrue);
-      for (const auto& kp : ctx.keyPresses) submit |= kp.first == 257 || kp.first == 335; // Enter, keypad Enter
+      for (const auto& kp : ctx.keyPresses)
+        submit |= kp.first == 257 || kp.first == 335; // Enter, keypad Enter
       if (st.prompt.purpose == Action::ExportStl) {
         ImGui::TextDisabled("Writes enclosure.stl, lid_K.stl and print.3mf there (the folder is created).");
         if (!st.analysis.valid) {
@@ -463,10 +483,13 @@ void drawDialogs(PanelContext& ctx) {
         ImGui::PopTextWrapPos();
       }
       ImGui::Spacing();
-      submit |= ImGui::Button(st.prompt.purpose == Action::FileOpen ? "Open" : st.prompt.purpose == Action::ExportStl ? "Export" : "Save",
+      submit |= ImGui::Button(st.prompt.purpose == Action::FileOpen    ? "Open"
+                              : st.prompt.purpose == Action::ExportStl ? "Export"
+                                                                       : "Save",
                               ImVec2(110.0f * s, 0));
       ImGui::SameLine();
-      if (ImGui::Button("Cancel", ImVec2(110.0f * s, 0)) || ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+      if (ImGui::Button("Cancel", ImVec2(110.0f * s, 0)) ||
+          ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
         cancelPrompt(st);
       } else if (submit) {
         submitPrompt(st, ctx.services);
@@ -500,14 +523,16 @@ void drawDialogs(PanelContext& ctx) {
     if (ImGui::BeginPopupModal("Recover unsaved changes?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
       ImGui::TextUnformatted(st.recovery.projectPath.c_str());
       ImGui::PushTextWrapPos(520.0f * s);
-      ImGui::TextDisabled("%s: Mountwise was closed before these changes were saved.", st.recovery.reason.c_str());
+      ImGui::TextDisabled("%s: Mountwise was closed before these changes were saved.",
+                          st.recovery.reason.c_str());
       ImGui::PopTextWrapPos();
       ImGui::Spacing();
       const bool recover = ImGui::Button("Recover", ImVec2(110.0f * s, 0));
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("Open the autosave (unsaved: Ctrl+S keeps it)");
       ImGui::SameLine();
       const bool discard = ImGui::Button("Discard", ImVec2(110.0f * s, 0));
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("Delete the autosave and keep the project as it was saved");
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Delete the autosave and keep the project as it was saved");
       if (recover || discard) {
         answerRecovery(st, recover);
         ImGui::CloseCurrentPopup();
@@ -519,7 +544,8 @@ void drawDialogs(PanelContext& ctx) {
   if (st.showAbout) {
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     if (ImGui::Begin("About Mountwise", &st.showAbout,
-                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings)) {
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
+                         ImGuiWindowFlags_NoSavedSettings)) {
       ImGui::PushFont(ctx.fonts.large);
       ImGui::TextUnformatted("Mountwise");
       ImGui::PopFont();
@@ -535,7 +561,8 @@ void drawDialogs(PanelContext& ctx) {
   if (st.showControls) {
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     if (ImGui::Begin("Controls", &st.showControls,
-                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings)) {
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
+                         ImGuiWindowFlags_NoSavedSettings)) {
       if (ImGui::BeginTable("##controls", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
         const char* rows[][2] = {{"Left drag", "Orbit"},
                                  {"Right or middle drag, Shift + left drag", "Pan"},

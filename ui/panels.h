@@ -26,12 +26,13 @@ struct PanelContext {
   const Layout& layout;
   const Fonts& fonts;
   float uiScale = 1.0f;
-  std::string glInfo;             // for Help > About
-  std::vector<Action> actions;    // filled by the panels
-  std::optional<PartDrop> drop;   // filled by drawWorkspaceOverlay
-  bool rescanLibrary = false;     // the palette's Rescan button
+  std::string glInfo;           // for Help > About
+  std::vector<Action> actions;  // filled by the panels
+  std::optional<PartDrop> drop; // filled by drawWorkspaceOverlay
+  bool rescanLibrary = false;   // the palette's Rescan button
   std::vector<std::pair<int, glm::vec2>> rowCentres;
-  std::vector<std::pair<int, int>> keyPresses; // (GLFW key, modifier bits) since the last frame // palette rows drawn this frame (tests' trace)
+  std::vector<std::pair<int, int>> keyPresses; // (GLFW key, modifier bits) since the last frame // palette
+                                               // rows drawn this frame (tests' trace)
 };
 
 void drawToolPanel(PanelContext& ctx);        // left: menu bar and tool bar
@@ -42,9 +43,9 @@ void drawDialogs(PanelContext& ctx);          // path prompt, unsaved changes, a
 void drawInspector(PanelContext& ctx);        // inside the tool panel: the selected part, the order
 void drawAutomaticPanel(PanelContext& ctx);   // over the workspace: stage, cost, time, stall notice
 void drawAnimationPanel(PanelContext& ctx);   // over the workspace: play, scrub, speed, steps
-void drawExportPanel(PanelContext& ctx);      // over the workspace: export progress, then the preview's legend
+void drawExportPanel(PanelContext& ctx); // over the workspace: export progress, then the preview's legend
 void drawInsertionMapPanel(PanelContext& ctx); // over the workspace: the selected part's direction map
-void drawCheckWarnings(PanelContext& ctx);    // inside the inspector: loose parts, tool access, the plan notice
+void drawCheckWarnings(PanelContext& ctx); // inside the inspector: loose parts, tool access, the plan notice
 // Keyboard shortcuts, unless ImGui wants the keyboard.
 void collectShortcuts(PanelContext& ctx);
 

@@ -38,17 +38,28 @@ PartIcon partIconFor(const std::string& category, const std::string& id) {
 
 glm::vec4 partIconColor(PartIcon icon) {
   switch (icon) {
-  case PartIcon::Enclosure: return {0.62f, 0.74f, 0.88f, 1.0f};
-  case PartIcon::Board: return {0.30f, 0.66f, 0.44f, 1.0f};
-  case PartIcon::Motor: return {0.90f, 0.56f, 0.26f, 1.0f};
-  case PartIcon::Servo: return {0.36f, 0.56f, 0.92f, 1.0f};
-  case PartIcon::Battery: return {0.92f, 0.78f, 0.30f, 1.0f};
-  case PartIcon::Sensor: return {0.28f, 0.74f, 0.78f, 1.0f};
-  case PartIcon::Light: return {0.96f, 0.66f, 0.36f, 1.0f};
-  case PartIcon::Speaker: return {0.66f, 0.50f, 0.86f, 1.0f};
-  case PartIcon::Switch: return {0.70f, 0.72f, 0.76f, 1.0f};
-  case PartIcon::Radio: return {0.46f, 0.70f, 0.96f, 1.0f};
-  case PartIcon::Generic: return {0.66f, 0.68f, 0.72f, 1.0f};
+  case PartIcon::Enclosure:
+    return {0.62f, 0.74f, 0.88f, 1.0f};
+  case PartIcon::Board:
+    return {0.30f, 0.66f, 0.44f, 1.0f};
+  case PartIcon::Motor:
+    return {0.90f, 0.56f, 0.26f, 1.0f};
+  case PartIcon::Servo:
+    return {0.36f, 0.56f, 0.92f, 1.0f};
+  case PartIcon::Battery:
+    return {0.92f, 0.78f, 0.30f, 1.0f};
+  case PartIcon::Sensor:
+    return {0.28f, 0.74f, 0.78f, 1.0f};
+  case PartIcon::Light:
+    return {0.96f, 0.66f, 0.36f, 1.0f};
+  case PartIcon::Speaker:
+    return {0.66f, 0.50f, 0.86f, 1.0f};
+  case PartIcon::Switch:
+    return {0.70f, 0.72f, 0.76f, 1.0f};
+  case PartIcon::Radio:
+    return {0.46f, 0.70f, 0.96f, 1.0f};
+  case PartIcon::Generic:
+    return {0.66f, 0.68f, 0.72f, 1.0f};
   }
   return {0.66f, 0.68f, 0.72f, 1.0f};
 }

@@ -7,7 +7,19 @@
 
 namespace mw::ui {
 
-enum class PartIcon { Enclosure, Board, Motor, Servo, Battery, Sensor, Light, Speaker, Switch, Radio, Generic };
+enum class PartIcon {
+  Enclosure,
+  Board,
+  Motor,
+  Servo,
+  Battery,
+  Sensor,
+  Light,
+  Speaker,
+  Switch,
+  Radio,
+  Generic
+};
 
 // Matches words in the (lower-case) category, then in the id, so "dc_motor", "servo" or a missing
 // category with id "battery_6xAA" all get a sensible icon.

@@ -93,7 +93,8 @@ Result<PartInfo> readComponentInfo(const std::string& path, const std::string& t
       if (stringField(b, "role") == "port") ++p.portCount;
     }
   }
-  if (p.boxCount == 0) return Status::badInput(fileName(path) + ": no valid 'boxes' (each needs 'min' and 'max')");
+  if (p.boxCount == 0)
+    return Status::badInput(fileName(path) + ": no valid 'boxes' (each needs 'min' and 'max')");
   p.size = e.size();
   if (const json::Value* f = v.find("fasteners"); f && f->isArray()) p.fastenerCount = int(f->size());
   return p;
@@ -148,9 +149,12 @@ PartLibrary loadPartLibrary(const std::string& assetsDir) {
         lib.problems.push_back(fileName(f) + ": " + text.message());
         continue;
       }
-      auto info = kind == PartKind::Component ? readComponentInfo(f, text.value()) : readEnclosureInfo(f, text.value());
-      if (info) lib.parts.push_back(std::move(info).value());
-      else lib.problems.push_back(info.message());
+      auto info = kind == PartKind::Component ? readComponentInfo(f, text.value())
+                                              : readEnclosureInfo(f, text.value());
+      if (info)
+        lib.parts.push_back(std::move(info).value());
+      else
+        lib.problems.push_back(info.message());
     }
   };
   scan("enclosures", PartKind::Enclosure);
@@ -166,8 +170,10 @@ PartLibrary loadPartLibrary(const std::string& assetsDir) {
 std::string formatSize(const glm::vec3& s) {
   auto one = [](float v) {
     char buf[32];
-    if (v >= 10.0f) std::snprintf(buf, sizeof buf, "%.0f", double(v));
-    else std::snprintf(buf, sizeof buf, "%.1f", double(v));
+    if (v >= 10.0f)
+      std::snprintf(buf, sizeof buf, "%.0f", double(v));
+    else
+      std::snprintf(buf, sizeof buf, "%.1f", double(v));
     return std::string(buf);
   };
   return one(s.x) + " x " + one(s.y) + " x " + one(s.z) + " mm";

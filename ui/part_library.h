@@ -17,11 +17,11 @@ enum class PartKind { Enclosure, Component };
 
 struct PartInfo {
   PartKind kind = PartKind::Component;
-  std::string path;          // the JSON file
-  std::string id;            // "id", else the file name without .json
-  std::string name;          // "name", else the id
-  std::string category;      // "category" in lower case, else "other" ("enclosure" for enclosures)
-  glm::vec3 size{0.0f};      // bounding size in mm: of the boxes, or of the hull points
+  std::string path;     // the JSON file
+  std::string id;       // "id", else the file name without .json
+  std::string name;     // "name", else the id
+  std::string category; // "category" in lower case, else "other" ("enclosure" for enclosures)
+  glm::vec3 size{0.0f}; // bounding size in mm: of the boxes, or of the hull points
   int boxCount = 0;
   int portCount = 0;
   int fastenerCount = 0;

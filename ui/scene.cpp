@@ -39,8 +39,10 @@ void localBounds(const SceneItem& it, glm::vec3& lo, glm::vec3& hi) {
 // rigid (rotation + translation), which is all the device model uses.
 std::optional<float> hitLocal(const SceneItem& it, const render::Ray& local) {
   switch (it.shape) {
-  case ItemShape::Box: return render::hitBox(local, glm::min(it.a, it.b), glm::max(it.a, it.b));
-  case ItemShape::Capsule: return render::hitCapsule(local, it.a, it.b, it.radius);
+  case ItemShape::Box:
+    return render::hitBox(local, glm::min(it.a, it.b), glm::max(it.a, it.b));
+  case ItemShape::Capsule:
+    return render::hitCapsule(local, it.a, it.b, it.radius);
   case ItemShape::Polytope:
   case ItemShape::Mesh: {
     std::optional<float> best;

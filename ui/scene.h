@@ -49,19 +49,19 @@ struct SweepBlocker {
 struct SceneItem {
   ItemShape shape = ItemShape::Box;
   ItemRole role = ItemRole::Other;
-  int owner = -1; // document index of the owner (component index); -1: none
-  int sub = -1;   // Fastener: the fastener index within its component; Component/Port: box index;
-                  // Sweep: the path segment (0: path[0] -> path[1]), -1 for a screw's sweep
+  int owner = -1;             // document index of the owner (component index); -1: none
+  int sub = -1;               // Fastener: the fastener index within its component; Component/Port: box index;
+                              // Sweep: the path segment (0: path[0] -> path[1]), -1 for a screw's sweep
   glm::vec3 a{0.0f}, b{0.0f}; // Box: min, max corner; Capsule: segment ends (local frame)
   float radius = 0.0f;        // Capsule
-  std::vector<glm::vec3> vertices;            // Polytope, Mesh (local frame)
-  std::vector<std::array<int, 3>> triangles;  // Polytope, Mesh: indices into vertices
-  glm::mat4 transform{1.0f};  // local to world
+  std::vector<glm::vec3> vertices;           // Polytope, Mesh (local frame)
+  std::vector<std::array<int, 3>> triangles; // Polytope, Mesh: indices into vertices
+  glm::mat4 transform{1.0f};                 // local to world
   glm::vec4 color{0.72f, 0.74f, 0.78f, 1.0f};
-  bool transparent = false;   // drawn as glass after the opaque items (the enclosure)
+  bool transparent = false; // drawn as glass after the opaque items (the enclosure)
   bool pickable = true;
-  bool visible = true;        // false: not drawn and not picked (parts not yet in, in the animation)
-  bool outline = false;       // draw the box's edges as lines
+  bool visible = true;  // false: not drawn and not picked (parts not yet in, in the animation)
+  bool outline = false; // draw the box's edges as lines
   Highlight highlight = Highlight::None;
   std::vector<SweepBlocker> blockers; // Sweep: what it runs into (empty: only the walls)
 

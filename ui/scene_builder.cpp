@@ -33,7 +33,8 @@ void addEnclosure(const Device& device, Scene& scene) {
 // segment, a screw's sweep a capsule.
 Result<SceneItem> itemOfShape(const Shape& s, const glm::vec4& color) {
   switch (s.kind) {
-  case ShapeKind::Box: return SceneItem::box(toGlm(s.box.lo), toGlm(s.box.hi), color);
+  case ShapeKind::Box:
+    return SceneItem::box(toGlm(s.box.lo), toGlm(s.box.hi), color);
   case ShapeKind::SweptBox: {
     std::vector<Vec3> pts;
     pts.reserve(16);
@@ -73,11 +74,13 @@ void addCollidingSweeps(const Device& device, const Design& design, const CheckR
     // The report belongs to this design; still, an index it names must exist here.
     if (box && (size_t(i.segment) >= P.segmentCount() || size_t(i.box) >= P.boxes.size())) continue;
     if (screw && size_t(i.fastener) >= P.fasteners.size()) continue;
-    const auto key = box ? std::make_tuple(i.component, i.segment, i.box) : std::make_tuple(i.component, -1, i.fastener);
+    const auto key =
+        box ? std::make_tuple(i.component, i.segment, i.box) : std::make_tuple(i.component, -1, i.fastener);
     auto at = itemOf.find(key);
     if (at == itemOf.end()) {
-      auto it = itemOfShape(box ? P.sweep(size_t(i.segment), size_t(i.box)) : P.fasteners[size_t(i.fastener)].sweep,
-                            sweepColor());
+      auto it =
+          itemOfShape(box ? P.sweep(size_t(i.segment), size_t(i.box)) : P.fasteners[size_t(i.fastener)].sweep,
+                      sweepColor());
       if (!it) continue;
       it->role = ItemRole::Sweep;
       it->owner = i.component;
@@ -102,8 +105,9 @@ glm::vec4 bodyColor(const Component& c) {
   const PartIcon icon = partIconFor(c.category, c.id);
   if (icon == PartIcon::Generic) {
     // No category: a soft colour from the id, so neighbouring parts tell apart.
-    static const glm::vec4 kSoft[] = {{0.55f, 0.68f, 0.86f, 1}, {0.62f, 0.80f, 0.60f, 1}, {0.84f, 0.70f, 0.52f, 1},
-                                      {0.72f, 0.62f, 0.86f, 1}, {0.52f, 0.78f, 0.78f, 1}, {0.86f, 0.62f, 0.70f, 1},
+    static const glm::vec4 kSoft[] = {{0.55f, 0.68f, 0.86f, 1}, {0.62f, 0.80f, 0.60f, 1},
+                                      {0.84f, 0.70f, 0.52f, 1}, {0.72f, 0.62f, 0.86f, 1},
+                                      {0.52f, 0.78f, 0.78f, 1}, {0.86f, 0.62f, 0.70f, 1},
                                       {0.78f, 0.78f, 0.56f, 1}, {0.62f, 0.66f, 0.72f, 1}};
     size_t h = 1469598103u;
     for (char ch : c.id) h = (h ^ size_t(static_cast<unsigned char>(ch))) * 1099511628211u;
@@ -120,7 +124,8 @@ glm::vec4 enclosureColor() { return {0.62f, 0.78f, 0.92f, 0.22f}; }
 glm::vec4 printColor() { return {0.93f, 0.90f, 0.84f, 1.0f}; }
 glm::vec4 sweepColor() { return {0.95f, 0.16f, 0.12f, 0.26f}; }
 
-void addExportPreview(const Device& device, const std::vector<PreviewBody>& bodies, bool showParts, Scene& scene) {
+void addExportPreview(const Device& device, const std::vector<PreviewBody>& bodies, bool showParts,
+                      Scene& scene) {
   auto& items = scene.items;
   items.erase(std::remove_if(items.begin(), items.end(),
                              [&](const SceneItem& it) {
@@ -221,7 +226,9 @@ void buildScene(const Device& device, const Design& design, Scene& scene, const 
 }
 
 void showCollidingSweeps(Scene& scene, const std::vector<int>& components) {
-  auto listed = [&](int c) { return c >= 0 && std::find(components.begin(), components.end(), c) != components.end(); };
+  auto listed = [&](int c) {
+    return c >= 0 && std::find(components.begin(), components.end(), c) != components.end();
+  };
   std::vector<SweepBlocker> blocking;
   for (SceneItem& it : scene.items) {
     if (it.role != ItemRole::Sweep) continue;
@@ -235,7 +242,8 @@ void showCollidingSweeps(Scene& scene, const std::vector<int>& components) {
   for (SceneItem& it : scene.items) {
     if (it.owner < 0 || it.highlight == Highlight::Selected) continue;
     const bool isMount = it.role == ItemRole::Mount;
-    const bool isPart = it.role == ItemRole::Component || it.role == ItemRole::Port || it.role == ItemRole::Fastener;
+    const bool isPart =
+        it.role == ItemRole::Component || it.role == ItemRole::Port || it.role == ItemRole::Fastener;
     if (!isMount && !isPart) continue;
     for (const SweepBlocker& b : blocking)
       if (b.component == it.owner && b.mount == isMount) it.highlight = Highlight::Blocking;

@@ -35,7 +35,8 @@ glm::vec4 sweepColor(); // a colliding swept volume: translucent red
 // the components, their screws and mounts: the mounts are part of the printed enclosure). Lids
 // ("lid_K", K in the device's lid order) are lifted off along their outward normals so that the
 // inside shows. Not pickable. Bumps both revisions.
-void addExportPreview(const Device& device, const std::vector<PreviewBody>& bodies, bool showParts, Scene& scene);
+void addExportPreview(const Device& device, const std::vector<PreviewBody>& bodies, bool showParts,
+                      Scene& scene);
 
 // Clears the items and paths and adds the design's; bumps both revisions.
 void buildScene(const Device& device, const Design& design, Scene& scene, const SceneBuildOptions& opt = {});

@@ -15,7 +15,9 @@ namespace mw::ui {
 template <typename T>
 class UndoHistory {
 public:
-  explicit UndoHistory(size_t limit = 200) : limit_(limit) { MW_ASSERT(limit > 0, "UndoHistory limit must be > 0"); }
+  explicit UndoHistory(size_t limit = 200) : limit_(limit) {
+    MW_ASSERT(limit > 0, "UndoHistory limit must be > 0");
+  }
 
   // Call before changing `current`: keeps its state under `label` ("Move battery") and drops the
   // redo list. A drag records once at its start, not on every frame.

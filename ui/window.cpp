@@ -21,7 +21,8 @@ std::vector<std::string> gDropped; // UI thread only: GLFW calls back from glfwP
 std::vector<std::pair<int, int>> gKeys;
 
 void onGlfwError(int code, const char* description) {
-  gLastGlfwError = std::string(description ? description : "unknown") + " (GLFW error " + std::to_string(code) + ")";
+  gLastGlfwError =
+      std::string(description ? description : "unknown") + " (GLFW error " + std::to_string(code) + ")";
 }
 
 void bump(GLFWwindow* w) {

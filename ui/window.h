@@ -14,10 +14,10 @@ struct GLFWwindow;
 namespace mw::ui {
 
 struct WindowOptions {
-  int width = 1600;         // screen coordinates
+  int width = 1600; // screen coordinates
   int height = 1000;
   std::string title = "Mountwise";
-  bool vsync = true;        // off for screenshots: nothing is shown, so no reason to wait
+  bool vsync = true; // off for screenshots: nothing is shown, so no reason to wait
 };
 
 class Window {
@@ -33,9 +33,9 @@ public:
   GLFWwindow* handle() const { return window_; }
   bool shouldClose() const;
   void requestClose();
-  glm::vec2 windowSize() const;        // screen coordinates (what the mouse reports)
-  glm::ivec2 framebufferSize() const;  // pixels (differs on HiDPI screens)
-  float contentScale() const;          // the monitor's UI scale, 1 on ordinary screens
+  glm::vec2 windowSize() const;       // screen coordinates (what the mouse reports)
+  glm::ivec2 framebufferSize() const; // pixels (differs on HiDPI screens)
+  float contentScale() const;         // the monitor's UI scale, 1 on ordinary screens
   void swapBuffers();
   // Sleeps until an input event or `timeoutSeconds`; returns whether any event arrived.
   bool waitEvents(double timeoutSeconds);

@@ -51,8 +51,10 @@ bool handlePointer(AppState& s, WorkspaceInput& in, const PointerState& p, const
     if (p.delta != glm::vec2(0.0f)) {
       in.travel += glm::length(p.delta);
       if (in.travel > opt.clickSlop) {
-        if (in.gesture == Gesture::Orbit) s.camera.orbit(p.delta.x, p.delta.y);
-        else s.camera.pan(p.delta.x, p.delta.y);
+        if (in.gesture == Gesture::Orbit)
+          s.camera.orbit(p.delta.x, p.delta.y);
+        else
+          s.camera.pan(p.delta.x, p.delta.y);
         updateGizmo(s); // screen-sized handles
         changed = true;
       }

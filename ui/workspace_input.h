@@ -13,14 +13,14 @@
 namespace mw::ui {
 
 struct PointerState {
-  glm::vec2 pos{0.0f};     // window pixels, y down
-  glm::vec2 delta{0.0f};   // since the last frame
+  glm::vec2 pos{0.0f};                      // window pixels, y down
+  glm::vec2 delta{0.0f};                    // since the last frame
   bool down[3] = {false, false, false};     // left, right, middle
   bool pressed[3] = {false, false, false};  // went down this frame
   bool released[3] = {false, false, false}; // went up this frame
-  float wheel = 0.0f;      // notches, > 0 away from the user
+  float wheel = 0.0f;                       // notches, > 0 away from the user
   bool shift = false;
-  bool captured = false;   // ImGui wants the mouse (over a window, or a drag that began on one)
+  bool captured = false; // ImGui wants the mouse (over a window, or a drag that began on one)
 };
 
 enum class Gesture { None, Orbit, Pan, Handle };
@@ -32,11 +32,11 @@ struct WorkspaceInputOptions {
 // Between-frame gesture state.
 struct WorkspaceInput {
   Gesture gesture = Gesture::None;
-  int button = 0;          // the button that started it
-  bool shift = false;      // shift at the press: pan instead of orbit, or an additive click
+  int button = 0;     // the button that started it
+  bool shift = false; // shift at the press: pan instead of orbit, or an additive click
   glm::vec2 pressPos{0.0f};
-  float travel = 0.0f;     // pixels moved since the press
-  HandleDrag drag;         // Gesture::Handle: the gizmo arrow being dragged
+  float travel = 0.0f;        // pixels moved since the press
+  HandleDrag drag;            // Gesture::Handle: the gizmo arrow being dragged
   glm::vec3 dragOrigin{0.0f}; // gizmo origin at the press
 };
 

@@ -14,10 +14,14 @@ namespace {
 
 render::MeshData meshOf(const SceneItem& it) {
   switch (it.shape) {
-  case ItemShape::Box: return render::boxMesh(glm::min(it.a, it.b), glm::max(it.a, it.b));
-  case ItemShape::Capsule: return render::capsuleMesh(it.a, it.b, it.radius);
-  case ItemShape::Polytope: return render::polytopeMesh(it.vertices, it.triangles);
-  case ItemShape::Mesh: return render::triangleMesh(it.vertices, it.triangles);
+  case ItemShape::Box:
+    return render::boxMesh(glm::min(it.a, it.b), glm::max(it.a, it.b));
+  case ItemShape::Capsule:
+    return render::capsuleMesh(it.a, it.b, it.radius);
+  case ItemShape::Polytope:
+    return render::polytopeMesh(it.vertices, it.triangles);
+  case ItemShape::Mesh:
+    return render::triangleMesh(it.vertices, it.triangles);
   }
   return {};
 }
@@ -26,7 +30,8 @@ render::MeshData meshOf(const SceneItem& it) {
 std::vector<glm::vec3> featureEdges(const SceneItem& it) {
   std::map<std::pair<int, int>, std::vector<glm::vec3>> normals;
   for (const auto& t : it.triangles) {
-    const glm::vec3 a = it.vertices[size_t(t[0])], b = it.vertices[size_t(t[1])], c = it.vertices[size_t(t[2])];
+    const glm::vec3 a = it.vertices[size_t(t[0])], b = it.vertices[size_t(t[1])],
+                    c = it.vertices[size_t(t[2])];
     const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
     for (int k = 0; k < 3; ++k) {
       int i = t[size_t(k)], j = t[size_t((k + 1) % 3)];
@@ -55,9 +60,14 @@ render::MeshStyle styleOf(const SceneItem& it) {
   // A sweep shares faces with its part's final box: no z-fighting, the part shows in its own colour.
   st.behindCoplanar = it.role == ItemRole::Sweep;
   switch (it.highlight) {
-  case Highlight::None: break;
-  case Highlight::Hovered: st.emphasis = glm::vec4(1.0f, 1.0f, 1.0f, 0.35f); break;
-  case Highlight::Selected: st.emphasis = glm::vec4(0.35f, 0.65f, 1.0f, 0.9f); break;
+  case Highlight::None:
+    break;
+  case Highlight::Hovered:
+    st.emphasis = glm::vec4(1.0f, 1.0f, 1.0f, 0.35f);
+    break;
+  case Highlight::Selected:
+    st.emphasis = glm::vec4(0.35f, 0.65f, 1.0f, 0.9f);
+    break;
   case Highlight::Infeasible:
     st.color = glm::vec4(glm::mix(glm::vec3(kRed), glm::vec3(it.color), 0.12f), it.color.a);
     st.emphasis = glm::vec4(1.0f, 0.25f, 0.2f, 0.6f);
@@ -80,7 +90,7 @@ render::MeshStyle styleOf(const SceneItem& it) {
 
 glm::vec4 axisColor(int axis, bool hot, bool locked) {
   if (locked) return glm::vec4(0.45f, 0.46f, 0.50f, 0.9f);
-  glm::vec4 c = axis == 0 ? glm::vec4(0.93f, 0.30f, 0.28f, 1.0f)
+  glm::vec4 c = axis == 0   ? glm::vec4(0.93f, 0.30f, 0.28f, 1.0f)
                 : axis == 1 ? glm::vec4(0.36f, 0.80f, 0.32f, 1.0f)
                             : glm::vec4(0.30f, 0.52f, 0.98f, 1.0f);
   if (hot) c = glm::vec4(1.0f, 0.92f, 0.35f, 1.0f);
@@ -158,7 +168,9 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
     if (it.highlight == Highlight::Loose) col = glm::vec4(0.40f, 0.33f, 0.0f, 1.0f);
     if (it.highlight == Highlight::Selected) col = glm::vec4(0.55f, 0.80f, 1.0f, 1.0f);
     if (it.highlight == Highlight::Blocking) col = glm::vec4(1.0f, 0.90f, 0.84f, 1.0f);
-    const float width = it.highlight == Highlight::Blocking ? 2.6f : it.highlight == Highlight::Selected ? 2.0f : 1.2f;
+    const float width = it.highlight == Highlight::Blocking   ? 2.6f
+                        : it.highlight == Highlight::Selected ? 2.0f
+                                                              : 1.2f;
     lines_.addSegments(render::boxEdges(glm::min(it.a, it.b) + off, glm::max(it.a, it.b) + off), col, width);
   }
   // What a shown sweep runs into, when it is a mount (a polytope): its edges, bright.
@@ -191,7 +203,8 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
   if (sphere) {
     render::MeshStyle st;
     st.transparent = true;
-    const glm::mat4 model = glm::scale(glm::translate(glm::mat4(1.0f), sphereCentre), glm::vec3(sphereRadius));
+    const glm::mat4 model =
+        glm::scale(glm::translate(glm::mat4(1.0f), sphereCentre), glm::vec3(sphereRadius));
     meshes_.submit(sphere_, model, st);
   }
   meshes_.flush();
@@ -206,9 +219,12 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
   const glm::vec4 sweepEdge(0.50f, 0.03f, 0.03f, 0.95f);
   for (const auto& it : scene.items) {
     if (it.role != ItemRole::Sweep || !it.visible) continue;
-    if (it.shape == ItemShape::Polytope) overlay_.addSegments(featureEdges(it), sweepEdge, 1.8f);
-    else if (it.shape == ItemShape::Capsule) overlay_.add(it.a, it.b, sweepEdge, 1.8f);
-    else if (it.shape == ItemShape::Box) overlay_.addSegments(render::boxEdges(glm::min(it.a, it.b), glm::max(it.a, it.b)), sweepEdge, 1.8f);
+    if (it.shape == ItemShape::Polytope)
+      overlay_.addSegments(featureEdges(it), sweepEdge, 1.8f);
+    else if (it.shape == ItemShape::Capsule)
+      overlay_.add(it.a, it.b, sweepEdge, 1.8f);
+    else if (it.shape == ItemShape::Box)
+      overlay_.addSegments(render::boxEdges(glm::min(it.a, it.b), glm::max(it.a, it.b)), sweepEdge, 1.8f);
   }
   if (!overlay_.empty()) lineRenderer_.draw(overlay_, cam);
 
@@ -218,10 +234,12 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
     const InsertionMapResult& r = s.insertion.result;
     const Vec3 u = approachDirection(r.currentAlpha, r.currentBeta);
     const glm::vec3 d(float(u.x()), float(u.y()), float(u.z()));
-    const glm::vec3 from = sphereCentre - 1.7f * sphereRadius * d, to = sphereCentre - 1.02f * sphereRadius * d;
+    const glm::vec3 from = sphereCentre - 1.7f * sphereRadius * d,
+                    to = sphereCentre - 1.02f * sphereRadius * d;
     const glm::vec4 white(1.0f, 1.0f, 1.0f, 0.95f);
     overlay_.add(from, to, white, 3.0f);
-    const glm::vec3 side = glm::normalize(glm::abs(d.z) < 0.9f ? glm::cross(d, glm::vec3(0, 0, 1)) : glm::cross(d, glm::vec3(1, 0, 0)));
+    const glm::vec3 side = glm::normalize(glm::abs(d.z) < 0.9f ? glm::cross(d, glm::vec3(0, 0, 1))
+                                                               : glm::cross(d, glm::vec3(1, 0, 0)));
     const float hl = 0.18f * sphereRadius;
     overlay_.add(to, to - hl * d + 0.5f * hl * side, white, 3.0f);
     overlay_.add(to, to - hl * d - 0.5f * hl * side, white, 3.0f);
@@ -242,7 +260,8 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
         // Arrow head: a small cross of segments.
         const glm::vec3 u = axisVector((a + 1) % 3), v = axisVector((a + 2) % 3), d = axisVector(a);
         const float hl = 0.18f * g.length;
-        for (const glm::vec3& side : {u, -u, v, -v}) overlay_.add(tip, tip - hl * d + 0.45f * hl * side, col, 3.0f);
+        for (const glm::vec3& side : {u, -u, v, -v})
+          overlay_.add(tip, tip - hl * d + 0.45f * hl * side, col, 3.0f);
       } else {
         overlay_.addPolyline(g.ring(a), col, g.hot == a ? 4.5f : 3.0f);
       }

@@ -35,12 +35,15 @@ struct P2 {
   double x, y;
 };
 
-double cross(const P2& o, const P2& a, const P2& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+double cross(const P2& o, const P2& a, const P2& b) {
+  return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+}
 
 // Convex hull, counter-clockwise, without repeated or collinear points (1 or 2 points for
 // degenerate sets).
 std::vector<P2> hull2(std::vector<P2> p, double eps) {
-  std::sort(p.begin(), p.end(), [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  std::sort(p.begin(), p.end(),
+            [](const P2& a, const P2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
   std::vector<P2> u;
   for (const auto& q : p)
     if (u.empty() || std::hypot(q.x - u.back().x, q.y - u.back().y) > eps) u.push_back(q);
@@ -148,7 +151,8 @@ std::vector<RawContact> polytopeContacts(const Polytope& X, const Polytope& Y, d
   std::vector<RawContact> uniq;
   for (const auto& c : out) {
     bool dup = false;
-    for (const auto& u : uniq) dup |= (u.point - c.point).norm() < 1e-6 && (u.normal - c.normal).norm() < 1e-6;
+    for (const auto& u : uniq)
+      dup |= (u.point - c.point).norm() < 1e-6 && (u.normal - c.normal).norm() < 1e-6;
     if (!dup) uniq.push_back(c);
   }
   return uniq;
@@ -166,8 +170,10 @@ Layout place(const Device& device, const Design& design) {
   L.placed.assign(n, 0);
   for (const auto& p : design.placements) {
     if (p.component < 0 || size_t(p.component) >= n || p.rotation < 0) continue;
-    ComponentMount m = size_t(p.component) < design.mounts.size() ? design.mounts[size_t(p.component)] : ComponentMount();
-    placeComponent(device, p.component, p.position, p.rotation, {p.position}, std::move(m), L.parts[size_t(p.component)]);
+    ComponentMount m =
+        size_t(p.component) < design.mounts.size() ? design.mounts[size_t(p.component)] : ComponentMount();
+    placeComponent(device, p.component, p.position, p.rotation, {p.position}, std::move(m),
+                   L.parts[size_t(p.component)]);
     L.placed[size_t(p.component)] = 1;
   }
   return L;
@@ -213,7 +219,8 @@ std::vector<ContactSample> contactsOf(const Device& device, const Layout& L, dou
         for (const auto& v : box.vertices)
           if (nf.dot(v) >= d - tol)
             out.push_back({-1, int(c), v - (nf.dot(v) - d) * nf, -nf,
-                           std::string(faces[f].isLid ? "lid" : "wall") + " (face " + std::to_string(f) + ") / " + id(int(c))});
+                           std::string(faces[f].isLid ? "lid" : "wall") + " (face " + std::to_string(f) +
+                               ") / " + id(int(c))});
       }
     }
   }
@@ -232,7 +239,8 @@ std::vector<ContactSample> sampleContacts(const Device& device, const Design& de
   return contactsOf(device, place(device, design), tolerance);
 }
 
-ImmobilizationReport analyzeImmobilization(const Device& device, const Design& design, const ImmobilizationOptions& opt) {
+ImmobilizationReport analyzeImmobilization(const Device& device, const Design& design,
+                                           const ImmobilizationOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   ImmobilizationReport rep;
   rep.backend = lpBackendName();
@@ -254,7 +262,8 @@ ImmobilizationReport analyzeImmobilization(const Device& device, const Design& d
     if (L.placed[c]) centre[c] = L.parts[c].boxBounds.center();
 
   // Velocity of point p on body c along direction e: e . t + w' . ((p - o) x e) / len.
-  auto addTerms = [&](std::vector<std::pair<int, double>>& terms, int c, const Vec3& p, const Vec3& e, double sign) {
+  auto addTerms = [&](std::vector<std::pair<int, double>>& terms, int c, const Vec3& p, const Vec3& e,
+                      double sign) {
     if (c < 0) return;
     const int s = slot[size_t(c)];
     Vec3 m = (p - centre[size_t(c)]).cross(e) / len;
@@ -415,8 +424,9 @@ ImmobilizationReport analyzeImmobilization(const Device& device, const Design& d
         pm.description = "free to translate along " + fmt(pm.translation.normalized());
       else
         pm.description = "free to rotate about " + fmt(pm.rotation.normalized()) +
-                         (pm.translation.norm() > eps * 10 ? " while its centre moves along " + fmt(pm.translation.normalized())
-                                                         : std::string());
+                         (pm.translation.norm() > eps * 10
+                              ? " while its centre moves along " + fmt(pm.translation.normalized())
+                              : std::string());
       if (pm.canDrop) pm.description += "; can drop under gravity";
     } else {
       pm.description = pm.bindingFasteners ? "held (screwed to its mount)" : "held by its contacts";

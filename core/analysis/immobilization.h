@@ -27,17 +27,17 @@
 namespace mw {
 
 struct ContactSample {
-  int a = -1, b = -1;  // bodies: component index, or -1 for the fixed enclosure / mounts
+  int a = -1, b = -1; // bodies: component index, or -1 for the fixed enclosure / mounts
   Vec3 point = Vec3::Zero();
   Vec3 normal = Vec3::Zero(); // unit, from a into b
-  std::string what;    // "floor/wall 3", "lid 0", "mount of battery", "cell"
+  std::string what;           // "floor/wall 3", "lid 0", "mount of battery", "cell"
 };
 
 struct ImmobilizationOptions {
   double contactTolerance = 0.1; // gap (mm) up to which two surfaces count as touching
   bool fastenersBind = true;     // false: judge the parts as if unscrewed (what would rattle)
   bool screwClampsRotation = true;
-  double tipTolerance = 0.05;    // a fastener tip this close to its mount counts as in it
+  double tipTolerance = 0.05; // a fastener tip this close to its mount counts as in it
   // A per-part program's optimum above this (LP units: twists are scaled to |v| <= 1) is a motion;
   // well above the solver's 1e-7 feasibility tolerance. The global separation test and the marking
   // of other parts moved by a solution use 100 times this.
@@ -46,9 +46,9 @@ struct ImmobilizationOptions {
 
 struct PartMobility {
   int component = -1;
-  bool movable = false;  // some motion of the closed assembly moves it (it rattles)
-  bool canDrop = false;  // ... with a downward (-z, gravity) translation
-  int contacts = 0;      // contact samples on it
+  bool movable = false; // some motion of the closed assembly moves it (it rattles)
+  bool canDrop = false; // ... with a downward (-z, gravity) translation
+  int contacts = 0;     // contact samples on it
   int bindingFasteners = 0;
   Vec3 translation = Vec3::Zero(); // one free motion: velocity of the part's centre (mm per unit)
   Vec3 rotation = Vec3::Zero();    // and its angular velocity (rad per unit)
@@ -58,7 +58,7 @@ struct PartMobility {
 struct ImmobilizationReport {
   bool available = false; // an LP backend was built in
   std::string backend;
-  std::string message;    // why the test did not run, when it did not
+  std::string message;             // why the test did not run, when it did not
   std::vector<PartMobility> parts; // by component (placed ones)
   std::vector<ContactSample> contacts;
   int variables = 0, constraints = 0, lpSolves = 0;

@@ -9,10 +9,14 @@ namespace mw {
 
 const char* directionStatusName(DirectionStatus s) {
   switch (s) {
-  case DirectionStatus::Free: return "free";
-  case DirectionStatus::Wall: return "wall";
-  case DirectionStatus::Mount: return "mount";
-  case DirectionStatus::Part: return "part";
+  case DirectionStatus::Free:
+    return "free";
+  case DirectionStatus::Wall:
+    return "wall";
+  case DirectionStatus::Mount:
+    return "mount";
+  case DirectionStatus::Part:
+    return "part";
   }
   return "?";
 }
@@ -143,8 +147,8 @@ InsertionMap insertionDirectionMap(const InsertionWorld& W, int component, const
   return m;
 }
 
-InsertionMap insertionDirectionMap(const Device& device, const Design& layout, int component, const std::vector<int>& before,
-                                   const InsertionMapOptions& opt) {
+InsertionMap insertionDirectionMap(const Device& device, const Design& layout, int component,
+                                   const std::vector<int>& before, const InsertionMapOptions& opt) {
   if (component < 0 || size_t(component) >= device.components.size() || !layout.placementOf(component) ||
       layout.placementOf(component)->rotation < 0) {
     InsertionMap m;

@@ -35,7 +35,7 @@ struct DirectionVerdict {
 DirectionVerdict directionVerdict(const SweepHits& hits, const std::vector<char>& present);
 
 struct DirectionCell {
-  Vec3 direction = Vec3::Zero(); // travel direction into the enclosure
+  Vec3 direction = Vec3::Zero();  // travel direction into the enclosure
   double alpha = 0.0, beta = 0.0; // radians
   DirectionStatus status = DirectionStatus::Free;
   int blocker = -1;

@@ -1,9 +1,9 @@
 #include "core/analysis/lp_solver.h"
 
 #ifdef MW_HAVE_CLP
+#include <ClpConfig.h>
 #include <ClpSimplex.hpp>
 #include <CoinPackedMatrix.hpp>
-#include <ClpConfig.h>
 #endif
 
 namespace mw {
@@ -32,21 +32,28 @@ public:
       ru[r] = lp.rows[r].upper >= kLpInf ? COIN_DBL_MAX : lp.rows[r].upper;
     }
     std::vector<double> cl(lp.colLower), cu(lp.colUpper), obj(size_t(n_), 0.0);
-    for (auto& v : cl) if (v <= -kLpInf) v = -COIN_DBL_MAX;
-    for (auto& v : cu) if (v >= kLpInf) v = COIN_DBL_MAX;
+    for (auto& v : cl)
+      if (v <= -kLpInf) v = -COIN_DBL_MAX;
+    for (auto& v : cu)
+      if (v >= kLpInf) v = COIN_DBL_MAX;
     model_.setLogLevel(0);
     model_.loadProblem(m, cl.data(), cu.data(), obj.data(), rl.data(), ru.data());
     model_.setOptimizationDirection(-1.0); // maximize
   }
 
   LpSolution maximize(const std::vector<double>& objective) override {
-    for (int j = 0; j < n_; ++j) model_.setObjectiveCoefficient(j, j < int(objective.size()) ? objective[size_t(j)] : 0.0);
+    for (int j = 0; j < n_; ++j)
+      model_.setObjectiveCoefficient(j, j < int(objective.size()) ? objective[size_t(j)] : 0.0);
     model_.primal(); // warm-started from the previous basis
     LpSolution s;
-    if (model_.isProvenOptimal()) s.status = LpStatus::Optimal;
-    else if (model_.isProvenPrimalInfeasible()) s.status = LpStatus::Infeasible;
-    else if (model_.isProvenDualInfeasible()) s.status = LpStatus::Unbounded;
-    else s.status = LpStatus::Failed;
+    if (model_.isProvenOptimal())
+      s.status = LpStatus::Optimal;
+    else if (model_.isProvenPrimalInfeasible())
+      s.status = LpStatus::Infeasible;
+    else if (model_.isProvenDualInfeasible())
+      s.status = LpStatus::Unbounded;
+    else
+      s.status = LpStatus::Failed;
     if (s.status == LpStatus::Optimal) {
       s.objective = model_.objectiveValue();
       const double* x = model_.primalColumnSolution();

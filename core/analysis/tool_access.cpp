@@ -11,11 +11,16 @@ namespace mw {
 
 const char* toolAccessKindName(ToolAccessKind k) {
   switch (k) {
-  case ToolAccessKind::Wall: return "wall";
-  case ToolAccessKind::Mount: return "mount";
-  case ToolAccessKind::Part: return "part";
-  case ToolAccessKind::Screw: return "screw";
-  case ToolAccessKind::Reach: return "reach";
+  case ToolAccessKind::Wall:
+    return "wall";
+  case ToolAccessKind::Mount:
+    return "mount";
+  case ToolAccessKind::Part:
+    return "part";
+  case ToolAccessKind::Screw:
+    return "screw";
+  case ToolAccessKind::Reach:
+    return "reach";
   }
   return "?";
 }
@@ -24,7 +29,7 @@ Polytope screwdriverSolid(const Vec3& head, const Vec3& dir, const ToolAccessOpt
   const Vec3 d = dir.normalized();
   const Vec3 a = head - opt.standoff * d, b = a - opt.length * d;
   const int sides = std::max(3, opt.sides);
-  const double r = opt.radius / std::cos(kPi / sides); // circumscribed
+  const double r = opt.radius / std::cos(kPi / sides);        // circumscribed
   auto p = Polytope::fromPoints(prismPoints(b, a, r, sides)); // b to a runs along d: the ring basis is d's
   MW_ASSERT(p.isOk(), "screwdriver prism is degenerate");
   return std::move(p).value();
@@ -40,7 +45,8 @@ std::string mm(double v) {
 
 } // namespace
 
-std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design& design, const ToolAccessOptions& opt) {
+std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design& design,
+                                             const ToolAccessOptions& opt) {
   std::vector<ToolAccessIssue> out;
   if (!(opt.radius > 0) || !(opt.length > 0)) return out;
   const size_t n = device.components.size();
@@ -50,8 +56,10 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
   std::vector<int> order;
   for (const auto& p : design.placements) {
     if (p.component < 0 || size_t(p.component) >= n || p.rotation < 0) continue;
-    ComponentMount m = size_t(p.component) < design.mounts.size() ? design.mounts[size_t(p.component)] : ComponentMount();
-    placeComponent(device, p.component, p.position, p.rotation, {p.position}, std::move(m), parts[size_t(p.component)]);
+    ComponentMount m =
+        size_t(p.component) < design.mounts.size() ? design.mounts[size_t(p.component)] : ComponentMount();
+    placeComponent(device, p.component, p.position, p.rotation, {p.position}, std::move(m),
+                   parts[size_t(p.component)]);
     order.push_back(p.component);
   }
   auto id = [&](int c) { return device.components[size_t(c)].id; };
@@ -75,7 +83,8 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
       for (const auto& w : enc.walls()) {
         double o = overlap(ts, tb, Shape::makePolytope(w.solid), w.solid.bounds);
         if (o > 0) {
-          add(ToolAccessKind::Wall, -1, o, "hits the wall of face " + std::to_string(w.face) + " by " + mm(o));
+          add(ToolAccessKind::Wall, -1, o,
+              "hits the wall of face " + std::to_string(w.face) + " by " + mm(o));
           break;
         }
       }
@@ -95,17 +104,22 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
           // the box is an envelope (a board with its headers), and the real part is open above its
           // mounting hole. Only the part's other boxes can be in the tool's way.
           const Aabb& box = B.boxes[q];
-          if (b == c && ((f.head - box.lo).array() >= -tol).all() && ((box.hi - f.head).array() >= -tol).all()) continue;
+          if (b == c && ((f.head - box.lo).array() >= -tol).all() &&
+              ((box.hi - f.head).array() >= -tol).all())
+            continue;
           worst = std::max(worst, overlap(ts, tb, B.boxShape(q), box));
         }
-        if (worst > 0) add(ToolAccessKind::Part, b, worst, (b == c ? "hits its own part by " : "hits " + id(b) + " by ") + mm(worst));
+        if (worst > 0)
+          add(ToolAccessKind::Part, b, worst,
+              (b == c ? "hits its own part by " : "hits " + id(b) + " by ") + mm(worst));
         const size_t nf = b == c ? k : B.fasteners.size();
         for (size_t q = 0; q < nf; ++q) {
           const Shape& fs = B.fasteners[q].capsule;
           double d = overlap(ts, tb, fs, fs.bounds());
           if (d > 0)
             add(ToolAccessKind::Screw, b, d,
-                "hits " + (b == c ? std::string("its screw ") : id(b) + " screw ") + std::to_string(q + 1) + " by " + mm(d));
+                "hits " + (b == c ? std::string("its screw ") : id(b) + " screw ") + std::to_string(q + 1) +
+                    " by " + mm(d));
         }
       }
       if (opt.requireReachOutside) {
@@ -113,7 +127,8 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
         double ex = enc.hullPolytope().planeExcess(end);
         if (ex <= 0) {
           char buf[200];
-          std::snprintf(buf, sizeof buf, "(%.0f mm) does not reach out of the enclosure: its end is %.1f mm inside",
+          std::snprintf(buf, sizeof buf,
+                        "(%.0f mm) does not reach out of the enclosure: its end is %.1f mm inside",
                         opt.length, -ex);
           add(ToolAccessKind::Reach, -1, -ex, buf);
         }

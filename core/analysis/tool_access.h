@@ -5,8 +5,8 @@
 // component, its earlier screws, all mounts) and of the solid walls, so that it reaches out
 // through a lid opening. A box of the screw's own component that contains the screw's head is the
 // exception: the screw goes through it by design (boxes are envelopes: a board's box includes its
-// headers, but the board is open above its mounting holes). The check command prints these as warnings; the optimizer may add them
-// to its cost on request.
+// headers, but the board is open above its mounting holes). The check command prints these as warnings; the
+// optimizer may add them to its cost on request.
 #pragma once
 
 #include "core/geometry/polytope.h"
@@ -19,11 +19,11 @@
 namespace mw {
 
 struct ToolAccessOptions {
-  double radius = 2.5;    // shaft radius (mm): a 5 mm screwdriver shaft, as for M2.5-M3 screws
-  double length = 120.0;  // from the head outward (mm)
-  double standoff = 0.0;  // gap between the screw head point and the tool's tip (mm)
-  int sides = 16;         // the cylinder is a prism circumscribing it (conservative by < 2%)
-  double tolerance = 0.05; // penetration still counted as touching (the spec's)
+  double radius = 2.5;             // shaft radius (mm): a 5 mm screwdriver shaft, as for M2.5-M3 screws
+  double length = 120.0;           // from the head outward (mm)
+  double standoff = 0.0;           // gap between the screw head point and the tool's tip (mm)
+  int sides = 16;                  // the cylinder is a prism circumscribing it (conservative by < 2%)
+  double tolerance = 0.05;         // penetration still counted as touching (the spec's)
   bool requireReachOutside = true; // the tool's far end must be outside the hull
 };
 
@@ -40,12 +40,13 @@ struct ToolAccessIssue {
   int component = -1; // the screw's component
   int fastener = -1;  // index in the component's fasteners
   ToolAccessKind kind = ToolAccessKind::Part;
-  int other = -1;     // the component met (Part, Screw) or the mount's owner (Mount); -1 otherwise
-  double amount = 0;  // penetration (mm); for Reach, how far inside the hull the tool ends
+  int other = -1;      // the component met (Part, Screw) or the mount's owner (Mount); -1 otherwise
+  double amount = 0;   // penetration (mm); for Reach, how far inside the hull the tool ends
   std::string message; // "tool access: the screwdriver of battery screw 1 hits controller by 2.300 mm"
 };
 
-std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design& design, const ToolAccessOptions& opt);
+std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design& design,
+                                             const ToolAccessOptions& opt);
 
 // The screwdriver solid for a screw at `head` inserted along `dir` (for drawing).
 Polytope screwdriverSolid(const Vec3& head, const Vec3& dir, const ToolAccessOptions& opt);

@@ -15,7 +15,9 @@ std::atomic<AssertHandler> gHandler{&defaultHandler};
 
 } // namespace
 
-AssertHandler setAssertHandler(AssertHandler handler) { return gHandler.exchange(handler ? handler : &defaultHandler); }
+AssertHandler setAssertHandler(AssertHandler handler) {
+  return gHandler.exchange(handler ? handler : &defaultHandler);
+}
 
 void assertFailed(const char* expr, const char* msg, const char* file, int line) {
   gHandler.load()(expr, msg, file, line);

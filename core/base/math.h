@@ -41,7 +41,9 @@ inline std::vector<Vec3> prismPoints(const Vec3& a, const Vec3& b, double r, int
   return pts;
 }
 
-inline bool isFinite(const Vec3& v) { return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z()); }
+inline bool isFinite(const Vec3& v) {
+  return std::isfinite(v.x()) && std::isfinite(v.y()) && std::isfinite(v.z());
+}
 
 // Axis-aligned box; empty when lo > hi on some axis.
 struct Aabb {

@@ -41,7 +41,9 @@ template <typename T>
 class [[nodiscard]] Result {
 public:
   Result(T value) : value_(std::move(value)) {}
-  Result(Status status) : status_(std::move(status)) { MW_ASSERT(!status_.isOk(), "Result from an ok Status"); }
+  Result(Status status) : status_(std::move(status)) {
+    MW_ASSERT(!status_.isOk(), "Result from an ok Status");
+  }
 
   bool isOk() const { return value_.has_value(); }
   explicit operator bool() const { return isOk(); }

@@ -12,16 +12,26 @@ namespace mw {
 
 const char* issueKindName(IssueKind k) {
   switch (k) {
-  case IssueKind::Identity: return "identity";
-  case IssueKind::Rotation: return "rotation";
-  case IssueKind::Lock: return "lock";
-  case IssueKind::Path: return "path";
-  case IssueKind::Slide: return "slide";
-  case IssueKind::Outside: return "outside";
-  case IssueKind::Layout: return "layout";
-  case IssueKind::Mount: return "mount";
-  case IssueKind::Insertion: return "assembly";
-  case IssueKind::Fastener: return "fastener";
+  case IssueKind::Identity:
+    return "identity";
+  case IssueKind::Rotation:
+    return "rotation";
+  case IssueKind::Lock:
+    return "lock";
+  case IssueKind::Path:
+    return "path";
+  case IssueKind::Slide:
+    return "slide";
+  case IssueKind::Outside:
+    return "outside";
+  case IssueKind::Layout:
+    return "layout";
+  case IssueKind::Mount:
+    return "mount";
+  case IssueKind::Insertion:
+    return "assembly";
+  case IssueKind::Fastener:
+    return "fastener";
   }
   return "?";
 }
@@ -102,7 +112,8 @@ private:
         add(IssueKind::Identity, int(c), -1, 0, "identity: " + id(int(c)) + " is not placed", "not placed");
         ok = false;
       } else if (count[c] > 1) {
-        add(IssueKind::Identity, int(c), -1, 0, "identity: " + id(int(c)) + " is placed " + std::to_string(count[c]) + " times",
+        add(IssueKind::Identity, int(c), -1, 0,
+            "identity: " + id(int(c)) + " is placed " + std::to_string(count[c]) + " times",
             "placed more than once");
         ok = false;
       }
@@ -116,13 +127,16 @@ private:
       const int c = p.component;
       const Component& comp = dev_.components[size_t(c)];
       const Mat3& R = p.rotationMatrix;
-      bool proper = (R * R.transpose() - Mat3::Identity()).cwiseAbs().maxCoeff() <= 1e-6 && R.determinant() > 0;
+      bool proper =
+          (R * R.transpose() - Mat3::Identity()).cwiseAbs().maxCoeff() <= 1e-6 && R.determinant() > 0;
       if (!proper) {
-        add(IssueKind::Rotation, c, -1, 0, "rotation: " + id(c) + "'s rotation is not a proper rotation", "not a proper rotation");
+        add(IssueKind::Rotation, c, -1, 0, "rotation: " + id(c) + "'s rotation is not a proper rotation",
+            "not a proper rotation");
         geometryOk = false;
       } else if (p.rotation < 0 || !isAllowed(comp.rotations, p.rotation)) {
         add(IssueKind::Rotation, c, -1, 0,
-            "rotation: " + id(c) + "'s rotation is not in its allowed set '" + rotationSetName(comp.rotations) + "'",
+            "rotation: " + id(c) + "'s rotation is not in its allowed set '" +
+                rotationSetName(comp.rotations) + "'",
             "rotation not allowed");
         if (p.rotation < 0) geometryOk = false;
       }
@@ -135,17 +149,18 @@ private:
           add(IssueKind::Lock, c, -1, std::abs(p.position[a] - comp.lock.value(a)), buf,
               std::string("locked ") + axes[a] + " moved");
         }
-      if (comp.lock.rotation &&
-          (axisRotation(*comp.lock.rotation).matrix() - R).cwiseAbs().maxCoeff() > 1e-6)
-        add(IssueKind::Lock, c, -1, 0, "lock: " + id(c) + "'s locked rotation changed", "locked rotation changed");
+      if (comp.lock.rotation && (axisRotation(*comp.lock.rotation).matrix() - R).cwiseAbs().maxCoeff() > 1e-6)
+        add(IssueKind::Lock, c, -1, 0, "lock: " + id(c) + "'s locked rotation changed",
+            "locked rotation changed");
       if ((p.path.back() - p.position).norm() > 1e-4)
         add(IssueKind::Path, c, -1, (p.path.back() - p.position).norm(),
             "path: " + id(c) + "'s path does not end at its position", "path does not end at the position");
       if (comp.slide && p.rotation >= 0) {
         Vec3 want = axisRotation(p.rotation).apply(comp.slide->dir) * comp.slide->length;
-        if (p.path.size() < 3 || ((p.path[p.path.size() - 1] - p.path[p.path.size() - 2]) - want).norm() > 1e-3)
-          add(IssueKind::Slide, c, -1, 0,
-              "slide: " + id(c) + "'s last path segment is not its slide", "the last segment is not its slide");
+        if (p.path.size() < 3 ||
+            ((p.path[p.path.size() - 1] - p.path[p.path.size() - 2]) - want).norm() > 1e-3)
+          add(IssueKind::Slide, c, -1, 0, "slide: " + id(c) + "'s last path segment is not its slide",
+              "the last segment is not its slide");
       }
     }
     return geometryOk;
@@ -155,9 +170,11 @@ private:
     placed_.resize(dev_.components.size());
     for (const auto& p : des_.placements) {
       order_.push_back(p.component);
-      ComponentMount m = size_t(p.component) < des_.mounts.size() ? des_.mounts[size_t(p.component)] : ComponentMount();
+      ComponentMount m =
+          size_t(p.component) < des_.mounts.size() ? des_.mounts[size_t(p.component)] : ComponentMount();
       // The checker judges the pieces as given; placement does not rebuild them.
-      placeComponent(dev_, p.component, p.position, p.rotation, p.path, std::move(m), placed_[size_t(p.component)]);
+      placeComponent(dev_, p.component, p.position, p.rotation, p.path, std::move(m),
+                     placed_[size_t(p.component)]);
     }
   }
 
@@ -184,11 +201,12 @@ private:
         const auto& f = P.fasteners[k];
         double worst = -kInf;
         for (size_t g = 0; g < faces.size(); ++g)
-          worst = std::max(worst, std::max(faces[g].normal.dot(f.head), faces[g].normal.dot(f.tip)) + f.radius -
-                                      enc.innerOffset(g));
+          worst = std::max(worst, std::max(faces[g].normal.dot(f.head), faces[g].normal.dot(f.tip)) +
+                                      f.radius - enc.innerOffset(g));
         if (worst > tol_)
           add(IssueKind::Outside, c, -1, worst,
-              "outside: " + id(c) + " fastener " + std::to_string(k) + " leaves the inner volume by " + mm(worst),
+              "outside: " + id(c) + " fastener " + std::to_string(k) + " leaves the inner volume by " +
+                  mm(worst),
               "screw " + std::to_string(k + 1) + " sticks out of the inner volume");
       }
       for (size_t k = 0; k < P.mount.pieces.size(); ++k) {
@@ -197,7 +215,8 @@ private:
           for (const auto& f : faces) worst = std::max(worst, f.normal.dot(v) - f.offset);
         if (worst > tol_)
           add(IssueKind::Outside, c, -1, worst,
-              "outside: mount of " + id(c) + " sticks out of the enclosure by " + mm(worst), "its mount sticks out of the enclosure");
+              "outside: mount of " + id(c) + " sticks out of the enclosure by " + mm(worst),
+              "its mount sticks out of the enclosure");
       }
     }
   }
@@ -236,7 +255,8 @@ private:
           for (size_t q = 0; q < B.boxes.size(); ++q) {
             double o = overlap(A.fasteners[k].capsule, fb, B.boxShape(q), B.boxes[q]);
             if (o > 0)
-              add(IssueKind::Layout, a, b, o, "layout: " + fName(a, k) + " overlaps " + boxName(b, q) + " by " + mm(o),
+              add(IssueKind::Layout, a, b, o,
+                  "layout: " + fName(a, k) + " overlaps " + boxName(b, q) + " by " + mm(o),
                   "screw " + std::to_string(k + 1) + " hits " + id(b));
           }
         }
@@ -251,8 +271,8 @@ private:
         double o = overlap(fa, fa.bounds(), fb, fb.bounds());
         if (o > 0)
           add(IssueKind::Layout, allf[i].first, allf[j].first, o,
-              "layout: " + fName(allf[i].first, allf[i].second) + " overlaps " + fName(allf[j].first, allf[j].second) +
-                  " by " + mm(o),
+              "layout: " + fName(allf[i].first, allf[i].second) + " overlaps " +
+                  fName(allf[j].first, allf[j].second) + " by " + mm(o),
               "screw " + std::to_string(allf[i].second + 1) + " hits a screw of " + id(allf[j].first));
       }
     for (int o : order_) {
@@ -265,7 +285,8 @@ private:
           for (size_t q = 0; q < B.boxes.size(); ++q) {
             double d = overlap(ms, mb, B.boxShape(q), B.boxes[q]);
             if (d > 0)
-              add(IssueKind::Layout, o, b, d, "layout: mount of " + id(o) + " overlaps " + boxName(b, q) + " by " + mm(d),
+              add(IssueKind::Layout, o, b, d,
+                  "layout: mount of " + id(o) + " overlaps " + boxName(b, q) + " by " + mm(d),
                   b == o ? "its mount runs into the part itself" : "its mount runs into " + id(b));
           }
           if (b == o) continue;
@@ -273,7 +294,8 @@ private:
             const Shape& fs = B.fasteners[q].capsule;
             double d = overlap(ms, mb, fs, fs.bounds());
             if (d > 0)
-              add(IssueKind::Layout, o, b, d, "layout: mount of " + id(o) + " overlaps " + fName(b, q) + " by " + mm(d),
+              add(IssueKind::Layout, o, b, d,
+                  "layout: mount of " + id(o) + " overlaps " + fName(b, q) + " by " + mm(d),
                   "its mount is in the way of a screw of " + id(b));
           }
         }
@@ -294,9 +316,11 @@ private:
       if (pieces.empty()) continue;
       for (size_t k = 0; k < P.fasteners.size(); ++k) {
         bool in = false;
-        for (size_t q = 0; q < pieces.size() && !in; ++q) in = signedDistance(P.fasteners[k].tip, P.mountShape(q)) <= tol_;
+        for (size_t q = 0; q < pieces.size() && !in; ++q)
+          in = signedDistance(P.fasteners[k].tip, P.mountShape(q)) <= tol_;
         if (!in)
-          add(IssueKind::Mount, c, -1, 0, "mount: the tip of " + id(c) + " fastener " + std::to_string(k) + " is not inside its mount",
+          add(IssueKind::Mount, c, -1, 0,
+              "mount: the tip of " + id(c) + " fastener " + std::to_string(k) + " is not inside its mount",
               "screw " + std::to_string(k + 1) + " does not reach its mount");
       }
       std::vector<uint8_t> reach(pieces.size(), 0);
@@ -320,7 +344,8 @@ private:
       size_t loose = size_t(std::count(reach.begin(), reach.end(), 0));
       if (loose)
         add(IssueKind::Mount, c, -1, 0,
-            "mount: " + std::to_string(loose) + " mount piece(s) of " + id(c) + " not attached to a solid wall",
+            "mount: " + std::to_string(loose) + " mount piece(s) of " + id(c) +
+                " not attached to a solid wall",
             "its mount does not reach a solid wall");
     }
   }
@@ -334,14 +359,16 @@ private:
     std::vector<Named> mountsAll;
     for (int o : order_)
       for (size_t k = 0; k < placed_[size_t(o)].mount.pieces.size(); ++k)
-        mountsAll.push_back({placed_[size_t(o)].mountShape(k), placed_[size_t(o)].mount.pieces[k].solid.bounds, o,
-                             "mount of " + id(o), false});
+        mountsAll.push_back({placed_[size_t(o)].mountShape(k),
+                             placed_[size_t(o)].mount.pieces[k].solid.bounds, o, "mount of " + id(o), false});
     for (int c : order_) {
       const PlacedComponent& P = placed_[size_t(c)];
       for (size_t k = 0; k < P.boxes.size(); ++k) {
         Aabb start = P.boxes[k].translated(P.path.front() - P.position);
         if (signedDistance(Shape::makeBox(start), hull) < -tol_) {
-          add(IssueKind::Path, c, -1, 0, "path: " + id(c) + "'s path does not start outside the enclosure (box " + std::to_string(k) + ")",
+          add(IssueKind::Path, c, -1, 0,
+              "path: " + id(c) + "'s path does not start outside the enclosure (box " + std::to_string(k) +
+                  ")",
               "its path does not start outside the enclosure");
           break;
         }
@@ -365,15 +392,18 @@ private:
           for (const auto& m : mountsAll) {
             double o = overlap(sw, sb, m.shape, m.bounds);
             if (o > 0) {
-              add(IssueKind::Insertion, c, m.owner, o, "assembly: " + name + " hits " + m.name + " by " + mm(o),
-                  m.owner == c ? "blocked during insertion by its own mount" : "blocked during insertion by the mount of " + id(m.owner));
+              add(IssueKind::Insertion, c, m.owner, o,
+                  "assembly: " + name + " hits " + m.name + " by " + mm(o),
+                  m.owner == c ? "blocked during insertion by its own mount"
+                               : "blocked during insertion by the mount of " + id(m.owner));
               locate(int(g), int(k), -1, true);
             }
           }
           for (const auto& s : done) {
             double o = overlap(sw, sb, s.shape, s.bounds);
             if (o > 0) {
-              add(IssueKind::Insertion, c, s.owner, o, "assembly: " + name + " hits " + s.name + " by " + mm(o),
+              add(IssueKind::Insertion, c, s.owner, o,
+                  "assembly: " + name + " hits " + s.name + " by " + mm(o),
                   "blocked during insertion by " + id(s.owner));
               locate(int(g), int(k), -1, false);
             }
@@ -389,7 +419,8 @@ private:
         for (size_t w = 0; w < walls.size(); ++w) {
           double o = overlap(sw, sb, walls[w], enc.walls()[w].solid.bounds);
           if (o > 0) {
-            add(IssueKind::Fastener, c, -1, o, "assembly: " + name + " hits a wall by " + mm(o), screw + " hits the wall");
+            add(IssueKind::Fastener, c, -1, o, "assembly: " + name + " hits a wall by " + mm(o),
+                screw + " hits the wall");
             locate(-1, -1, int(k), false);
             break;
           }
@@ -408,11 +439,13 @@ private:
           double o = overlap(sw, sb, s.shape, s.bounds);
           if (o > 0) {
             add(IssueKind::Fastener, c, s.owner, o, "assembly: " + name + " hits " + s.name + " by " + mm(o),
-                s.owner == c ? screw + " is blocked by another of its screws" : screw + " is blocked by " + id(s.owner));
+                s.owner == c ? screw + " is blocked by another of its screws"
+                             : screw + " is blocked by " + id(s.owner));
             locate(-1, -1, int(k), false);
           }
         }
-        done.push_back({P.fasteners[k].capsule, P.fasteners[k].capsule.bounds(), c, id(c) + " fastener " + std::to_string(k), false});
+        done.push_back({P.fasteners[k].capsule, P.fasteners[k].capsule.bounds(), c,
+                        id(c) + " fastener " + std::to_string(k), false});
       }
     }
   }

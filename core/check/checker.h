@@ -28,9 +28,9 @@ const char* issueKindName(IssueKind k);
 
 struct Infeasibility {
   IssueKind kind = IssueKind::Layout;
-  int component = -1; // the part that is infeasible
-  int other = -1;     // the part it conflicts with; -1 for walls, the enclosure or none
-  double amount = 0;  // penetration depth or excess in mm, when it applies
+  int component = -1;  // the part that is infeasible
+  int other = -1;      // the part it conflicts with; -1 for walls, the enclosure or none
+  double amount = 0;   // penetration depth or excess in mm, when it applies
   std::string message; // the full line, as `check` prints it
   std::string reason;  // short, for a tooltip: "blocked during insertion by battery"
   // Where an Insertion or Fastener issue collides, so the GUI can draw the very shape the checker

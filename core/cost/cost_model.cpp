@@ -17,7 +17,8 @@ CostModel::CostModel(const Device& device, const CostOptions& opt)
 
 void CostModel::place(int c, const ComponentState& cs, PlacedComponent& out) const {
   ComponentMount mount = buildMount(device_, c, cs.position, cs.rotation, cs.mountChoice, opt_.mount);
-  placeComponent(device_, c, cs.position, cs.rotation, buildPath(device_, c, cs, opt_.path), std::move(mount), out);
+  placeComponent(device_, c, cs.position, cs.rotation, buildPath(device_, c, cs, opt_.path), std::move(mount),
+                 out);
 }
 
 double CostModel::shapeCost(const Shape& a, const Aabb& aBounds, const Shape& b, const Aabb& bBounds,
@@ -52,8 +53,8 @@ TermValue CostModel::selfTerm(const PlacedComponent& p) const {
     Vec3 c = p.boxes[i].center(), h = 0.5 * p.boxes[i].size();
     for (size_t f = 0; f < faces.size(); ++f) {
       const Vec3& n = faces[f].normal;
-      double slack = enc.innerOffset(f) - (n.dot(c) + std::abs(n.x()) * h.x() + std::abs(n.y()) * h.y() +
-                                           std::abs(n.z()) * h.z());
+      double slack = enc.innerOffset(f) -
+                     (n.dot(c) + std::abs(n.x()) * h.x() + std::abs(n.y()) * h.y() + std::abs(n.z()) * h.z());
       if (slack < eps) t.add(cost_(slack), -slack);
     }
   }
@@ -198,7 +199,8 @@ double CostCache::update(const DesignState& state, const std::vector<int>& chang
     if (!active_[size_t(a)]) continue;
     for (int b = a + 1; b < n_; ++b) {
       if (!active_[size_t(b)]) continue;
-      bool flipped = orderChanged && ((oldRank[size_t(a)] < oldRank[size_t(b)]) != (rank_[size_t(a)] < rank_[size_t(b)]));
+      bool flipped = orderChanged &&
+                     ((oldRank[size_t(a)] < oldRank[size_t(b)]) != (rank_[size_t(a)] < rank_[size_t(b)]));
       if (!isChanged[size_t(a)] && !isChanged[size_t(b)] && !flipped) continue;
       undo_.push_back({a * n_ + b, pair(a, b)});
       pair(a, b) = evalPair(a, b);
@@ -215,7 +217,8 @@ void CostCache::rollback() {
     else
       self_[size_t(-1 - it->index)] = it->value;
   }
-  for (auto it = undoPlaced_.rbegin(); it != undoPlaced_.rend(); ++it) std::swap(placed_[size_t(it->first)], it->second);
+  for (auto it = undoPlaced_.rbegin(); it != undoPlaced_.rend(); ++it)
+    std::swap(placed_[size_t(it->first)], it->second);
   if (!undoRank_.empty()) rank_ = undoRank_;
   total_ = undoTotal_;
   commit();

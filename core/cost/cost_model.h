@@ -59,7 +59,8 @@ public:
   TermValue pairTerm(const PlacedComponent& earlier, const PlacedComponent& later) const;
 
 private:
-  double shapeCost(const Shape& a, const Aabb& aBounds, const Shape& b, const Aabb& bBounds, TermValue& t) const;
+  double shapeCost(const Shape& a, const Aabb& aBounds, const Shape& b, const Aabb& bBounds,
+                   TermValue& t) const;
   double contactCost(const Shape& a, const Shape& b, TermValue& t) const;
 
   const Device& device_;
@@ -82,7 +83,11 @@ public:
   // After `state` changed for `changed` components (and, when orderChanged, its order), updates
   // the terms. Returns the new total. A rollback() restores the cache to before the update.
   double update(const DesignState& state, const std::vector<int>& changed, bool orderChanged);
-  void commit() { undo_.clear(); undoPlaced_.clear(); undoRank_.clear(); }
+  void commit() {
+    undo_.clear();
+    undoPlaced_.clear();
+    undoRank_.clear();
+  }
   void rollback();
 
   double total() const { return total_; }

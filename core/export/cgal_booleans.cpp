@@ -104,8 +104,9 @@ Result<TriangleMesh> evaluateBooleans(const TriangleMesh& start, const std::vect
                                       : PMP::corefine_and_compute_difference(acc, operand, acc);
       if (!ok)
         return Status::error(ErrorKind::Internal,
-                             "CGAL: " + stage + " would leave a non-manifold edge or vertex (two solids touching "
-                             "along an edge or at a point); nudge the part or the mount");
+                             "CGAL: " + stage +
+                                 " would leave a non-manifold edge or vertex (two solids touching "
+                                 "along an edge or at a point); nudge the part or the mount");
       makeExact(acc);
       if (afterStep && !afterStep(i)) return Status::error(ErrorKind::Cancelled, "export cancelled");
     }

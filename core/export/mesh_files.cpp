@@ -131,7 +131,8 @@ Result<TriangleMesh> readBinaryStl(const std::string& path) {
   if (s.size() < 84) return Status::badInput("'" + path + "': too short for a binary STL");
   uint32_t n = getU32(s, 80);
   if (s.size() != 84 + size_t(n) * 50)
-    return Status::badInput("'" + path + "': size does not match its " + std::to_string(n) + " triangles (not binary STL?)");
+    return Status::badInput("'" + path + "': size does not match its " + std::to_string(n) +
+                            " triangles (not binary STL?)");
   TriangleMesh m;
   std::map<std::tuple<float, float, float>, int> index;
   m.triangles.reserve(n);
@@ -228,11 +229,16 @@ std::string num(double v) {
 std::string xmlEscape(const std::string& s) {
   std::string r;
   for (char c : s) {
-    if (c == '&') r += "&amp;";
-    else if (c == '<') r += "&lt;";
-    else if (c == '>') r += "&gt;";
-    else if (c == '"') r += "&quot;";
-    else r += c;
+    if (c == '&')
+      r += "&amp;";
+    else if (c == '<')
+      r += "&lt;";
+    else if (c == '>')
+      r += "&gt;";
+    else if (c == '"')
+      r += "&quot;";
+    else
+      r += c;
   }
   return r;
 }
@@ -253,24 +259,28 @@ std::string threeMf(const std::vector<ThreeMfObject>& objects) {
       model += "     <vertex x=\"" + num(v.x()) + "\" y=\"" + num(v.y()) + "\" z=\"" + num(v.z()) + "\"/>\n";
     model += "    </vertices>\n    <triangles>\n";
     for (const auto& t : o.mesh.triangles)
-      model += "     <triangle v1=\"" + std::to_string(t[0]) + "\" v2=\"" + std::to_string(t[1]) + "\" v3=\"" +
-               std::to_string(t[2]) + "\"/>\n";
+      model += "     <triangle v1=\"" + std::to_string(t[0]) + "\" v2=\"" + std::to_string(t[1]) +
+               "\" v3=\"" + std::to_string(t[2]) + "\"/>\n";
     model += "    </triangles>\n   </mesh>\n  </object>\n";
   }
   model += " </resources>\n <build>\n";
-  for (size_t i = 0; i < objects.size(); ++i) model += "  <item objectid=\"" + std::to_string(i + 1) + "\"/>\n";
+  for (size_t i = 0; i < objects.size(); ++i)
+    model += "  <item objectid=\"" + std::to_string(i + 1) + "\"/>\n";
   model += " </build>\n</model>\n";
 
   std::string types = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
                       "<Types xmlns=\"http://schemas.openxmlformats.org/package/2006/content-types\">\n"
-                      " <Default Extension=\"rels\" ContentType=\"application/vnd.openxmlformats-package.relationships+xml\"/>\n"
-                      " <Default Extension=\"model\" ContentType=\"application/vnd.ms-package.3dmanufacturing-3dmodel+xml\"/>\n"
+                      " <Default Extension=\"rels\" "
+                      "ContentType=\"application/vnd.openxmlformats-package.relationships+xml\"/>\n"
+                      " <Default Extension=\"model\" "
+                      "ContentType=\"application/vnd.ms-package.3dmanufacturing-3dmodel+xml\"/>\n"
                       "</Types>\n";
-  std::string rels = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-                     "<Relationships xmlns=\"http://schemas.openxmlformats.org/package/2006/relationships\">\n"
-                     " <Relationship Target=\"/3D/3dmodel.model\" Id=\"rel0\" "
-                     "Type=\"http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel\"/>\n"
-                     "</Relationships>\n";
+  std::string rels =
+      "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+      "<Relationships xmlns=\"http://schemas.openxmlformats.org/package/2006/relationships\">\n"
+      " <Relationship Target=\"/3D/3dmodel.model\" Id=\"rel0\" "
+      "Type=\"http://schemas.microsoft.com/3dmanufacturing/2013/01/3dmodel\"/>\n"
+      "</Relationships>\n";
   return zipStored({{"[Content_Types].xml", types}, {"_rels/.rels", rels}, {"3D/3dmodel.model", model}});
 }
 

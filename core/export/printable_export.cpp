@@ -6,8 +6,8 @@
 #include "core/check/checker.h"
 #include "core/export/mesh_booleans.h"
 #include "core/geometry/signed_distance.h"
-#include "core/model/placed_geometry.h"
 #include "core/io/file_io.h"
+#include "core/model/placed_geometry.h"
 #include "core/optim/cancel_token.h"
 
 #include <Eigen/Dense>
@@ -17,10 +17,10 @@
 #include <cmath>
 #include <filesystem>
 #include <map>
-#include <tuple>
 #include <optional>
 #include <sstream>
 #include <system_error>
+#include <tuple>
 
 namespace mw {
 namespace {
@@ -213,7 +213,8 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
   // ---- The design must place every component once, with an axis rotation.
   std::vector<const Placement*> placed(nc, nullptr);
   for (const auto& p : design.placements) {
-    if (p.component < 0 || size_t(p.component) >= nc) return Status::badInput("design: a placement names no component of the device");
+    if (p.component < 0 || size_t(p.component) >= nc)
+      return Status::badInput("design: a placement names no component of the device");
     if (placed[size_t(p.component)])
       return Status::badInput("design: component " + quoted(device, p.component) + " is placed twice");
     if (p.rotation < 0)
@@ -226,10 +227,12 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
   if (opt.requireValidDesign) {
     CheckReport rep = checkDesign(device, design);
     if (!rep.valid())
-      return Status::badInput("the design is not valid (" + std::to_string(rep.issues.size()) + " violation(s), first: " +
-                              rep.issues.front().message + "); run 'mountwise check', or export anyway with --force");
+      return Status::badInput("the design is not valid (" + std::to_string(rep.issues.size()) +
+                              " violation(s), first: " + rep.issues.front().message +
+                              "); run 'mountwise check', or export anyway with --force");
   }
-  if (!(opt.pilotFactor > 0 && opt.pilotFactor < 1)) return Status::badInput("export: the pilot factor must be in (0, 1)");
+  if (!(opt.pilotFactor > 0 && opt.pilotFactor < 1))
+    return Status::badInput("export: the pilot factor must be in (0, 1)");
   if (!(opt.portClearance >= 0)) return Status::badInput("export: the port clearance must not be negative");
   if (opt.holeSegments < 6) return Status::badInput("export: holes need at least 6 segments");
 
@@ -248,8 +251,8 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
       }
     for (size_t j = 0; j < i; ++j)
       if (lidFace[j] == lidFace[i]) {
-        res.warnings.push_back("lids[" + std::to_string(i) + "] names the same face as lids[" + std::to_string(j) +
-                               "]; one plate is exported for both");
+        res.warnings.push_back("lids[" + std::to_string(i) + "] names the same face as lids[" +
+                               std::to_string(j) + "]; one plate is exported for both");
         lidFace[i] = -1;
       }
   }
@@ -270,7 +273,8 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
   encl.body.start = ExportOperand{"the hull", enc.hull(), -1};
   encl.body.hollow.push_back(ExportOperand{"the inner volume, open at the lids", *hollow, -1});
   std::vector<ExportOperand> lidCutters;
-  if (enc.mainLid() >= 0) encl.body.printRotation = rotationTaking(faces[size_t(enc.mainLid())].normal, Vec3(0, 0, 1));
+  if (enc.mainLid() >= 0)
+    encl.body.printRotation = rotationTaking(faces[size_t(enc.mainLid())].normal, Vec3(0, 0, 1));
 
   std::vector<BodyPlan> lids;
   std::vector<int> lidOfPlan;
@@ -288,7 +292,8 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
     }
     Halfspaces cut = boxPlanes(hb.inflated(5.0));
     cut.add(-faces[size_t(f)].normal, -(faces[size_t(f)].offset - t));
-    if (auto c = solidOf(cut)) lidCutters.push_back(ExportOperand{"the room of lids[" + std::to_string(i) + "]", *c, -1});
+    if (auto c = solidOf(cut))
+      lidCutters.push_back(ExportOperand{"the room of lids[" + std::to_string(i) + "]", *c, -1});
     BodyPlan lp;
     lp.body.name = "lid_" + std::to_string(i);
     lp.body.start = ExportOperand{"the plate of lids[" + std::to_string(i) + "]", *slab, -1};
@@ -312,7 +317,8 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
     const Component& comp = device.components[c];
     const auto& pieces = c < design.mounts.size() ? design.mounts[c].pieces : std::vector<MountPiece>{};
     if (comp.mount && pieces.empty())
-      res.warnings.push_back("component " + quoted(device, int(c)) + " needs a mount but the design has none");
+      res.warnings.push_back("component " + quoted(device, int(c)) +
+                             " needs a mount but the design has none");
     for (size_t k = 0; k < pieces.size(); ++k) {
       Halfspaces h = planesOf(pieces[k].solid);
       for (auto& d : h.d) d += kFuseOverlap;
@@ -337,13 +343,15 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
       double extra = opt.pilotExtraDepth;
       for (size_t g = 0; g < faces.size() && extra > 0; ++g) { // keep the bottom in the inner volume
         double nu = faces[g].normal.dot(f.dir);
-        if (nu > 1e-12) extra = std::min(extra, (enc.innerOffset(g) - f.radius - faces[g].normal.dot(f.tip)) / nu);
+        if (nu > 1e-12)
+          extra = std::min(extra, (enc.innerOffset(g) - f.radius - faces[g].normal.dot(f.tip)) / nu);
       }
       extra = std::max(0.0, extra);
       auto hole = roundPrism(f.head, f.tip + extra * f.dir, opt.pilotFactor * f.radius, opt.holeSegments);
       if (!hole) continue;
-      encl.body.removed.push_back(ExportOperand{
-          "pilot hole of " + quoted(device, int(c)) + " screw " + std::to_string(k + 1), std::move(*hole), int(c)});
+      encl.body.removed.push_back(
+          ExportOperand{"pilot hole of " + quoted(device, int(c)) + " screw " + std::to_string(k + 1),
+                        std::move(*hole), int(c)});
     }
   }
 
@@ -403,7 +411,8 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
       if (std::abs(n.dot(v) - top) > eps) continue;
       std::vector<int> active;
       for (size_t g = 0; g < faces.size(); ++g)
-        if (int(g) != f && std::abs(faces[g].normal.dot(v) - (faces[g].offset - t)) < eps) active.push_back(int(g));
+        if (int(g) != f && std::abs(faces[g].normal.dot(v) - (faces[g].offset - t)) < eps)
+          active.push_back(int(g));
       if (active.size() != 2 || faces[size_t(active[0])].isLid || faces[size_t(active[1])].isLid) continue;
       // The walls' directions within the lid plane, and their lines at the rim.
       Vec3 m[2];
@@ -438,7 +447,8 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
         bool clear = true;
         for (size_t c = 0; c < nc && clear; ++c) {
           const PlacedComponent& pc = parts[c];
-          for (size_t b = 0; b < pc.boxes.size() && clear; ++b) clear = !overlapsBeyond(bs, pc.boxShape(b), 0.05);
+          for (size_t b = 0; b < pc.boxes.size() && clear; ++b)
+            clear = !overlapsBeyond(bs, pc.boxShape(b), 0.05);
           for (const auto& sw : pc.sweeps)
             if (clear) clear = !overlapsBeyond(bs, sw, 0.05);
           for (const auto& pf : pc.fasteners)
@@ -446,8 +456,8 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
         }
         if (!clear) continue;
         double pilotDepth = L - 1.0;
-        auto pilot = roundPrism(axisTop + 1.0 * n, axisTop - pilotDepth * n, opt.pilotFactor * opt.lidScrewRadius,
-                                opt.holeSegments);
+        auto pilot = roundPrism(axisTop + 1.0 * n, axisTop - pilotDepth * n,
+                                opt.pilotFactor * opt.lidScrewRadius, opt.holeSegments);
         auto through = roundPrism(axisTop + (t + 1.0) * n, axisTop - 1.0 * n,
                                   opt.lidScrewRadius + opt.lidHoleClearance, opt.holeSegments);
         if (!pilot || !through) continue;
@@ -488,7 +498,8 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
     if (opt.progress) opt.progress(total ? double(done) / double(total) : 1.0, stage);
   };
   for (auto& p : plans) {
-    if (opt.cancel && !opt.cancel->checkpoint()) return Status::error(ErrorKind::Cancelled, "export cancelled");
+    if (opt.cancel && !opt.cancel->checkpoint())
+      return Status::error(ErrorKind::Cancelled, "export cancelled");
     report("building " + p.body.name);
     auto mesh = exportdetail::evaluateBooleans(operandMesh(p.body.start.solid), p.steps, [&](size_t i) {
       ++done;
@@ -500,10 +511,12 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
     p.body.mesh = roundToFloat(mesh.value());
     p.body.volume = p.body.mesh.volume();
     p.body.pieces = p.body.mesh.connectedPieces();
-    if (p.body.mesh.empty()) return Status::error(ErrorKind::Internal, "export: " + p.body.name + " came out empty");
+    if (p.body.mesh.empty())
+      return Status::error(ErrorKind::Internal, "export: " + p.body.name + " came out empty");
     if (p.body.pieces > 1)
-      res.warnings.push_back(p.body.name + " has " + std::to_string(p.body.pieces) +
-                             " separate pieces: a mount piece does not reach a wall, or a cut splits the body");
+      res.warnings.push_back(
+          p.body.name + " has " + std::to_string(p.body.pieces) +
+          " separate pieces: a mount piece does not reach a wall, or a cut splits the body");
     res.bodies.push_back(std::move(p.body));
   }
   report("done");
@@ -515,7 +528,8 @@ Status writePrintable(ExportResult& result, const std::string& dir, const Export
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) return Status::error(ErrorKind::Io, "cannot create '" + dir + "': " + ec.message());
-  if (!std::filesystem::is_directory(dir, ec)) return Status::error(ErrorKind::Io, "'" + dir + "' is not a directory");
+  if (!std::filesystem::is_directory(dir, ec))
+    return Status::error(ErrorKind::Io, "'" + dir + "' is not a directory");
   result.files.clear();
   std::vector<ThreeMfObject> objects;
   double cursor = 0.0;
@@ -533,7 +547,8 @@ Status writePrintable(ExportResult& result, const std::string& dir, const Export
     Mat3 turn = b.printRotation;
     Aabb rb;
     for (const auto& v : o.mesh.vertices) rb.extend(turn * v);
-    if (rb.size().x() > rb.size().y()) turn = Eigen::AngleAxisd(kPi / 2, Vec3::UnitZ()).toRotationMatrix() * turn;
+    if (rb.size().x() > rb.size().y())
+      turn = Eigen::AngleAxisd(kPi / 2, Vec3::UnitZ()).toRotationMatrix() * turn;
     for (auto& v : o.mesh.vertices) v = turn * v;
     Aabb bb = o.mesh.bounds();
     Vec3 shift(10.0 + cursor - bb.lo.x(), 10.0 - bb.lo.y(), -bb.lo.z());

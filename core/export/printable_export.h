@@ -44,15 +44,15 @@ TriangleMesh meshOf(const ConvexHull& hull);
 
 // What CGAL says about a mesh (core/export/cgal_booleans.cpp).
 struct MeshCheck {
-  bool manifold = false;        // every edge has exactly two faces, every vertex one fan
-  bool closed = false;          // CGAL::is_closed
-  bool selfIntersects = true;   // PMP::does_self_intersect
-  bool outward = false;         // PMP::is_outward_oriented
-  bool boundsVolume = false;    // PMP::does_bound_a_volume
-  double volume = 0.0;          // PMP::volume (0 unless closed)
+  bool manifold = false;      // every edge has exactly two faces, every vertex one fan
+  bool closed = false;        // CGAL::is_closed
+  bool selfIntersects = true; // PMP::does_self_intersect
+  bool outward = false;       // PMP::is_outward_oriented
+  bool boundsVolume = false;  // PMP::does_bound_a_volume
+  double volume = 0.0;        // PMP::volume (0 unless closed)
   size_t triangles = 0;
-  int pieces = 0;               // connected components
-  std::string problem;          // empty when all of the above are as a printer wants them
+  int pieces = 0;      // connected components
+  std::string problem; // empty when all of the above are as a printer wants them
   bool ok() const { return problem.empty(); }
 };
 MeshCheck checkMesh(const TriangleMesh& mesh);
@@ -69,9 +69,9 @@ struct ExportOptions {
   double portClearance = 0.5;
   // Lid screws: a boss in every corner of the opening between two solid walls (where no part,
   // insertion path or screw is in the way), a through hole in the lid, a pilot hole in the boss.
-  double lidScrewRadius = 1.5;       // M3
-  double lidHoleClearance = 0.2;     // through-hole radius = screw radius + this
-  double bossWidth = 6.0;            // distance from each wall the boss covers (mm)
+  double lidScrewRadius = 1.5;                        // M3
+  double lidHoleClearance = 0.2;                      // through-hole radius = screw radius + this
+  double bossWidth = 6.0;                             // distance from each wall the boss covers (mm)
   std::vector<double> bossLengths = {12.0, 9.0, 6.0}; // longest that fits is taken
   // Refuse a design that `mountwise check` rejects (the CLI's --force turns this off).
   bool requireValidDesign = true;
@@ -93,18 +93,18 @@ struct ExportOperand {
 };
 
 struct LidScrew {
-  int lid = -1;       // index into the device's "lids"
-  Vec3 axisTop;       // where the axis meets the lid's inner plane (top of the boss)
-  Vec3 dir;           // insertion direction (into the enclosure)
+  int lid = -1; // index into the device's "lids"
+  Vec3 axisTop; // where the axis meets the lid's inner plane (top of the boss)
+  Vec3 dir;     // insertion direction (into the enclosure)
   double bossLength = 0.0;
   double pilotDepth = 0.0; // below the boss top
 };
 
 struct ExportBody {
-  std::string name;   // "enclosure", "lid_0", ...
+  std::string name; // "enclosure", "lid_0", ...
   TriangleMesh mesh;
-  double volume = 0.0;  // mm^3
-  int pieces = 0;       // edge-connected pieces (1 for a printable body)
+  double volume = 0.0; // mm^3
+  int pieces = 0;      // edge-connected pieces (1 for a printable body)
   // How it was built: ((start - hollow) + added) - removed, every operand convex. Added operands
   // lie inside `start`; operands in one list may overlap each other.
   ExportOperand start;
@@ -124,7 +124,8 @@ struct ExportResult {
 // Builds the bodies. Fails with ErrorKind::BadInput for a design that does not fit the device
 // (a component missing or placed twice, a rotation that is not an axis rotation, an invalid
 // design when requireValidDesign), ErrorKind::Internal when a CGAL boolean fails.
-Result<ExportResult> buildPrintable(const Device& device, const Design& design, const ExportOptions& opt = {});
+Result<ExportResult> buildPrintable(const Device& device, const Design& design,
+                                    const ExportOptions& opt = {});
 
 // Writes enclosure.stl, lid_K.stl (and print.3mf) into `dir` (created if missing); fills files.
 Status writePrintable(ExportResult& result, const std::string& dir, const ExportOptions& opt = {});

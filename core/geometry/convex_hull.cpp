@@ -266,17 +266,20 @@ Status initialSimplex(const std::vector<Vec3>& p, double eps, int out[4]) {
     const double d = std::abs(nrm.dot(p[i] - p[i0]));
     if (d > best) best = d, i3 = i;
   }
-  if (i3 < 0 || best <= eps) return Status::badInput("convex hull: the points are coplanar (the hull is flat)");
+  if (i3 < 0 || best <= eps)
+    return Status::badInput("convex hull: the points are coplanar (the hull is flat)");
   out[0] = i0, out[1] = i1, out[2] = i2, out[3] = i3;
   return Status::ok();
 }
 
 Result<ConvexHull> hullOf(const std::vector<Vec3>& points, const ConvexHullOptions& opt, bool mayRebuild) {
   if (points.size() < 4)
-    return Status::badInput("convex hull needs at least 4 points (got " + std::to_string(points.size()) + ")");
+    return Status::badInput("convex hull needs at least 4 points (got " + std::to_string(points.size()) +
+                            ")");
   Aabb box;
   for (size_t i = 0; i < points.size(); ++i) {
-    if (!isFinite(points[i])) return Status::badInput("convex hull: point " + std::to_string(i) + " is not finite");
+    if (!isFinite(points[i]))
+      return Status::badInput("convex hull: point " + std::to_string(i) + " is not finite");
     box.extend(points[i]);
   }
   const double diag = box.size().norm();
@@ -365,8 +368,10 @@ Result<ConvexHull> hullOf(const std::vector<Vec3>& points, const ConvexHullOptio
       auto& a = it->second;
       const int pl = out.trianglePlane[t];
       if (a[0] == pl || a[1] == pl || a[2] == pl) continue;
-      if (a[1] < 0) a[1] = pl;
-      else if (a[2] < 0) a[2] = pl;
+      if (a[1] < 0)
+        a[1] = pl;
+      else if (a[2] < 0)
+        a[2] = pl;
     }
   std::sort(order.begin(), order.end());
   std::vector<int> trueVerts;
@@ -403,7 +408,8 @@ Result<ConvexHull> hullOf(const std::vector<Vec3>& points, const ConvexHullOptio
 // max t s.t. n_i . x + t <= d_i (unit n_i), t <= tCap. Dense tableau simplex with Bland's rule.
 // x is split as x = u - w (u, w >= 0) and t = s - M with M large enough that the origin is
 // feasible, so no phase 1 is needed. Returns false if it did not converge.
-bool chebyshevCentre(const std::vector<Vec3>& n, const std::vector<double>& d, double tCap, Vec3& x, double& t) {
+bool chebyshevCentre(const std::vector<Vec3>& n, const std::vector<double>& d, double tCap, Vec3& x,
+                     double& t) {
   const int m = int(n.size());
   double M = 1.0;
   for (double di : d) M = std::max(M, 1.0 - di);
@@ -445,7 +451,8 @@ bool chebyshevCentre(const std::vector<Vec3>& n, const std::vector<double>& d, d
       const double a = at(r, enter);
       if (a > tol) {
         const double ratio = at(r, cols - 1) / a;
-        if (ratio < bestRatio - 1e-15 || (ratio <= bestRatio + 1e-15 && leave >= 0 && basis[r] < basis[leave])) {
+        if (ratio < bestRatio - 1e-15 ||
+            (ratio <= bestRatio + 1e-15 && leave >= 0 && basis[r] < basis[leave])) {
           bestRatio = ratio;
           leave = r;
         }
@@ -501,7 +508,8 @@ std::vector<Vec3> mergeNearDuplicates(const std::vector<Vec3>& q, double rel) {
   const int m = int(q.size());
   std::vector<int> order(m);
   for (int i = 0; i < m; ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return q[a].squaredNorm() > q[b].squaredNorm(); });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return q[a].squaredNorm() > q[b].squaredNorm(); });
   // Points that close have directions within 2 rel: bucket the directions in cells of that side.
   const double cell = 2 * rel;
   using Cell = std::array<std::int64_t, 3>;
@@ -575,8 +583,10 @@ Result<ConvexHull> intersectHalfspaces(const std::vector<Vec3>& normals, const s
   } else {
     double t = 0;
     if (chebyshevCentre(n, d, 1e6 * scale, c, t)) {
-      if (t < -tol) return Status::badInput("half-space intersection: the half-spaces have no common point (empty)");
-      if (t <= tol) return Status::badInput("half-space intersection: the common region is flat (no interior)");
+      if (t < -tol)
+        return Status::badInput("half-space intersection: the half-spaces have no common point (empty)");
+      if (t <= tol)
+        return Status::badInput("half-space intersection: the common region is flat (no interior)");
       haveCentre = slack(c) > tol;
     }
   }
@@ -601,13 +611,16 @@ Result<ConvexHull> intersectHalfspaces(const std::vector<Vec3>& normals, const s
   dual = mergeNearDuplicates(dual, std::max(1e-6, opt.relativeTolerance));
   auto dh = convexHull(dual, opt);
   // A flat dual (e.g. planes through one apex) cannot hold the origin inside: the region is open.
-  if (!dh) return Status::badInput("half-space intersection: the half-spaces do not bound a finite region (unbounded)");
+  if (!dh)
+    return Status::badInput(
+        "half-space intersection: the half-spaces do not bound a finite region (unbounded)");
   std::vector<Vec3> verts;
   verts.reserve(dh->planeNormals.size());
   for (size_t k = 0; k < dh->planeNormals.size(); ++k) {
     const double off = dh->planeOffsets[k];
     if (!(off > dtol))
-      return Status::badInput("half-space intersection: the half-spaces do not bound a finite region (unbounded)");
+      return Status::badInput(
+          "half-space intersection: the half-spaces do not bound a finite region (unbounded)");
     verts.push_back(c + dh->planeNormals[k] / off);
   }
   auto h = convexHull(verts, opt);

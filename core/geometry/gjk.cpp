@@ -141,9 +141,15 @@ double gjkCoreDistance(const GjkCore& a, const GjkCore& b, double cap, const Vec
     Vec3 nv;
     bool inside = false;
     switch (cur.n) {
-    case 2: nv = s1d(cur.p[0], cur.p[1], s); break;
-    case 3: nv = s2d(cur.p[0], cur.p[1], cur.p[2], s); break;
-    default: nv = s3d(cur.p[0], cur.p[1], cur.p[2], cur.p[3], s, inside); break;
+    case 2:
+      nv = s1d(cur.p[0], cur.p[1], s);
+      break;
+    case 3:
+      nv = s2d(cur.p[0], cur.p[1], cur.p[2], s);
+      break;
+    default:
+      nv = s3d(cur.p[0], cur.p[1], cur.p[2], cur.p[3], s, inside);
+      break;
     }
     if (inside) return 0.0;
     const double nvv = nv.squaredNorm();

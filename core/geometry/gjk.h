@@ -18,13 +18,21 @@ struct GjkCore {
   static GjkCore of(const Shape& s) {
     GjkCore c;
     switch (s.kind) {
-    case ShapeKind::Box: c.lo = s.box.lo, c.hi = s.box.hi; break;
-    case ShapeKind::SweptBox: c.lo = s.box.lo, c.hi = s.box.hi, c.g = s.sweep; break;
-    case ShapeKind::Capsule: c.lo = c.hi = s.a, c.g = s.b - s.a, c.hasAxes = false, c.radius = s.radius; break;
+    case ShapeKind::Box:
+      c.lo = s.box.lo, c.hi = s.box.hi;
+      break;
+    case ShapeKind::SweptBox:
+      c.lo = s.box.lo, c.hi = s.box.hi, c.g = s.sweep;
+      break;
+    case ShapeKind::Capsule:
+      c.lo = c.hi = s.a, c.g = s.b - s.a, c.hasAxes = false, c.radius = s.radius;
+      break;
     case ShapeKind::Polytope:
       MW_ASSERT(s.poly, "Polytope shape without a polytope");
-      if (s.poly->isAabb) c.lo = s.poly->bounds.lo, c.hi = s.poly->bounds.hi;
-      else c.poly = s.poly;
+      if (s.poly->isAabb)
+        c.lo = s.poly->bounds.lo, c.hi = s.poly->bounds.hi;
+      else
+        c.poly = s.poly;
       break;
     }
     const double gn = c.g.norm();
@@ -57,8 +65,10 @@ struct GjkCore {
     }
     if (hasG) {
       const double s = u.dot(g);
-      if (s > 0) mx += s;
-      else mn += s;
+      if (s > 0)
+        mx += s;
+      else
+        mn += s;
     }
   }
   Vec3 support(const Vec3& d) const {

@@ -56,8 +56,10 @@ bool equalsItsBounds(const std::vector<Vec3>& verts, const Aabb& b) {
   for (const Vec3& v : verts) {
     int code = 0;
     for (int k = 0; k < 3; ++k) {
-      if (std::abs(v[k] - b.hi[k]) <= tol) code |= 1 << k;
-      else if (std::abs(v[k] - b.lo[k]) > tol) return false;
+      if (std::abs(v[k] - b.hi[k]) <= tol)
+        code |= 1 << k;
+      else if (std::abs(v[k] - b.lo[k]) > tol)
+        return false;
     }
     seen[code] = true;
   }
@@ -136,7 +138,8 @@ void Polytope::cacheBoxAxes() {
   std::vector<uint8_t> crosses(edgeDirs.size(), 0);
   for (const Edge& e : edges)
     for (int k = 0; k < 3; ++k)
-      if (faceNormals[size_t(e.face0)][k] * faceNormals[size_t(e.face1)][k] <= 1e-12) crosses[size_t(e.dir)] |= uint8_t(1 << k);
+      if (faceNormals[size_t(e.face0)][k] * faceNormals[size_t(e.face1)][k] <= 1e-12)
+        crosses[size_t(e.dir)] |= uint8_t(1 << k);
   for (size_t i = 0; i < edgeDirs.size(); ++i)
     for (int k = 0; k < 3; ++k) {
       if (!(crosses[i] & (1 << k))) continue;
@@ -163,7 +166,8 @@ double Polytope::volume() const {
 
 double Polytope::planeExcess(const Vec3& p) const {
   double worst = -kInf;
-  for (size_t k = 0; k < faceNormals.size(); ++k) worst = std::max(worst, faceNormals[k].dot(p) - faceOffsets[k]);
+  for (size_t k = 0; k < faceNormals.size(); ++k)
+    worst = std::max(worst, faceNormals[k].dot(p) - faceOffsets[k]);
   return worst;
 }
 

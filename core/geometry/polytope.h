@@ -18,7 +18,7 @@ struct Polytope {
   std::vector<double> faceOffsets; // faceNormals[k] . x <= faceOffsets[k] inside
   std::vector<Vec3> edgeDirs;      // unit directions of the distinct edge lines (u and -u count once)
   Aabb bounds;
-  bool isAabb = false;             // true when it equals `bounds`: kernels take the box fast path
+  bool isAabb = false; // true when it equals `bounds`: kernels take the box fast path
   // The edges themselves (not only their directions): direction index into edgeDirs, end vertices,
   // and the two faces joined, whose normals bound the edge's arc on the Gauss map. An edge pair
   // gives a facet of the Minkowski difference only where the arcs cross; the kernels skip the other
@@ -30,8 +30,8 @@ struct Polytope {
   // The axes edgeDirs[i] x e_k whose arcs cross the great circle normal to e_k: the only edge-edge
   // facets against any axis-aligned box (or box (+) segments, whose e_k edges cover that circle).
   // With the polytope's extent along each, centre relative to vertices[0] (translating every vertex,
-  // with faceOffsets and bounds, keeps it valid). Used when boxAxesReady (set by fromPoints / fromAabb / cacheBoxAxes(), and
-  // only with `edges`).
+  // with faceOffsets and bounds, keeps it valid). Used when boxAxesReady (set by fromPoints / fromAabb /
+  // cacheBoxAxes(), and only with `edges`).
   struct BoxAxis {
     Vec3 u;
     double centre, halfWidth;

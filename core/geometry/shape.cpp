@@ -4,11 +4,15 @@ namespace mw {
 
 Aabb Shape::bounds() const {
   switch (kind) {
-  case ShapeKind::Box: return box;
+  case ShapeKind::Box:
+    return box;
   case ShapeKind::SweptBox:
     return Aabb(box.lo + sweep.cwiseMin(Vec3::Zero()), box.hi + sweep.cwiseMax(Vec3::Zero()));
-  case ShapeKind::Capsule: return Aabb(a.cwiseMin(b).array() - radius, a.cwiseMax(b).array() + radius);
-  case ShapeKind::Polytope: MW_ASSERT(poly, "Polytope shape without a polytope"); return poly->bounds;
+  case ShapeKind::Capsule:
+    return Aabb(a.cwiseMin(b).array() - radius, a.cwiseMax(b).array() + radius);
+  case ShapeKind::Polytope:
+    MW_ASSERT(poly, "Polytope shape without a polytope");
+    return poly->bounds;
   }
   return box;
 }

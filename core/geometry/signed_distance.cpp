@@ -73,9 +73,12 @@ double minDistSqAlong(const Vec3& p, const Vec3& v, const Vec3& lo, const Vec3& 
     for (int k = 0; k < 3; ++k) {
       const double x = p[k] + mid * v[k];
       double bound;
-      if (x < lo[k]) bound = lo[k];
-      else if (x > hi[k]) bound = hi[k];
-      else continue;
+      if (x < lo[k])
+        bound = lo[k];
+      else if (x > hi[k])
+        bound = hi[k];
+      else
+        continue;
       A += v[k] * v[k];
       B += v[k] * (p[k] - bound);
     }
@@ -196,9 +199,12 @@ double zonoSd(const Zono& z, double cap) {
   const double gap = zonoSat(z, cap);
   if (gap <= 0 || gap >= cap) return gap;
   double d2;
-  if (!z.has1 && !z.has2) d2 = pointBoxDistSq(Vec3::Zero(), z.lo, z.hi);
-  else if (z.has1 != z.has2) d2 = minDistSqAlong(Vec3::Zero(), z.has1 ? Vec3(-z.g1) : Vec3(-z.g2), z.lo, z.hi);
-  else d2 = twoGeneratorDistSq(z);
+  if (!z.has1 && !z.has2)
+    d2 = pointBoxDistSq(Vec3::Zero(), z.lo, z.hi);
+  else if (z.has1 != z.has2)
+    d2 = minDistSqAlong(Vec3::Zero(), z.has1 ? Vec3(-z.g1) : Vec3(-z.g2), z.lo, z.hi);
+  else
+    d2 = twoGeneratorDistSq(z);
   return std::max(std::sqrt(d2), gap);
 }
 
@@ -358,7 +364,8 @@ public:
         for (size_t i = 0; i < na; ++i) {
           const Polytope::BoxAxis& ax = P_.boxAxes[i];
           const double s = ax.u.dot(hg);
-          const double gap = std::abs(ax.u.dot(d) + s - ax.centre) - ax.halfWidth - ax.u.cwiseAbs().dot(zh_) - std::abs(s);
+          const double gap =
+              std::abs(ax.u.dot(d) + s - ax.centre) - ax.halfWidth - ax.u.cwiseAbs().dot(zh_) - std::abs(s);
           if (gap > worst) worst = gap, wi = int(i);
         }
       } else {
@@ -382,7 +389,8 @@ public:
     if (tag_ <= kBoxAxis) return edgesMeet(P_.boxAxes[size_t(kBoxAxis - tag_)], tol);
     if (tag_ >= 0) {
       const Vec3& n = P_.faceNormals[size_t(tag_)];
-      Vec3 q(n.x() > 0 ? z_.lo.x() : z_.hi.x(), n.y() > 0 ? z_.lo.y() : z_.hi.y(), n.z() > 0 ? z_.lo.z() : z_.hi.z());
+      Vec3 q(n.x() > 0 ? z_.lo.x() : z_.hi.x(), n.y() > 0 ? z_.lo.y() : z_.hi.y(),
+             n.z() > 0 ? z_.lo.z() : z_.hi.z());
       if (z_.hasG && n.dot(z_.g) < 0) q += z_.g;
       return P_.planeExcess(q - best_ * n) <= tol;
     }
@@ -391,13 +399,14 @@ public:
     const int k = tag_ - (above ? kAxisAbove : kAxisBelow);
     Vec3 lo = z_.lo, hi = z_.hi;
     if (z_.hasG) {
-      if (z_.g[k] == 0) return false; // that face is the box face swept: not a rectangle
+      if (z_.g[k] == 0) return false;                     // that face is the box face swept: not a rectangle
       if ((z_.g[k] < 0) == above) lo += z_.g, hi += z_.g; // the end of the sweep faces P
     }
     const double ext = above ? P_.bounds.hi[k] : P_.bounds.lo[k];
     const int i = (k + 1) % 3, j = (k + 2) % 3;
     for (const Vec3& v : P_.vertices)
-      if (std::abs(v[k] - ext) <= tol && v[i] >= lo[i] && v[i] <= hi[i] && v[j] >= lo[j] && v[j] <= hi[j]) return true;
+      if (std::abs(v[k] - ext) <= tol && v[i] >= lo[i] && v[i] <= hi[i] && v[j] >= lo[j] && v[j] <= hi[j])
+        return true;
     return false;
   }
   // The winning axis, pointing from P to Z; zero when it is not known cheaply.
@@ -433,7 +442,8 @@ private:
     }
     const double t0 = q[k], t1 = q[k] + (z_.hi[k] - z_.lo[k]);
     // P's edges with that direction at its maximum along u.
-    const double top = u.dot(P_.vertices[0]) + (u == ax.u ? ax.centre + ax.halfWidth : -ax.centre + ax.halfWidth);
+    const double top =
+        u.dot(P_.vertices[0]) + (u == ax.u ? ax.centre + ax.halfWidth : -ax.centre + ax.halfWidth);
     const Vec3& e = P_.edgeDirs[size_t(ax.dir)];
     for (const Polytope::Edge& pe : P_.edges) {
       if (pe.dir != ax.dir) continue;
@@ -441,7 +451,7 @@ private:
       if (u.dot(p0) < top - tol || u.dot(p1) < top - tol) continue;
       // Closest points of the lines p0 + a e and q + b e_k (b measured from q[k] = 0).
       Vec3 r = p0 - q;
-      r[k] += q[k]; // q with its k coordinate at 0
+      r[k] += q[k];                           // q with its k coordinate at 0
       const double c = e[k], den = 1 - c * c; // |e x e_k|^2 > 0 for a box axis
       const double re = r.dot(e), rk = r[k];
       const double a = (c * rk - re) / den, b = (rk - c * re) / den;
@@ -474,7 +484,8 @@ private:
   bool segmentEdges() {
     uint64_t done[4] = {0, 0, 0, 0}; // directions already tested (the first 256)
     for (const Polytope::Edge& e : P_.edges) {
-      const double s0 = P_.faceNormals[size_t(e.face0)].dot(z_.gUnit), s1 = P_.faceNormals[size_t(e.face1)].dot(z_.gUnit);
+      const double s0 = P_.faceNormals[size_t(e.face0)].dot(z_.gUnit),
+                   s1 = P_.faceNormals[size_t(e.face1)].dot(z_.gUnit);
       if (s0 * s1 > kArcSlack) continue;
       if (e.dir < 256) {
         uint64_t& w = done[e.dir >> 6];
@@ -551,7 +562,9 @@ double signedDistanceBelow(const Shape& a, const Shape& b, double cap) {
 
 double signedDistance(const Shape& a, const Shape& b) { return signedDistanceBelow(a, b, kInf); }
 
-bool overlapsBeyond(const Shape& a, const Shape& b, double tol) { return signedDistanceBelow(a, b, -tol) < -tol; }
+bool overlapsBeyond(const Shape& a, const Shape& b, double tol) {
+  return signedDistanceBelow(a, b, -tol) < -tol;
+}
 
 double signedDistance(const Vec3& p, const Shape& s) {
   return signedDistanceBelow(Shape::makeCapsule(p, p, 0.0), s, kInf);

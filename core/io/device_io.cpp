@@ -44,7 +44,8 @@ Status typeError(const std::string& path, const char* want, const json::Value& g
 Status readNumber(const json::Value& v, const std::string& path, double& out) {
   if (!v.isNumber()) return typeError(path, "a number", v);
   out = v.asNumber();
-  if (!std::isfinite(out)) return Status::badInput(path + ": must be a finite number (NaN and Infinity are not allowed)");
+  if (!std::isfinite(out))
+    return Status::badInput(path + ": must be a finite number (NaN and Infinity are not allowed)");
   return Status::ok();
 }
 
@@ -59,7 +60,8 @@ Status readVec(const json::Value& v, const std::string& path, Vec3& out) {
 }
 
 Status readMat(const json::Value& v, const std::string& path, Mat3& out) {
-  if (!v.isArray() || v.size() != 3) return Status::badInput(path + ": expected a 3x3 matrix (3 rows of 3 numbers)");
+  if (!v.isArray() || v.size() != 3)
+    return Status::badInput(path + ": expected a 3x3 matrix (3 rows of 3 numbers)");
   for (size_t i = 0; i < 3; ++i) {
     Vec3 row;
     Status s = readVec(v[i], path + "[" + std::to_string(i) + "]", row);
@@ -94,10 +96,10 @@ Status readPoints(const json::Value& v, const std::string& path, std::vector<Vec
   return Status::ok();
 }
 
-#define MW_TRY(expr)                                                                                        \
-  do {                                                                                                      \
-    Status s_ = (expr);                                                                                     \
-    if (!s_) return s_;                                                                                     \
+#define MW_TRY(expr)                                                                                         \
+  do {                                                                                                       \
+    Status s_ = (expr);                                                                                      \
+    if (!s_) return s_;                                                                                      \
   } while (0)
 
 Result<Enclosure> parseEnclosure(const json::Value& v, const std::string& path) {
@@ -115,7 +117,9 @@ Result<Enclosure> parseEnclosure(const json::Value& v, const std::string& path) 
   return Enclosure::build(std::move(hull), thick, std::move(lids));
 }
 
-std::string where(size_t i, const std::string& id) { return "components[" + std::to_string(i) + "] '" + id + "'"; }
+std::string where(size_t i, const std::string& id) {
+  return "components[" + std::to_string(i) + "] '" + id + "'";
+}
 
 } // namespace
 
@@ -178,7 +182,9 @@ Result<Component> parseComponent(const json::Value& v, const std::string& path) 
       MW_TRY(readNumber(*r, fp + ".radius", fs.radius));
       if (fs.dir.norm() < 1e-9) return Status::badInput(fp + ".dir: must not be zero");
       fs.dir.normalize();
-      if (fs.length <= 0) return Status::badInput(fp + ".length: must be positive (a zero-length fastener cannot hold anything)");
+      if (fs.length <= 0)
+        return Status::badInput(fp +
+                                ".length: must be positive (a zero-length fastener cannot hold anything)");
       if (fs.radius <= 0) return Status::badInput(fp + ".radius: must be positive");
       c.fasteners.push_back(fs);
     }
@@ -203,7 +209,8 @@ Result<Component> parseComponent(const json::Value& v, const std::string& path) 
     std::string name;
     MW_TRY(readString(*r, p + ": rotations", name));
     if (!parseRotationSet(name, c.rotations))
-      return Status::badInput(p + ": rotations: expected \"axis24\", \"z4\" or \"none\", got \"" + name + "\"");
+      return Status::badInput(p + ": rotations: expected \"axis24\", \"z4\" or \"none\", got \"" + name +
+                              "\"");
   }
   if (const auto* l = v.find("lock")) {
     std::string lp = p + ": lock";
@@ -219,7 +226,8 @@ Result<Component> parseComponent(const json::Value& v, const std::string& path) 
       Mat3 m;
       MW_TRY(readMat(*r, lp + ".rotation", m));
       int idx = axisRotationIndex(m);
-      if (idx < 0) return Status::badInput(lp + ".rotation: must be a proper rotation that maps axes to axes");
+      if (idx < 0)
+        return Status::badInput(lp + ".rotation: must be a proper rotation that maps axes to axes");
       if (!isAllowed(c.rotations, idx))
         return Status::badInput(lp + ".rotation: not in the component's allowed set '" +
                                 std::string(rotationSetName(c.rotations)) + "'");
@@ -419,7 +427,8 @@ Result<Design> parseDesign(const json::Value& root, const Device& device) {
     if (const auto* x = st->find("valid"); x && x->isBool()) d.stats.valid = x->asBool();
     if (const auto* x = st->find("seconds"); x && x->isNumber()) d.stats.seconds = x->asNumber();
     if (const auto* x = st->find("cost"); x && x->isNumber()) d.stats.cost = x->asNumber();
-    if (const auto* x = st->find("seed"); x && x->isNumber()) d.stats.seed = uint64_t(std::max(0.0, x->asNumber()));
+    if (const auto* x = st->find("seed"); x && x->isNumber())
+      d.stats.seed = uint64_t(std::max(0.0, x->asNumber()));
   }
   return d;
 }

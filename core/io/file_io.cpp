@@ -20,8 +20,8 @@ Result<std::string> readFile(const std::string& path, const ReadFileOptions& opt
   if (!S_ISREG(st.st_mode)) return Status::error(ErrorKind::Io, "'" + path + "' is not a regular file");
   if (size_t(st.st_size) > opt.maxBytes)
     return Status::error(ErrorKind::Io, "'" + path + "' is " + std::to_string(st.st_size / (1024 * 1024)) +
-                                            " MB; files over " + std::to_string(opt.maxBytes / (1024 * 1024)) +
-                                            " MB are refused");
+                                            " MB; files over " +
+                                            std::to_string(opt.maxBytes / (1024 * 1024)) + " MB are refused");
   int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
   if (fd < 0) return Status::error(ErrorKind::Io, "cannot open '" + path + "': " + std::strerror(errno));
   std::string data;

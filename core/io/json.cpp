@@ -8,12 +8,18 @@ namespace mw::json {
 
 const char* typeName(Type t) {
   switch (t) {
-  case Type::Null: return "null";
-  case Type::Bool: return "a boolean";
-  case Type::Number: return "a number";
-  case Type::String: return "a string";
-  case Type::Array: return "an array";
-  case Type::Object: return "an object";
+  case Type::Null:
+    return "null";
+  case Type::Bool:
+    return "a boolean";
+  case Type::Number:
+    return "a number";
+  case Type::String:
+    return "a string";
+  case Type::Array:
+    return "an array";
+  case Type::Object:
+    return "an object";
   }
   return "?";
 }
@@ -112,8 +118,10 @@ private:
     }
     char c = s_[pos_];
     switch (c) {
-    case '{': return parseObject(out, depth);
-    case '[': return parseArray(out, depth);
+    case '{':
+      return parseObject(out, depth);
+    case '[':
+      return parseArray(out, depth);
     case '"': {
       std::string str;
       if (!parseString(str)) return false;
@@ -283,14 +291,30 @@ private:
       }
       char e = s_[pos_++];
       switch (e) {
-      case '"': out += '"'; break;
-      case '\\': out += '\\'; break;
-      case '/': out += '/'; break;
-      case 'b': out += '\b'; break;
-      case 'f': out += '\f'; break;
-      case 'n': out += '\n'; break;
-      case 'r': out += '\r'; break;
-      case 't': out += '\t'; break;
+      case '"':
+        out += '"';
+        break;
+      case '\\':
+        out += '\\';
+        break;
+      case '/':
+        out += '/';
+        break;
+      case 'b':
+        out += '\b';
+        break;
+      case 'f':
+        out += '\f';
+        break;
+      case 'n':
+        out += '\n';
+        break;
+      case 'r':
+        out += '\r';
+        break;
+      case 't':
+        out += '\t';
+        break;
       case 'u': {
         uint32_t cp;
         if (!hex4(cp)) return false;
@@ -399,11 +423,21 @@ void writeString(std::string& out, const std::string& s) {
   out += '"';
   for (char c : s) {
     switch (c) {
-    case '"': out += "\\\""; break;
-    case '\\': out += "\\\\"; break;
-    case '\n': out += "\\n"; break;
-    case '\r': out += "\\r"; break;
-    case '\t': out += "\\t"; break;
+    case '"':
+      out += "\\\"";
+      break;
+    case '\\':
+      out += "\\\\";
+      break;
+    case '\n':
+      out += "\\n";
+      break;
+    case '\r':
+      out += "\\r";
+      break;
+    case '\t':
+      out += "\\t";
+      break;
     default:
       if (static_cast<unsigned char>(c) < 0x20) {
         char buf[8];
@@ -437,10 +471,18 @@ void writeValue(std::string& out, const Value& v, const WriteOptions& opt, int l
     out.append(size_t(lvl * opt.indent), ' ');
   };
   switch (v.type()) {
-  case Type::Null: out += "null"; break;
-  case Type::Bool: out += v.asBool() ? "true" : "false"; break;
-  case Type::Number: out += formatNumber(v.asNumber()); break;
-  case Type::String: writeString(out, v.asString()); break;
+  case Type::Null:
+    out += "null";
+    break;
+  case Type::Bool:
+    out += v.asBool() ? "true" : "false";
+    break;
+  case Type::Number:
+    out += formatNumber(v.asNumber());
+    break;
+  case Type::String:
+    writeString(out, v.asString());
+    break;
   case Type::Array: {
     if (v.size() == 0) {
       out += "[]";

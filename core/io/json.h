@@ -80,7 +80,7 @@ private:
 };
 
 struct ParseOptions {
-  size_t maxDepth = 200;               // deeper nesting is refused (protects the stack)
+  size_t maxDepth = 200;                // deeper nesting is refused (protects the stack)
   size_t maxBytes = 256u * 1024 * 1024; // larger input is refused before parsing
   bool allowNonFinite = true;           // read NaN/Infinity so field checks can name them
 };
@@ -89,8 +89,8 @@ struct ParseOptions {
 Result<Value> parse(std::string_view text, const ParseOptions& opt = {});
 
 struct WriteOptions {
-  int indent = 1;        // spaces per level; 0 writes one line
-  int inlineDepth = 2;   // arrays of numbers nested at most this deep are written on one line
+  int indent = 1;      // spaces per level; 0 writes one line
+  int inlineDepth = 2; // arrays of numbers nested at most this deep are written on one line
 };
 
 std::string write(const Value& v, const WriteOptions& opt = {});

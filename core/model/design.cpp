@@ -25,7 +25,8 @@ void approachAngles(const Vec3& direction, double& alpha, double& beta) {
   beta = c > 1e-12 ? std::atan2(u.y(), u.x()) : 0.0;
 }
 
-std::vector<Vec3> buildPath(const Device& device, int component, const ComponentState& state, const PathOptions& opt) {
+std::vector<Vec3> buildPath(const Device& device, int component, const ComponentState& state,
+                            const PathOptions& opt) {
   const Component& comp = device.components[size_t(component)];
   const AxisRotation& R = axisRotation(state.rotation);
   const Vec3 x = state.position;
@@ -38,7 +39,8 @@ std::vector<Vec3> buildPath(const Device& device, int component, const Component
   for (const auto& b : comp.boxes) {
     Aabb w = R.apply(b.box).translated(q);
     Vec3 c = w.center(), h = 0.5 * w.size();
-    boxMax = std::max(boxMax, u.dot(c) + std::abs(u.x()) * h.x() + std::abs(u.y()) * h.y() + std::abs(u.z()) * h.z());
+    boxMax = std::max(boxMax,
+                      u.dot(c) + std::abs(u.x()) * h.x() + std::abs(u.y()) * h.y() + std::abs(u.z()) * h.z());
   }
   double hullMin = kInf;
   for (const auto& v : device.enclosure.hull().vertices) hullMin = std::min(hullMin, u.dot(v));
@@ -72,7 +74,8 @@ std::vector<int> heuristicOrder(const Device& device, const DesignState& state) 
   }
   std::vector<double> depth(device.components.size(), 0.0);
   for (int c : order) depth[size_t(c)] = d - n.dot(state.components[size_t(c)].position);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return depth[size_t(a)] > depth[size_t(b)]; });
+  std::stable_sort(order.begin(), order.end(),
+                   [&](int a, int b) { return depth[size_t(a)] > depth[size_t(b)]; });
   return order;
 }
 
@@ -83,8 +86,9 @@ DesignState initialState(const Device& device) {
   Vec3 centre = Vec3::Zero();
   for (const auto& v : device.enclosure.inner().vertices) centre += v;
   if (!device.enclosure.inner().vertices.empty()) centre /= double(device.enclosure.inner().vertices.size());
-  Vec3 down = device.enclosure.mainLid() >= 0 ? -device.enclosure.faces()[size_t(device.enclosure.mainLid())].normal
-                                              : Vec3(0, 0, -1);
+  Vec3 down = device.enclosure.mainLid() >= 0
+                  ? -device.enclosure.faces()[size_t(device.enclosure.mainLid())].normal
+                  : Vec3(0, 0, -1);
   for (size_t c = 0; c < n; ++c) {
     auto& cs = s.components[c];
     cs.position = centre;

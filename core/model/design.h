@@ -14,9 +14,9 @@ namespace mw {
 struct Device;
 
 struct Placement {
-  int component = -1;     // index into Device::components
+  int component = -1; // index into Device::components
   Vec3 position = Vec3::Zero();
-  int rotation = 0;       // axis rotation index; -1 when the file's matrix is not an axis rotation
+  int rotation = 0; // axis rotation index; -1 when the file's matrix is not an axis rotation
   Mat3 rotationMatrix = Mat3::Identity(); // as read (the checker judges the matrix itself)
   std::vector<Vec3> path; // world positions of the origin, from the start (outside) to the final
 };
@@ -50,8 +50,8 @@ void approachAngles(const Vec3& direction, double& alpha, double& beta);
 
 struct ComponentState {
   Vec3 position = Vec3::Zero();
-  int rotation = 0;            // axis rotation index
-  double alpha = -kPi / 2;     // approach angles
+  int rotation = 0;        // axis rotation index
+  double alpha = -kPi / 2; // approach angles
   double beta = 0.0;
   std::vector<uint8_t> mountChoice; // per fastener: a direction or kMountAuto (empty = all auto)
 };

@@ -14,12 +14,15 @@ std::string fmtVec(const Vec3& v) {
 
 } // namespace
 
-Result<Enclosure> Enclosure::build(std::vector<Vec3> hullPoints, double wallThickness, std::vector<Vec3> lidNormals) {
+Result<Enclosure> Enclosure::build(std::vector<Vec3> hullPoints, double wallThickness,
+                                   std::vector<Vec3> lidNormals) {
   if (hullPoints.size() < 4)
-    return Status::badInput("enclosure.hull: needs at least 4 points, got " + std::to_string(hullPoints.size()));
+    return Status::badInput("enclosure.hull: needs at least 4 points, got " +
+                            std::to_string(hullPoints.size()));
   for (size_t i = 0; i < hullPoints.size(); ++i)
     if (!isFinite(hullPoints[i]))
-      return Status::badInput("enclosure.hull[" + std::to_string(i) + "]: coordinates must be finite numbers");
+      return Status::badInput("enclosure.hull[" + std::to_string(i) +
+                              "]: coordinates must be finite numbers");
   if (!std::isfinite(wallThickness) || wallThickness <= 0)
     return Status::badInput("enclosure.wall_thickness: must be a positive number of millimetres");
 
@@ -102,9 +105,13 @@ Result<Enclosure> Enclosure::build(std::vector<Vec3> hullPoints, double wallThic
       }
     Vec3 hint = (cnt ? fc / cnt : centroid) - 0.5 * wallThickness * e.faces_[f].normal;
     auto slab = intersectHalfspaces(wn, wd, &hint);
-    if (!slab) return Status::badInput("enclosure: the wall of face " + std::to_string(f) + " is degenerate (" + slab.message() + ")");
+    if (!slab)
+      return Status::badInput("enclosure: the wall of face " + std::to_string(f) + " is degenerate (" +
+                              slab.message() + ")");
     auto solid = Polytope::fromPoints(slab->vertices);
-    if (!solid) return Status::badInput("enclosure: the wall of face " + std::to_string(f) + " is degenerate (" + solid.message() + ")");
+    if (!solid)
+      return Status::badInput("enclosure: the wall of face " + std::to_string(f) + " is degenerate (" +
+                              solid.message() + ")");
     e.walls_.push_back(Wall{int(f), std::move(solid).value()});
   }
   if (e.walls_.empty())
@@ -114,7 +121,8 @@ Result<Enclosure> Enclosure::build(std::vector<Vec3> hullPoints, double wallThic
   std::vector<double> area(nf, 0.0);
   for (size_t t = 0; t < e.hull_.triangles.size(); ++t) {
     const auto& tri = e.hull_.triangles[t];
-    Vec3 a = e.hull_.vertices[size_t(tri[0])], b = e.hull_.vertices[size_t(tri[1])], c = e.hull_.vertices[size_t(tri[2])];
+    Vec3 a = e.hull_.vertices[size_t(tri[0])], b = e.hull_.vertices[size_t(tri[1])],
+         c = e.hull_.vertices[size_t(tri[2])];
     area[size_t(e.hull_.trianglePlane[t])] += 0.5 * (b - a).cross(c - a).norm();
   }
   double best = -1;
@@ -135,7 +143,8 @@ std::vector<int> Enclosure::lidFaces() const {
 
 double Enclosure::innerExcess(const Vec3& p) const {
   double worst = -kInf;
-  for (size_t k = 0; k < faces_.size(); ++k) worst = std::max(worst, faces_[k].normal.dot(p) - innerOffset(k));
+  for (size_t k = 0; k < faces_.size(); ++k)
+    worst = std::max(worst, faces_[k].normal.dot(p) - innerOffset(k));
   return worst;
 }
 

@@ -12,14 +12,14 @@
 namespace mw {
 
 struct EnclosureFace {
-  Vec3 normal; // outward unit normal
+  Vec3 normal;   // outward unit normal
   double offset; // normal . x <= offset inside the hull
   bool isLid = false;
 };
 
 struct Wall {
-  int face = -1;    // index into faces()
-  Polytope solid;   // the part of the hull within wallThickness of the face plane
+  int face = -1;  // index into faces()
+  Polytope solid; // the part of the hull within wallThickness of the face plane
 };
 
 class Enclosure {
@@ -27,7 +27,8 @@ public:
   // Fails with a message naming the field: too few or non-finite points, a flat hull, a
   // non-positive wall thickness, a thickness that leaves no inner volume, a lid normal that
   // matches no face (within 2.6 degrees, as the checker), or no solid wall at all.
-  static Result<Enclosure> build(std::vector<Vec3> hullPoints, double wallThickness, std::vector<Vec3> lidNormals);
+  static Result<Enclosure> build(std::vector<Vec3> hullPoints, double wallThickness,
+                                 std::vector<Vec3> lidNormals);
 
   const std::vector<Vec3>& hullPoints() const { return points_; } // as given
   const std::vector<Vec3>& lidNormals() const { return lids_; }   // as given

@@ -42,7 +42,8 @@ Status checkComponentFits(const Device& device, int component) {
     // origin t: box = b + t inside { n_f . x <= offset_f - thickness }
     for (size_t f = 0; f < faces.size(); ++f) {
       const Vec3& nf = faces[f].normal;
-      double support = nf.dot(ctr) + std::abs(nf.x()) * h.x() + std::abs(nf.y()) * h.y() + std::abs(nf.z()) * h.z();
+      double support =
+          nf.dot(ctr) + std::abs(nf.x()) * h.x() + std::abs(nf.y()) * h.y() + std::abs(nf.z()) * h.z();
       n.push_back(nf);
       d.push_back(enc.innerOffset(f) - support);
     }

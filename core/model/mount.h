@@ -15,9 +15,9 @@ namespace mw {
 
 struct MountPiece {
   Polytope solid;
-  int fastener = -1;  // the screw it holds; -1 for a cradle under a part without screws
-  int direction = 0;  // MountDirection index the builder used
-  int wallFace = -1;  // enclosure face it attaches to
+  int fastener = -1; // the screw it holds; -1 for a cradle under a part without screws
+  int direction = 0; // MountDirection index the builder used
+  int wallFace = -1; // enclosure face it attaches to
 };
 
 struct ComponentMount {

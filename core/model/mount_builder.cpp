@@ -84,8 +84,8 @@ struct Candidate {
 
 // Extends `box` (frame coords) along frame axis `axis` with sign `sgn` until the centre of its far
 // face reaches `bite` into the wall the ray from `from` meets; reduces the bite near slanted faces.
-Candidate extendToWall(const Enclosure& enc, const Frame& f, FrameBox box, int axis, double sgn, const Vec3& from,
-                       const MountOptions& opt) {
+Candidate extendToWall(const Enclosure& enc, const Frame& f, FrameBox box, int axis, double sgn,
+                       const Vec3& from, const MountOptions& opt) {
   Candidate c;
   Vec3 w = (axis == 0 ? f.u : axis == 1 ? f.e1 : f.e2) * sgn;
   int face;
@@ -183,8 +183,8 @@ Candidate screwCandidate(const Enclosure& enc, const Vec3& tip, const Vec3& u, d
 }
 
 // A part with "mount" but no screws rests on a cradle: a block under one face reaching a wall.
-Candidate cradleCandidate(const Enclosure& enc, const std::vector<Aabb>& own, const Aabb& bounds, int direction,
-                          const MountOptions& opt) {
+Candidate cradleCandidate(const Enclosure& enc, const std::vector<Aabb>& own, const Aabb& bounds,
+                          int direction, const MountOptions& opt) {
   int axis = direction / 2;
   double sgn = direction % 2 ? -1.0 : 1.0;
   Frame f = screwFrame(Vec3::Unit(axis) * sgn);
@@ -269,7 +269,8 @@ ComponentMount buildMount(const Device& device, int component, const Vec3& posit
     }
     if (!best.valid) {
       if (m.problem.empty())
-        m.problem = "screw " + std::to_string(k + 1) + ": no solid wall reachable (" + (why.empty() ? "blocked" : why) + ")";
+        m.problem = "screw " + std::to_string(k + 1) + ": no solid wall reachable (" +
+                    (why.empty() ? "blocked" : why) + ")";
       continue;
     }
     best.piece.fastener = int(k);

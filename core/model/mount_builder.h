@@ -7,9 +7,9 @@
 namespace mw {
 
 struct MountOptions {
-  double bossClearance = 0.8; // pillar half-width = screw radius + this (M3: a 4.6 mm square pillar)
-  double wallBite = 1.0;      // how far a pillar reaches into the wall it attaches to (mm); reduced
-                              // near slanted faces so the pillar stays inside the hull
+  double bossClearance = 0.8;  // pillar half-width = screw radius + this (M3: a 4.6 mm square pillar)
+  double wallBite = 1.0;       // how far a pillar reaches into the wall it attaches to (mm); reduced
+                               // near slanted faces so the pillar stays inside the hull
   double cradleFraction = 0.5; // a screwless part's cradle spans this fraction of its face per axis
 };
 

@@ -25,8 +25,8 @@ struct PlacedComponent {
   std::vector<Aabb> boxes; // final, world
   std::vector<uint8_t> isPort;
   std::vector<PlacedFastener> fasteners;
-  std::vector<Vec3> path;       // origin positions, start .. final
-  std::vector<Shape> sweeps;    // segment g, box i at sweeps[g * boxes.size() + i]
+  std::vector<Vec3> path;    // origin positions, start .. final
+  std::vector<Shape> sweeps; // segment g, box i at sweeps[g * boxes.size() + i]
   ComponentMount mount;
 
   Aabb boxBounds, sweepBounds, fastenerBounds, fastenerSweepBounds, mountBounds;

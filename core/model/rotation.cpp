@@ -30,18 +30,25 @@ int axisRotationIndex(const Mat3& m, double tol) {
 
 const char* rotationSetName(RotationSet s) {
   switch (s) {
-  case RotationSet::Axis24: return "axis24";
-  case RotationSet::Z4: return "z4";
-  case RotationSet::None: return "none";
+  case RotationSet::Axis24:
+    return "axis24";
+  case RotationSet::Z4:
+    return "z4";
+  case RotationSet::None:
+    return "none";
   }
   return "axis24";
 }
 
 bool parseRotationSet(const std::string& name, RotationSet& out) {
-  if (name == "axis24") out = RotationSet::Axis24;
-  else if (name == "z4") out = RotationSet::Z4;
-  else if (name == "none") out = RotationSet::None;
-  else return false;
+  if (name == "axis24")
+    out = RotationSet::Axis24;
+  else if (name == "z4")
+    out = RotationSet::Z4;
+  else if (name == "none")
+    out = RotationSet::None;
+  else
+    return false;
   return true;
 }
 
@@ -61,9 +68,12 @@ const std::vector<int>& allowedRotations(RotationSet s) {
   }();
   static const std::vector<int> none = {0};
   switch (s) {
-  case RotationSet::Axis24: return all;
-  case RotationSet::Z4: return z4;
-  case RotationSet::None: return none;
+  case RotationSet::Axis24:
+    return all;
+  case RotationSet::Z4:
+    return z4;
+  case RotationSet::None:
+    return none;
   }
   return all;
 }

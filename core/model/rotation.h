@@ -17,7 +17,9 @@ struct AxisRotation {
   std::array<int8_t, 3> axis;
   std::array<int8_t, 3> sign;
 
-  Vec3 apply(const Vec3& v) const { return Vec3(sign[0] * v[axis[0]], sign[1] * v[axis[1]], sign[2] * v[axis[2]]); }
+  Vec3 apply(const Vec3& v) const {
+    return Vec3(sign[0] * v[axis[0]], sign[1] * v[axis[1]], sign[2] * v[axis[2]]);
+  }
   // Inverse: local[axis[i]] = sign[i] * world[i]
   Vec3 applyInverse(const Vec3& w) const {
     Vec3 v;

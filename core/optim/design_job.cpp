@@ -9,13 +9,20 @@ namespace mw {
 
 const char* jobStateName(JobState s) {
   switch (s) {
-  case JobState::Idle: return "idle";
-  case JobState::Running: return "running";
-  case JobState::Paused: return "paused";
-  case JobState::Converged: return "converged";
-  case JobState::TimeLimit: return "time limit";
-  case JobState::Cancelled: return "cancelled";
-  case JobState::Failed: return "failed";
+  case JobState::Idle:
+    return "idle";
+  case JobState::Running:
+    return "running";
+  case JobState::Paused:
+    return "paused";
+  case JobState::Converged:
+    return "converged";
+  case JobState::TimeLimit:
+    return "time limit";
+  case JobState::Cancelled:
+    return "cancelled";
+  case JobState::Failed:
+    return "failed";
   }
   return "?";
 }
@@ -105,8 +112,10 @@ void DesignJob::publish(JobState s, double elapsed) {
 void DesignJob::run() {
   using Clock = std::chrono::steady_clock;
   std::unique_ptr<TaskRunner> runner;
-  if (opt_.threads > 1) runner = std::make_unique<ThreadPool>(opt_.threads);
-  else runner = std::make_unique<InlineRunner>();
+  if (opt_.threads > 1)
+    runner = std::make_unique<ThreadPool>(opt_.threads);
+  else
+    runner = std::make_unique<InlineRunner>();
 
   double elapsed = 0.0;
   auto cpuNow = [] {

@@ -25,10 +25,10 @@ namespace mw {
 
 struct DesignJobOptions {
   OptimizerOptions optimizer;
-  int threads = 1;              // chain threads; the design depends on this only through speed
-  double timeLimit = 0.0;       // seconds; 0 = no limit (the UI stops it), CLI default 120
-  double stallSeconds = 10.0;   // no improvement for this long raises a Stalled event
-  size_t stallComponents = 3;   // how many of the costliest parts a stall names
+  int threads = 1;               // chain threads; the design depends on this only through speed
+  double timeLimit = 0.0;        // seconds; 0 = no limit (the UI stops it), CLI default 120
+  double stallSeconds = 10.0;    // no improvement for this long raises a Stalled event
+  size_t stallComponents = 3;    // how many of the costliest parts a stall names
   bool cpuClock = false;         // measure elapsed time (and the limit) in process CPU seconds:
                                  // benchmarks on a shared machine; the UI and CLI use wall time
   double snapshotInterval = 0.1; // seconds between best-so-far snapshots (the design itself
@@ -40,9 +40,9 @@ const char* jobStateName(JobState s);
 
 // What the UI shows while the job runs.
 struct JobSnapshot {
-  DesignState state;          // best full design so far (inactive parts at sampled places)
+  DesignState state; // best full design so far (inactive parts at sampled places)
   OptimizerProgress progress;
-  double elapsed = 0.0;       // seconds of work (paused time excluded)
+  double elapsed = 0.0; // seconds of work (paused time excluded)
   JobState jobState = JobState::Running;
 };
 

@@ -11,16 +11,21 @@ namespace mw {
 
 const char* searchMethodName(SearchMethod m) {
   switch (m) {
-  case SearchMethod::Interleaved: return "interleaved";
-  case SearchMethod::PtOnly: return "pt";
-  case SearchMethod::PtThenBfgs: return "pt-bfgs";
-  case SearchMethod::BfgsOnly: return "bfgs";
+  case SearchMethod::Interleaved:
+    return "interleaved";
+  case SearchMethod::PtOnly:
+    return "pt";
+  case SearchMethod::PtThenBfgs:
+    return "pt-bfgs";
+  case SearchMethod::BfgsOnly:
+    return "bfgs";
   }
   return "?";
 }
 
 bool parseSearchMethod(const std::string& s, SearchMethod& out) {
-  for (SearchMethod m : {SearchMethod::Interleaved, SearchMethod::PtOnly, SearchMethod::PtThenBfgs, SearchMethod::BfgsOnly})
+  for (SearchMethod m :
+       {SearchMethod::Interleaved, SearchMethod::PtOnly, SearchMethod::PtThenBfgs, SearchMethod::BfgsOnly})
     if (s == searchMethodName(m)) {
       out = m;
       return true;
@@ -85,7 +90,8 @@ std::vector<double> Optimizer::acceptanceRates() const {
 
 std::vector<double> Optimizer::swapRates() const {
   std::vector<double> r;
-  for (size_t k = 0; k < swapTried_.size(); ++k) r.push_back(swapTried_[k] ? double(swapAccepted_[k]) / swapTried_[k] : 0.0);
+  for (size_t k = 0; k < swapTried_.size(); ++k)
+    r.push_back(swapTried_[k] ? double(swapAccepted_[k]) / swapTried_[k] : 0.0);
   return r;
 }
 
@@ -145,7 +151,8 @@ void Optimizer::startStage(const DesignState& base) {
   const bool incremental = opt_.incremental && opt_.method != SearchMethod::BfgsOnly;
   // The component this stage adds, if any.
   int added = -1;
-  if (incremental && stageIndex_ >= 1 && stageIndex_ <= stageOrder_.size()) added = stageOrder_[stageIndex_ - 1];
+  if (incremental && stageIndex_ >= 1 && stageIndex_ <= stageOrder_.size())
+    added = stageOrder_[stageIndex_ - 1];
   for (int k = 0; k < N; ++k) {
     Chain& ch = *chains_[size_t(k)];
     ch.state = base;
@@ -191,7 +198,10 @@ bool Optimizer::samplePosition(const ComponentState& cs, int c, Rng& rng, Vec3& 
 
 Vec3 Optimizer::sampleApproach(Rng& rng) const {
   std::vector<int> lids = device_.enclosure.lidFaces();
-  Vec3 axis = lids.empty() ? Vec3(0, 0, -1) : Vec3(-device_.enclosure.faces()[size_t(lids[size_t(rng.below(int(lids.size())))])].normal);
+  Vec3 axis =
+      lids.empty()
+          ? Vec3(0, 0, -1)
+          : Vec3(-device_.enclosure.faces()[size_t(lids[size_t(rng.below(int(lids.size())))])].normal);
   if (rng.chance(0.3)) return axis;
   // Uniform on the spherical cap of the cone around the lid's inward normal.
   double cmax = std::cos(opt_.pathConeDegrees * kPi / 180.0);
@@ -357,7 +367,8 @@ bool Optimizer::proposeAndAccept(Chain& ch, double beta) {
       p = s.components[size_t(c)].position;
       for (int a = 0; a < 3; ++a)
         if (!comp.lock.locksPosition(a)) p[a] += ch.sigma * rng.gauss();
-      ok = device_.enclosure.innerExcess(p) < 0 && (b.translated(p).lo.array() >= innerBox_.lo.array() - 1e-9).all() &&
+      ok = device_.enclosure.innerExcess(p) < 0 &&
+           (b.translated(p).lo.array() >= innerBox_.lo.array() - 1e-9).all() &&
            (b.translated(p).hi.array() <= innerBox_.hi.array() + 1e-9).all();
     }
     if (!ok) return false;
@@ -402,9 +413,11 @@ bool Optimizer::proposeAndAccept(Chain& ch, double beta) {
   } else if (r < 0.90) { // the order: a swap now and then, the heuristic order otherwise
     oldOrder = s.order;
     if (rng.chance(opt_.orderSwapProbability) && activeList.size() >= 2) {
-      int a = activeList[size_t(rng.below(int(activeList.size())))], b = activeList[size_t(rng.below(int(activeList.size())))];
+      int a = activeList[size_t(rng.below(int(activeList.size())))],
+          b = activeList[size_t(rng.below(int(activeList.size())))];
       if (a == b) return false;
-      auto ia = std::find(s.order.begin(), s.order.end(), a), ib = std::find(s.order.begin(), s.order.end(), b);
+      auto ia = std::find(s.order.begin(), s.order.end(), a),
+           ib = std::find(s.order.begin(), s.order.end(), b);
       std::iter_swap(ia, ib);
     } else {
       s.order = heuristicOrder(device_, s);
@@ -414,7 +427,8 @@ bool Optimizer::proposeAndAccept(Chain& ch, double beta) {
   } else { // the wall a screw's pillar goes to
     std::vector<int> screwed;
     for (int c : activeList)
-      if (device_.components[size_t(c)].mount && !device_.components[size_t(c)].fasteners.empty()) screwed.push_back(c);
+      if (device_.components[size_t(c)].mount && !device_.components[size_t(c)].fasteners.empty())
+        screwed.push_back(c);
     if (screwed.empty()) return false;
     int c = screwed[size_t(rng.below(int(screwed.size())))];
     save(c);
@@ -470,7 +484,8 @@ void Optimizer::bfgsStep(Chain& ch) {
       d = -g;
     }
     double t = 1.0;
-    if (ch.bfgsH.isIdentity(1e-12)) t = std::min(1.5 / opt_.cost.stiffness, 3.0 / std::max(1e-12, d.cwiseAbs().maxCoeff()) );
+    if (ch.bfgsH.isIdentity(1e-12))
+      t = std::min(1.5 / opt_.cost.stiffness, 3.0 / std::max(1e-12, d.cwiseAbs().maxCoeff()));
     std::vector<int> comps = varComponents(vars);
     DesignState saved = ch.state;
     bool moved = false;
@@ -493,7 +508,8 @@ void Optimizer::bfgsStep(Chain& ch) {
         const Eigen::Index m = sv.size();
         Eigen::MatrixXd I = Eigen::MatrixXd::Identity(m, m);
         double rho = 1.0 / sy;
-        ch.bfgsH = (I - rho * sv * y.transpose()) * ch.bfgsH * (I - rho * y * sv.transpose()) + rho * sv * sv.transpose();
+        ch.bfgsH = (I - rho * sv * y.transpose()) * ch.bfgsH * (I - rho * y * sv.transpose()) +
+                   rho * sv * sv.transpose();
       }
       ch.bfgsGrad = gNew;
       ch.bfgsStall = ch.cache.total() < J0 - 1e-9 * (1 + J0) ? 0 : ch.bfgsStall + 1;
@@ -519,14 +535,18 @@ void Optimizer::chainStep(int k) {
     gradientStep(ch); // every chain, every iteration (seed paper, Algorithm 1)
     proposeAndAccept(ch, beta);
     break;
-  case SearchMethod::PtOnly: proposeAndAccept(ch, beta); break;
+  case SearchMethod::PtOnly:
+    proposeAndAccept(ch, beta);
+    break;
   case SearchMethod::PtThenBfgs:
     if (bfgsStarted_)
       bfgsStep(ch);
     else
       proposeAndAccept(ch, beta);
     break;
-  case SearchMethod::BfgsOnly: bfgsStep(ch); break;
+  case SearchMethod::BfgsOnly:
+    bfgsStep(ch);
+    break;
   }
   ch.valid = ch.cache.valid(opt_.validTolerance);
 }
@@ -613,7 +633,8 @@ bool Optimizer::iterate(TaskRunner& runner) {
   }
 
   const bool lastStage = stageIndex_ >= stageOrder_.size();
-  if (lastStage && opt_.planInterval > 0 && progress_.iterations % uint64_t(opt_.planInterval) == 0) planMove();
+  if (lastStage && opt_.planInterval > 0 && progress_.iterations % uint64_t(opt_.planInterval) == 0)
+    planMove();
 
   uint64_t evals = 0;
   double best = kInf;
@@ -703,7 +724,8 @@ std::vector<int> Optimizer::costliestComponents(size_t count) const {
 void Optimizer::restartFrom(const DesignState& edited) {
   for (auto& ch : chains_) {
     ch->state = edited;
-    for (size_t c = 0; c < device_.components.size(); ++c) applyLocks(device_, int(c), ch->state.components[c]);
+    for (size_t c = 0; c < device_.components.size(); ++c)
+      applyLocks(device_, int(c), ch->state.components[c]);
     ch->cache.reset(model_, ch->state, active_);
     ch->valid = ch->cache.valid(opt_.validTolerance);
     ch->bfgsVars.clear();

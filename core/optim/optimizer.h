@@ -32,17 +32,17 @@ struct OptimizerOptions {
   // sweep than interleaved with our numeric gradient (docs/benchmarks.md); --method interleaved
   // gives the seed paper's Algorithm 1.
   SearchMethod method = SearchMethod::PtOnly;
-  bool incremental = true;      // add components largest first (Algorithm 1)
-  int chains = 10;              // N (Appendix D)
-  double betaMin = 0.001;       // beta_N, the hottest chain (Appendix D)
-  double targetAcceptance = 0.23; // sigma_x of each chain is tuned toward this (Appendix C)
-  double targetSwapRate = 0.23;   // temperatures are tuned toward this (Appendix E)
-  int adaptInterval = 25;       // iterations between temperature updates
-  int initSamples = 50;         // placements sampled for the cold chains at each stage
+  bool incremental = true;            // add components largest first (Algorithm 1)
+  int chains = 10;                    // N (Appendix D)
+  double betaMin = 0.001;             // beta_N, the hottest chain (Appendix D)
+  double targetAcceptance = 0.23;     // sigma_x of each chain is tuned toward this (Appendix C)
+  double targetSwapRate = 0.23;       // temperatures are tuned toward this (Appendix E)
+  int adaptInterval = 25;             // iterations between temperature updates
+  int initSamples = 50;               // placements sampled for the cold chains at each stage
   double orderSwapProbability = 0.15; // an order move swaps two parts with this probability,
                                       // otherwise it applies the heuristic order
-  double pathConeDegrees = 20;  // approach directions are drawn within this cone around a lid normal
-  double ptShare = 0.8;         // PtThenBfgs: share of the time spent in PT
+  double pathConeDegrees = 20;        // approach directions are drawn within this cone around a lid normal
+  double ptShare = 0.8;               // PtThenBfgs: share of the time spent in PT
   // Penetration (mm) up to which a chain counts as collision-free. The spec tolerates 0.05 mm;
   // staying well below it leaves room for the checker's exact confirmation, and not demanding ~0
   // matters: gradient steps approach contact asymptotically from inside.
@@ -57,10 +57,10 @@ struct OptimizerOptions {
 };
 
 struct OptimizerProgress {
-  int stage = 0;           // 1-based stage; stages = number of incremental stages
+  int stage = 0; // 1-based stage; stages = number of incremental stages
   int stages = 0;
   uint64_t iterations = 0;
-  double bestCost = 0.0;   // lowest J among the chains at this stage
+  double bestCost = 0.0;    // lowest J among the chains at this stage
   uint64_t evaluations = 0; // cost-term evaluations so far (self and pair terms)
   bool converged = false;   // the final stage reached a valid design
   int planMoves = 0;        // planner moves tried, and those that found a plan
@@ -125,14 +125,14 @@ private:
   OptimizerOptions opt_;
   CostModel model_;
   std::vector<std::unique_ptr<Chain>> chains_;
-  std::vector<double> logBeta_;       // per temperature slot
-  std::vector<int> swapTried_, swapAccepted_;   // since begin()
+  std::vector<double> logBeta_;                   // per temperature slot
+  std::vector<int> swapTried_, swapAccepted_;     // since begin()
   std::vector<int> windowTried_, windowAccepted_; // since the last temperature update
   Rng master_;
-  std::vector<int> stageOrder_;       // free components, largest first
+  std::vector<int> stageOrder_; // free components, largest first
   size_t stageIndex_ = 0;
   std::vector<uint8_t> active_;
-  DesignState stageBase_;             // the valid design of the previous stage
+  DesignState stageBase_; // the valid design of the previous stage
   OptimizerProgress progress_;
   bool converged_ = false;
   bool bfgsStarted_ = false;

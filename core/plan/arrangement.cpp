@@ -35,8 +35,11 @@ bool projectBox(const Aabb& m0, double shrink, SphPoly& out) {
     if (h <= 0) return false; // cannot happen for a convex set beyond its closest point
     g.push_back({v.dot(e1) / h, v.dot(e2) / h, v.normalized()});
   }
-  std::sort(g.begin(), g.end(), [](const G& a, const G& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-  auto cross = [](const G& o, const G& a, const G& b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); };
+  std::sort(g.begin(), g.end(),
+            [](const G& a, const G& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+  auto cross = [](const G& o, const G& a, const G& b) {
+    return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
+  };
   std::vector<G> h(16);
   size_t k = 0;
   for (size_t i = 0; i < g.size(); ++i) {
@@ -80,7 +83,9 @@ bool covered(const std::vector<SphPoly>& polys, const Vec3& w) {
 }
 
 // Rotates w by angle t towards the direction `toward` (orthogonal to w).
-Vec3 tilt(const Vec3& w, const Vec3& toward, double t) { return (std::cos(t) * w + std::sin(t) * toward).normalized(); }
+Vec3 tilt(const Vec3& w, const Vec3& toward, double t) {
+  return (std::cos(t) * w + std::sin(t) * toward).normalized();
+}
 
 } // namespace
 
@@ -125,8 +130,8 @@ std::vector<Vec3> arrangementDirections(const InsertionWorld& W, int c, const st
           L /= l;
           for (double s : {1.0, -1.0}) {
             Vec3 x = s * L;
-            if (a0.cross(x).dot(na) >= -1e-12 && x.cross(a1).dot(na) >= -1e-12 && b0.cross(x).dot(nb) >= -1e-12 &&
-                x.cross(b1).dot(nb) >= -1e-12)
+            if (a0.cross(x).dot(na) >= -1e-12 && x.cross(a1).dot(na) >= -1e-12 &&
+                b0.cross(x).dot(nb) >= -1e-12 && x.cross(b1).dot(nb) >= -1e-12)
               verts.push_back(x);
           }
         }
@@ -157,7 +162,8 @@ std::vector<Vec3> arrangementDirections(const InsertionWorld& W, int c, const st
   const Enclosure& enc = W.device().enclosure;
   std::vector<std::pair<double, Vec3>> keyed;
   for (const auto& u : out) keyed.push_back({-lidAlignment(enc, u), u});
-  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(keyed.begin(), keyed.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
   out.clear();
   for (const auto& [k, u] : keyed) {
     if (out.size() >= opt.maxDirections) break;

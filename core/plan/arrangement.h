@@ -22,8 +22,8 @@
 namespace mw {
 
 struct ArrangementOptions {
-  double offsetDeg = 0.3;     // how far around each vertex to try
-  int offsets = 8;            // points around each vertex
+  double offsetDeg = 0.3;      // how far around each vertex to try
+  int offsets = 8;             // points around each vertex
   size_t maxDirections = 4000; // nearest a lid first
 };
 
@@ -33,6 +33,7 @@ struct ArrangementStats {
 
 // Insertion directions u for component c given the present parts, nearest a lid first.
 std::vector<Vec3> arrangementDirections(const InsertionWorld& world, int c, const std::vector<char>& present,
-                                        const ArrangementOptions& opt = {}, ArrangementStats* stats = nullptr);
+                                        const ArrangementOptions& opt = {},
+                                        ArrangementStats* stats = nullptr);
 
 } // namespace mw

@@ -25,14 +25,16 @@ void SweepHits::merge(const SweepHits& o) {
 std::string InsertionWorld::validateLayout(const Device& device, const Design& layout) {
   std::vector<int> count(device.components.size(), 0);
   for (const auto& p : layout.placements) {
-    if (p.component < 0 || size_t(p.component) >= device.components.size()) return "a placement names an unknown component";
+    if (p.component < 0 || size_t(p.component) >= device.components.size())
+      return "a placement names an unknown component";
     const std::string& id = device.components[size_t(p.component)].id;
     if (p.rotation < 0) return id + ": the rotation is not one of the 24 axis rotations";
     if (!isFinite(p.position)) return id + ": the position is not finite";
     count[size_t(p.component)]++;
   }
   for (size_t c = 0; c < count.size(); ++c) {
-    if (count[c] == 0) return device.components[c].id + " is not placed (a plan needs every part's final pose)";
+    if (count[c] == 0)
+      return device.components[c].id + " is not placed (a plan needs every part's final pose)";
     if (count[c] > 1) return device.components[c].id + " is placed " + std::to_string(count[c]) + " times";
   }
   return {};
@@ -46,7 +48,8 @@ InsertionWorld::InsertionWorld(const Device& device, const Design& layout, const
   for (const auto& p : layout_.placements) {
     const int c = p.component;
     if (c < 0 || size_t(c) >= n || p.rotation < 0) continue; // not a usable pose: absent
-    placeComponent(device, c, p.position, p.rotation, {p.position}, layout_.mounts[size_t(c)], parts_[size_t(c)]);
+    placeComponent(device, c, p.position, p.rotation, {p.position}, layout_.mounts[size_t(c)],
+                   parts_[size_t(c)]);
   }
   // Shapes point into parts_ (mount polytopes) and the device (walls): built after parts_ is final.
   for (const auto& w : device.enclosure.walls())
@@ -90,7 +93,8 @@ std::vector<Vec3> InsertionWorld::path(int c, const Vec3& u) const {
   return buildPath(dev_, c, cs, pathOpt_);
 }
 
-SweepHits InsertionWorld::sweepSegment(int c, const Vec3& from, const Vec3& delta, bool last, bool complete) const {
+SweepHits InsertionWorld::sweepSegment(int c, const Vec3& from, const Vec3& delta, bool last,
+                                       bool complete) const {
   SweepHits h;
   const PlacedComponent& P = parts_[size_t(c)];
   const Vec3 shift = from - P.position;
@@ -192,9 +196,7 @@ Vec3 InsertionWorld::approachOf(const Device& device, const Placement& p) {
 
 // ---- Candidate directions ---------------------------------------------------------------------
 
-namespace {
-
-} // namespace
+namespace {} // namespace
 
 double lidAlignment(const Enclosure& enc, const Vec3& u) {
   double best = -2;
@@ -205,7 +207,8 @@ double lidAlignment(const Enclosure& enc, const Vec3& u) {
 std::vector<CandidateDirection> candidateDirections(const Device& device, const CandidateOptions& opt) {
   const Enclosure& enc = device.enclosure;
   std::vector<int> lids = enc.lidFaces();
-  std::stable_sort(lids.begin(), lids.end(), [&](int a, int b) { return (a == enc.mainLid()) > (b == enc.mainLid()); });
+  std::stable_sort(lids.begin(), lids.end(),
+                   [&](int a, int b) { return (a == enc.mainLid()) > (b == enc.mainLid()); });
   std::vector<Vec3> lidIn;
   for (int f : lids) lidIn.push_back(-enc.faces()[size_t(f)].normal);
 
@@ -243,7 +246,8 @@ std::vector<CandidateDirection> candidateDirections(const Device& device, const 
       }
     }
   }
-  std::stable_sort(cone.begin(), cone.end(), [](const Sample& a, const Sample& b) { return a.angle < b.angle - 1e-12; });
+  std::stable_sort(cone.begin(), cone.end(),
+                   [](const Sample& a, const Sample& b) { return a.angle < b.angle - 1e-12; });
   for (const auto& s : cone) add(s.u, s.label);
 
   if (opt.cubeDirections) {
@@ -261,7 +265,10 @@ std::vector<CandidateDirection> candidateDirections(const Device& device, const 
       return a.second.dot(ref) > b.second.dot(ref) + 1e-12;
     });
     for (const auto& [nz, u] : cube)
-      add(u, std::string(nz == 1 ? "axis " : nz == 2 ? "face diagonal " : "body diagonal ") + formatDirection(u));
+      add(u, std::string(nz == 1   ? "axis "
+                         : nz == 2 ? "face diagonal "
+                                   : "body diagonal ") +
+                 formatDirection(u));
   }
   return out;
 }

@@ -24,8 +24,8 @@ namespace mw {
 // order); `parts` are the components whose final boxes or fasteners it meets (sorted, unique).
 struct SweepHits {
   bool wall = false;
-  int wallFace = -1;    // enclosure face of the first wall hit
-  int mountOwner = -1;  // owner of the first mount piece hit (-1: none)
+  int wallFace = -1;     // enclosure face of the first wall hit
+  int mountOwner = -1;   // owner of the first mount piece hit (-1: none)
   bool ownScrew = false; // a fastener sweep meets an earlier fastener of the same component
   std::vector<int> parts;
 
@@ -98,7 +98,9 @@ public:
   };
   const std::vector<Obstacle>& wallObstacles() const { return walls_; }
   const std::vector<Obstacle>& mountObstacles() const { return mounts_; }
-  const std::vector<Obstacle>& partObstacles(int c) const { return partShapes_[size_t(c)]; } // boxes, then fasteners
+  const std::vector<Obstacle>& partObstacles(int c) const {
+    return partShapes_[size_t(c)];
+  } // boxes, then fasteners
 
 private:
   SweepHits sweepSegment(int c, const Vec3& from, const Vec3& delta, bool last, bool complete) const;
@@ -121,10 +123,10 @@ struct CandidateDirection {
 };
 
 struct CandidateOptions {
-  bool lidNormals = true;        // straight in through each lid: -n
-  bool cubeDirections = true;    // the 26 directions of the cube: +-x, +-y, +-z, face and body diagonals
-  double coneHalfAngleDeg = 60;  // sampled directions within this angle of each lid's -n
-  double coneStepDeg = 5;        // ring spacing and azimuth spacing on the sphere
+  bool lidNormals = true;       // straight in through each lid: -n
+  bool cubeDirections = true;   // the 26 directions of the cube: +-x, +-y, +-z, face and body diagonals
+  double coneHalfAngleDeg = 60; // sampled directions within this angle of each lid's -n
+  double coneStepDeg = 5;       // ring spacing and azimuth spacing on the sphere
 };
 
 // Deterministic, unit, without duplicates; lid normals first, then cone samples by increasing

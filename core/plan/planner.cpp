@@ -62,7 +62,8 @@ public:
     for (const auto& p : layout_.placements) {
       const Component& comp = dev_.components[size_t(p.component)];
       if (comp.mount && layout_.mounts[size_t(p.component)].pieces.empty() && opt_.buildMissingMounts) {
-        layout_.mounts[size_t(p.component)] = buildMount(dev_, p.component, p.position, p.rotation, {}, opt_.mount);
+        layout_.mounts[size_t(p.component)] =
+            buildMount(dev_, p.component, p.position, p.rotation, {}, opt_.mount);
         res_.notes.push_back("built the missing mount of " + comp.id);
       }
     }
@@ -91,7 +92,8 @@ public:
     std::vector<int> byRank(static_cast<size_t>(n));
     std::iota(byRank.begin(), byRank.end(), 0);
     if (opt_.keepInputOrder)
-      std::stable_sort(byRank.begin(), byRank.end(), [&](int a, int b) { return rank_[size_t(a)] > rank_[size_t(b)]; });
+      std::stable_sort(byRank.begin(), byRank.end(),
+                       [&](int a, int b) { return rank_[size_t(a)] > rank_[size_t(b)]; });
     for (int left = n; left > 0; --left) {
       std::optional<PlanStep> step;
       for (int stage = 0; stage < 3 && !step; ++stage) {
@@ -162,8 +164,9 @@ private:
     if (grid_.empty()) {
       grid_ = sphereGrid(opt_.fineStepDeg);
       const Enclosure& enc = dev_.enclosure;
-      std::stable_sort(grid_.begin(), grid_.end(),
-                       [&](const Vec3& a, const Vec3& b) { return lidAlignment(enc, a) > lidAlignment(enc, b); });
+      std::stable_sort(grid_.begin(), grid_.end(), [&](const Vec3& a, const Vec3& b) {
+        return lidAlignment(enc, a) > lidAlignment(enc, b);
+      });
     }
     return grid_;
   }
@@ -250,7 +253,8 @@ private:
       for (const auto& d : cand_) dirs.push_back({d.u, d.label});
       if (input_[size_t(c)].squaredNorm() > 0) dirs.push_back({input_[size_t(c)], "input"});
       if (opt_.arrangement)
-        for (const auto& u : arrangementDirections(W, c, present, opt_.arrangementOptions)) dirs.push_back({u, "arrangement"});
+        for (const auto& u : arrangementDirections(W, c, present, opt_.arrangementOptions))
+          dirs.push_back({u, "arrangement"});
       if (opt_.fineSearch)
         for (const auto& u : grid()) dirs.push_back({u, "grid"});
       int bestCount = -1;
@@ -274,8 +278,8 @@ private:
                       " searched approach directions meets a solid wall or a mount (no order helps)");
         s.noOrderHelps = true;
       } else if (bestCount > 0) {
-        why.push_back("its least-blocked approach " + formatDirection(bestU) + " (" + bestLabel + ") is blocked by " +
-                      names(bestBlockers));
+        why.push_back("its least-blocked approach " + formatDirection(bestU) + " (" + bestLabel +
+                      ") is blocked by " + names(bestBlockers));
         blockers.insert(blockers.end(), bestBlockers.begin(), bestBlockers.end());
       } else {
         // Free approach but screws or slide blocked: say the direction that would do.
@@ -295,10 +299,12 @@ private:
       for (const auto& r : removal) out.push_back(r.component);
       e += "after taking out " + names(out) + " (last assembled first), ";
     }
-    e += "the remaining parts " + names(left) + " cannot be taken out one at a time along any of the " +
-         std::to_string(cand_.size()) + " candidate directions" +
-         (opt_.arrangement ? std::string(", the blocked-region arrangement's free vertices") : std::string()) +
-         (opt_.fineSearch ? " or the " + std::to_string(grid().size()) + " grid directions" : std::string()) + ":";
+    e +=
+        "the remaining parts " + names(left) + " cannot be taken out one at a time along any of the " +
+        std::to_string(cand_.size()) + " candidate directions" +
+        (opt_.arrangement ? std::string(", the blocked-region arrangement's free vertices") : std::string()) +
+        (opt_.fineSearch ? " or the " + std::to_string(grid().size()) + " grid directions" : std::string()) +
+        ":";
     for (const auto& s : res_.stuck) e += "\n  " + s.reason;
     res_.explanation = e;
   }

@@ -31,9 +31,9 @@ struct PlanOptions {
   bool keepInputOrder = true;        // of the removable parts, take out the latest in the input first
   bool arrangement = true;           // when stuck, try the vertices of the blocked-region arrangement
   ArrangementOptions arrangementOptions;
-  bool fineSearch = true;            // when still stuck, try a latitude-longitude grid over the sphere
+  bool fineSearch = true; // when still stuck, try a latitude-longitude grid over the sphere
   double fineStepDeg = 3.0;
-  bool buildMissingMounts = true;    // a "mount": true part without pieces gets built ones
+  bool buildMissingMounts = true; // a "mount": true part without pieces gets built ones
   MountOptions mount;
 };
 
@@ -60,7 +60,7 @@ struct PlanResult {
   std::vector<std::string> notes;
   // Statistics.
   int candidateCount = 0;
-  int sweeps = 0;     // approach sweeps evaluated over the candidate directions
+  int sweeps = 0;            // approach sweeps evaluated over the candidate directions
   int arrangementSweeps = 0; // approach sweeps on arrangement vertices
   int fineSweeps = 0;        // approach sweeps on the fine grid
   double seconds = 0.0;
@@ -73,7 +73,8 @@ Result<PlanResult> planAssembly(const Device& device, const Design& layout, cons
 // realized with opt.mount and opt.world.path) and writes the plan back as the state's order and
 // approach angles. Returns false, leaving the state as it was, when no plan is found. `out`, when
 // given, receives the full result.
-bool planState(const Device& device, DesignState& state, const PlanOptions& opt = {}, PlanResult* out = nullptr);
+bool planState(const Device& device, DesignState& state, const PlanOptions& opt = {},
+               PlanResult* out = nullptr);
 
 // The directional blocking graph for one insertion direction u: blockedBy[a] lists the parts whose
 // final pose a's insertion along u (approach and slide) meets, i.e. the edges a -> b ("a is blocked

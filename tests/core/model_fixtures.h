@@ -49,7 +49,8 @@ inline int sharedVerdict(const Device& d, const Design& g, const std::string& ta
   std::string dev = base + "_dev.json", des = base + "_des.json";
   REQUIRE(writeFileAtomic(dev, json::write(deviceToJson(d))).isOk());
   REQUIRE(writeFileAtomic(des, json::write(designToJson(g, d))).isOk());
-  std::string cmd = python() + " " + sharedPath("tools/verify_design.py") + " " + dev + " " + des + " > /dev/null 2>&1";
+  std::string cmd =
+      python() + " " + sharedPath("tools/verify_design.py") + " " + dev + " " + des + " > /dev/null 2>&1";
   int rc = std::system(cmd.c_str());
   if (std::getenv("MW_KEEP_TEST_FILES") == nullptr) {
     ::unlink(dev.c_str());

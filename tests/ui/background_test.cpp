@@ -119,7 +119,7 @@ TEST_CASE("the recovery decision: offer only an autosave newer than the project"
   CHECK_FALSE(c.due(130.0, false, true, 1)); // nowhere to write (no HOME for an unsaved project)
   CHECK_FALSE(c.due(130.0, true, false, 1)); // nothing unsaved
   c.wrote(130.0, 1);
-  CHECK_FALSE(c.due(200.0, true, true, 1));  // no change since the last autosave
+  CHECK_FALSE(c.due(200.0, true, true, 1)); // no change since the last autosave
   CHECK(c.due(200.0, true, true, 2));
 }
 
@@ -155,7 +155,11 @@ TEST_CASE("checkRecovery looks at the files: newer autosave offered, older or br
   CHECK(back->state.components[1].position.isApprox(s->document->state.components[1].position, 1e-9));
 
   // A broken autosave is not offered.
-  { std::FILE* f = std::fopen(autosavePathFor(project).c_str(), "w"); std::fputs("{\"format\": \"mountwise-autosave/1\"", f); std::fclose(f); }
+  {
+    std::FILE* f = std::fopen(autosavePathFor(project).c_str(), "w");
+    std::fputs("{\"format\": \"mountwise-autosave/1\"", f);
+    std::fclose(f);
+  }
   fs::last_write_time(autosavePathFor(project), now);
   o = checkRecovery(project);
   CHECK_FALSE(o.offer);
@@ -163,7 +167,8 @@ TEST_CASE("checkRecovery looks at the files: newer autosave offered, older or br
   fs::remove_all(dir);
 }
 
-TEST_CASE("autosave writes the sidecar on a worker; Recover brings it back, Discard deletes it, Save removes it") {
+TEST_CASE(
+    "autosave writes the sidecar on a worker; Recover brings it back, Discard deletes it, Save removes it") {
   const std::string dir = tempDir("autosave");
   const std::string project = dir + "/proj.design.json";
   {
@@ -181,7 +186,8 @@ TEST_CASE("autosave writes the sidecar on a worker; Recover brings it back, Disc
     CHECK_FALSE(s->autosaveTask.active());
     CHECK(test::exists(autosavePathFor(project)));
     CHECK_FALSE(s->statusIsError);
-    for (const auto& e : fs::directory_iterator(dir)) CHECK(e.path().filename().string().find(".tmp") == std::string::npos);
+    for (const auto& e : fs::directory_iterator(dir))
+      CHECK(e.path().filename().string().find(".tmp") == std::string::npos);
   }
   // "The next start": the project opens as saved, and its autosave is offered.
   const auto now = fs::file_time_type::clock::now();
@@ -378,7 +384,8 @@ TEST_CASE("the insertion map of the selected part: computed off-thread, follows 
   float radius = 0;
   CHECK(insertionSphereFrame(*s, centre, radius));
   CHECK(radius > 12.0f);
-  CHECK(cellText(r.map, r.map.bestCell(*s->document->device), *s->document->device).find("free") != std::string::npos);
+  CHECK(cellText(r.map, r.map.bestCell(*s->document->device), *s->document->device).find("free") !=
+        std::string::npos);
 
   // Going in along the most open direction keeps the design valid, and the map follows the edit.
   const DirectionCell& best = r.map.cells[size_t(r.map.bestCell(*s->document->device))];
@@ -409,7 +416,8 @@ TEST_CASE("the insertion sphere faces outward and puts a direction where the par
   CHECK(md.colors.size() == md.positions.size());
   int outward = 0, degenerate = 0;
   for (size_t t = 0; t < md.indices.size(); t += 3) {
-    const glm::vec3 a = md.positions[md.indices[t]], b = md.positions[md.indices[t + 1]], c = md.positions[md.indices[t + 2]];
+    const glm::vec3 a = md.positions[md.indices[t]], b = md.positions[md.indices[t + 1]],
+                    c = md.positions[md.indices[t + 2]];
     const glm::vec3 n = glm::cross(b - a, c - a);
     if (glm::length(n) < 1e-6f) {
       ++degenerate;
@@ -430,7 +438,8 @@ TEST_CASE("Export STL runs on a worker, writes the files and shows them; an edit
   auto s = openState(test::assetPath("devices/example-n8.device.json"));
   if (!ExportRunner::available()) {
     CHECK_FALSE(isEnabled(*s, defaultServices(), Action::ExportStl));
-    CHECK(std::string(disabledReason(*s, defaultServices(), Action::ExportStl)).find("CGAL") != std::string::npos);
+    CHECK(std::string(disabledReason(*s, defaultServices(), Action::ExportStl)).find("CGAL") !=
+          std::string::npos);
     WARN("no CGAL in this build: the export part of this test is skipped");
     return;
   }

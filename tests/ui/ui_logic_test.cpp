@@ -1,7 +1,7 @@
 // The UI logic without a display: document, edits, undo, selection, highlighting, the gizmo,
 // the animation timeline, saving and automatic mode.
-#include "tests/test_common.h"
 #include "tests/core/model_fixtures.h"
+#include "tests/test_common.h"
 
 #include "core/check/checker.h"
 #include "core/io/device_io.h"
@@ -47,7 +47,8 @@ Highlight highlightOf(const AppState& s, int component) {
 }
 
 std::string tempDir(const char* name) {
-  auto d = std::filesystem::temp_directory_path() / ("mw_ui_test_" + std::string(name) + "_" + std::to_string(::getpid()));
+  auto d = std::filesystem::temp_directory_path() /
+           ("mw_ui_test_" + std::string(name) + "_" + std::to_string(::getpid()));
   std::filesystem::create_directories(d);
   return d.string();
 }
@@ -105,8 +106,10 @@ TEST_CASE("a move into another part turns both red, with reasons; undo clears it
   setPosition(*s, a, s->document->state.components[size_t(b)].position);
   CHECK(s->document->dirty);
   CHECK_FALSE(s->analysis.valid);
-  CHECK(std::find(s->infeasibleComponents.begin(), s->infeasibleComponents.end(), a) != s->infeasibleComponents.end());
-  CHECK(std::find(s->infeasibleComponents.begin(), s->infeasibleComponents.end(), b) != s->infeasibleComponents.end());
+  CHECK(std::find(s->infeasibleComponents.begin(), s->infeasibleComponents.end(), a) !=
+        s->infeasibleComponents.end());
+  CHECK(std::find(s->infeasibleComponents.begin(), s->infeasibleComponents.end(), b) !=
+        s->infeasibleComponents.end());
   CHECK(highlightOf(*s, a) == Highlight::Infeasible);
   CHECK(highlightOf(*s, b) == Highlight::Infeasible);
   const auto issues = s->analysis.issuesOf(a);
@@ -184,7 +187,8 @@ TEST_CASE("gizmo arrows are picked where they are drawn and drag along their axi
   CHECK(pickGizmo(g, cam, glm::vec2(-100.0f, -100.0f)) == -1);
 
   float t = 0;
-  const render::Ray ray = cam.screenRay(glm::vec2(cam.project(g.tip(0))).x, glm::vec2(cam.project(g.tip(0))).y);
+  const render::Ray ray =
+      cam.screenRay(glm::vec2(cam.project(g.tip(0))).x, glm::vec2(cam.project(g.tip(0))).y);
   REQUIRE(axisParameter(ray, g.origin, axisVector(0), t));
   CHECK(t == Approx(g.length).margin(0.05f * g.length));
 
@@ -434,7 +438,8 @@ TEST_CASE("a blocked insertion shows the swept volume the checker tested; a vali
   REQUIRE(sw.sub == 0);
   const SceneItem* box = nullptr;
   for (const auto& it : s->scene.items)
-    if (it.owner == b && (it.role == ItemRole::Component || it.role == ItemRole::Port) && it.sub == 0) box = &it;
+    if (it.owner == b && (it.role == ItemRole::Component || it.role == ItemRole::Port) && it.sub == 0)
+      box = &it;
   REQUIRE(box);
   glm::vec3 blo, bhi, slo, shi;
   box->bounds(blo, bhi);
@@ -484,7 +489,8 @@ TEST_CASE("a blocked insertion shows the swept volume the checker tested; a vali
   selectComponent(*s, -1);
   CHECK_FALSE(sweepVisible());
   for (size_t i = 0; i < s->scene.items.size(); ++i)
-    if (s->scene.items[i].owner == b && s->scene.items[i].role == ItemRole::Component) s->hoveredItem = int(i);
+    if (s->scene.items[i].owner == b && s->scene.items[i].role == ItemRole::Component)
+      s->hoveredItem = int(i);
   refreshHighlights(*s);
   CHECK(sweepVisible());
   CHECK(highlightOf(*s, a) == Highlight::Blocking);

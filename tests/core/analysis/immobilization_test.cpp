@@ -15,14 +15,16 @@ Device boxes(const std::vector<std::pair<Vec3, Vec3>>& parts) {
   for (size_t i = 0; i < parts.size(); ++i) {
     const auto& [lo, hi] = parts[i];
     char buf[300];
-    std::snprintf(buf, sizeof buf,
-                  R"(%s{"id": "p%zu", "boxes": [{"min": [%g,%g,%g], "max": [%g,%g,%g]}], "mount": false, "rotations": "none"})",
-                  i ? "," : "", i, lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z());
+    std::snprintf(
+        buf, sizeof buf,
+        R"(%s{"id": "p%zu", "boxes": [{"min": [%g,%g,%g], "max": [%g,%g,%g]}], "mount": false, "rotations": "none"})",
+        i ? "," : "", i, lo.x(), lo.y(), lo.z(), hi.x(), hi.y(), hi.z());
     comps += buf;
   }
   return deviceFromJson(std::string(R"({"format": "device/1", "name": "boxes",
     "enclosure": {"hull": [[0,0,0],[100,0,0],[0,80,0],[100,80,0],[0,0,50],[100,0,50],[0,80,50],[100,80,50]],
-                  "wall_thickness": 2, "lids": [[0,0,1]]}, "margin": 1, "components": [)") + comps + "]}");
+                  "wall_thickness": 2, "lids": [[0,0,1]]}, "margin": 1, "components": [)") +
+                        comps + "]}");
 }
 
 std::vector<int> all(const Device& d) {
@@ -93,7 +95,9 @@ TEST_CASE("a box held by the walls and the lid is immobilized", "[analysis]") {
 TEST_CASE("in a row of boxes only the one with room above rattles", "[analysis]") {
   if (!needLp()) return;
   // Three boxes wall to wall along x, floor to lid, except the middle one, 10 mm short of the lid.
-  Device d = boxes({{Vec3(2, 2, 2), Vec3(34, 78, 48)}, {Vec3(34, 2, 2), Vec3(66, 78, 38)}, {Vec3(66, 2, 2), Vec3(98, 78, 48)}});
+  Device d = boxes({{Vec3(2, 2, 2), Vec3(34, 78, 48)},
+                    {Vec3(34, 2, 2), Vec3(66, 78, 38)},
+                    {Vec3(66, 2, 2), Vec3(98, 78, 48)}});
   ImmobilizationReport r = analyzeImmobilization(d, originLayout(d, all(d)));
   REQUIRE(r.available);
   CHECK(r.movableParts() == std::vector<int>{1});

@@ -7,7 +7,8 @@
 using namespace mw;
 using namespace mw::test;
 
-TEST_CASE("the insertion map of the example's first part: down through the lid, not up through the floor", "[analysis]") {
+TEST_CASE("the insertion map of the example's first part: down through the lid, not up through the floor",
+          "[analysis]") {
   Device d = assetDevice("example-n8.device.json");
   Design g = assetDesign("example-n8.design.json", d);
   const int first = g.placements.front().component;

@@ -106,7 +106,8 @@ TEST_CASE("a short screwdriver does not reach out and a sideways one hits the wa
   CHECK(solid.bounds.hi.y() <= 2.5 / std::cos(kPi / 16) + 1e-9);
 }
 
-TEST_CASE("a screw through its own part's envelope box has access; an overhang of its own part blocks it", "[analysis]") {
+TEST_CASE("a screw through its own part's envelope box has access; an overhang of its own part blocks it",
+          "[analysis]") {
   auto withBoard = [](const std::string& boxes) {
     std::string json = kSmallBox;
     const std::string pcb = R"({"min": [-20,-15,0], "max": [20,15,10]})";
@@ -117,7 +118,8 @@ TEST_CASE("a screw through its own part's envelope box has access; an overhang o
   // The board's box includes its 4 mm headers: the screw heads (z = 10) are inside it.
   CHECK(toolIssues(withBoard(R"({"min": [-20,-15,0], "max": [20,15,14]})")).empty());
   // A shelf of the board 2 mm above screw 1's head (a box that does not contain the head).
-  auto v = toolIssues(withBoard(R"({"min": [-20,-15,0], "max": [20,15,10]}, {"min": [-20,-15,12], "max": [0,0,18]})"));
+  auto v = toolIssues(
+      withBoard(R"({"min": [-20,-15,0], "max": [20,15,10]}, {"min": [-20,-15,12], "max": [0,0,18]})"));
   REQUIRE(v.size() == 1);
   CHECK(v[0].kind == ToolAccessKind::Part);
   CHECK(v[0].fastener == 0);

@@ -1,8 +1,8 @@
 #include "core/check/checker.h"
 
+#include "../model_fixtures.h"
 #include "core/io/file_io.h"
 #include "core/optim/optimizer.h"
-#include "../model_fixtures.h"
 
 #include <cstdlib>
 #include <unistd.h>
@@ -169,7 +169,8 @@ TEST_CASE("the shipped example design is valid", "[check]") {
   expectAgreement(d, n, false);
 }
 
-TEST_CASE("on random perturbations of optimized designs, check agrees with the shared checker", "[check][agreement]") {
+TEST_CASE("on random perturbations of optimized designs, check agrees with the shared checker",
+          "[check][agreement]") {
   if (!haveShared()) {
     WARN("../shared/tools/verify_design.py or a Python with numpy not found: skipping");
     return;

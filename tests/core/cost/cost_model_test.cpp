@@ -1,8 +1,8 @@
 #include "core/cost/cost_model.h"
 
+#include "../model_fixtures.h"
 #include "core/base/rng.h"
 #include "core/check/checker.h"
-#include "../model_fixtures.h"
 
 using namespace mw;
 using namespace mw::test;
@@ -48,7 +48,8 @@ TEST_CASE("a clear design costs nothing and is valid in both judgements", "[cost
   REQUIRE(!checkDesign(d, realizeDesign(d, s)).valid());
 }
 
-TEST_CASE("cost validity implies the checker's on random designs, and the checker's invalidity implies positive cost",
+TEST_CASE("cost validity implies the checker's on random designs, and the checker's invalidity implies "
+          "positive cost",
           "[cost]") {
   for (const char* name : {"crusher.json", "example-n8.device.json"}) {
     Device d = assetDevice(name);
@@ -86,7 +87,8 @@ TEST_CASE("incremental updates equal a fresh evaluation, and roll back exactly",
     bool orderChanged = false;
     int c = rng.below(int(d.components.size()));
     if (rng.chance(0.3)) {
-      std::swap(s.order[size_t(rng.below(int(s.order.size())))], s.order[size_t(rng.below(int(s.order.size())))]);
+      std::swap(s.order[size_t(rng.below(int(s.order.size())))],
+                s.order[size_t(rng.below(int(s.order.size())))]);
       orderChanged = true;
     } else {
       s.components[size_t(c)].position += Vec3(rng.gauss(), rng.gauss(), rng.gauss()) * 5.0;

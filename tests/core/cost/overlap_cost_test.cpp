@@ -23,7 +23,8 @@ TEST_CASE("o(delta) is C2 at both knots and zero beyond the margin", "[cost]") {
       for (double d = -3.0; d < eps + 1; d += 0.137) {
         const double s = 1e-5;
         REQUIRE(o.derivative(d) == Approx((o(d + s) - o(d - s)) / (2 * s)).margin(1e-4 * a1));
-        REQUIRE(o.secondDerivative(d) == Approx((o.derivative(d + s) - o.derivative(d - s)) / (2 * s)).margin(1e-3 * a1));
+        REQUIRE(o.secondDerivative(d) ==
+                Approx((o.derivative(d + s) - o.derivative(d - s)) / (2 * s)).margin(1e-3 * a1));
       }
       // Monotone decreasing: more penetration always costs more.
       for (double d = -5.0; d < eps; d += 0.01) REQUIRE(o(d) > o(d + 0.01) - 1e-12);

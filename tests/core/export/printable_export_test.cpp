@@ -1,24 +1,24 @@
 // The printable export (issue 5): every exported body is a closed 2-manifold (CGAL's is_closed,
 // no self-intersection, admesh fixes nothing), and its volume is that of the shell plus the mounts
 // minus the holes, accounted independently of CGAL from the convex operands.
-#include "core/export/printable_export.h"
 #include "core/export/export_job.h"
+#include "core/export/printable_export.h"
 
+#include "../model_fixtures.h"
 #include "core/check/checker.h"
 #include "core/io/device_io.h"
 #include "core/io/json.h"
 #include "core/optim/cancel_token.h"
-#include "../model_fixtures.h"
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cstdio>
-#include <iterator>
-#include <map>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <sstream>
 
 using namespace mw;
@@ -251,10 +251,18 @@ Accounting account(const ExportBody& b) {
       all.insert(all.end(), extra.begin(), extra.end());
       double vol = 0;
       switch (all.size()) {
-      case 1: vol = meet({all[0]}); break;
-      case 2: vol = meet({all[0], all[1]}); break;
-      case 3: vol = meet({all[0], all[1], all[2]}); break;
-      default: vol = meet({all[0], all[1], all[2], all[3]}); break;
+      case 1:
+        vol = meet({all[0]});
+        break;
+      case 2:
+        vol = meet({all[0], all[1]});
+        break;
+      case 3:
+        vol = meet({all[0], all[1], all[2]});
+        break;
+      default:
+        vol = meet({all[0], all[1], all[2], all[3]});
+        break;
       }
       return vol;
     };
@@ -290,8 +298,8 @@ std::map<std::string, double> admeshStats(const std::string& stl) {
     stats[label] = std::atof(line.c_str() + colon + 1);
   };
   while (std::getline(in, line))
-    for (const char* l : {"Edges fixed", "Degenerate facets", "Facets removed", "Facets added", "Facets reversed",
-                          "Backwards edges", "Number of parts", "Normals fixed"})
+    for (const char* l : {"Edges fixed", "Degenerate facets", "Facets removed", "Facets added",
+                          "Facets reversed", "Backwards edges", "Number of parts", "Normals fixed"})
       grab(l);
   return stats;
 }
@@ -321,8 +329,8 @@ void requirePrintable(const ExportResult& res, const std::string& dir) {
     CHECK(c.ok());
 
     Accounting acc = account(b);
-    INFO("shell " << acc.shell << " + added " << acc.added << " - removed " << acc.removed << " = " << acc.total()
-                  << " mm^3; the mesh holds " << c.volume);
+    INFO("shell " << acc.shell << " + added " << acc.added << " - removed " << acc.removed << " = "
+                  << acc.total() << " mm^3; the mesh holds " << c.volume);
     CHECK(c.volume == Approx(acc.total()).epsilon(0.01));
     CHECK(b.volume == Approx(c.volume).epsilon(1e-4));
 
@@ -532,8 +540,8 @@ TEST_CASE("progress runs from 0 to 1 over the boolean steps", "[export]") {
 }
 
 TEST_CASE("the mesh check catches what a printer would choke on", "[export]") {
-  auto cube = convexHull({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 0), Vec3(0, 0, 1), Vec3(1, 0, 1),
-                          Vec3(0, 1, 1), Vec3(1, 1, 1)});
+  auto cube = convexHull({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(1, 1, 0), Vec3(0, 0, 1),
+                          Vec3(1, 0, 1), Vec3(0, 1, 1), Vec3(1, 1, 1)});
   REQUIRE(cube.isOk());
   TriangleMesh m = meshOf(*cube);
   MeshCheck ok = checkMesh(m);
@@ -567,12 +575,14 @@ TEST_CASE("crusher and chirpy export clean (designs from the optimizer)", "[expo
     REQUIRE(v.isOk());
     auto des = parseDesign(*v, dev);
     if (!des) {
-      WARN(std::string(k.device) + ": the stored design no longer fits the device (" + des.message() + "); skipped");
+      WARN(std::string(k.device) + ": the stored design no longer fits the device (" + des.message() +
+           "); skipped");
       continue;
     }
     ExportOptions opt;
     if (!checkDesign(dev, *des).valid()) {
-      WARN(std::string(k.device) + ": the stored design is no longer valid for the device; exported with force");
+      WARN(std::string(k.device) +
+           ": the stored design is no longer valid for the device; exported with force");
       opt.requireValidDesign = false;
     }
     std::string dir = outDir(std::string(k.device).substr(0, std::string(k.device).find('.')));
@@ -589,8 +599,9 @@ TEST_CASE("crusher and chirpy export clean (designs from the optimizer)", "[expo
         Aabb w = axisRotation(p.rotation).apply(c.boxes[b].box).translated(p.position);
         double excess = -kInf;
         for (int i = 0; i < 8; ++i)
-          excess = std::max(excess, dev.enclosure.innerExcess(Vec3(i & 1 ? w.hi.x() : w.lo.x(), i & 2 ? w.hi.y() : w.lo.y(),
-                                                                    i & 4 ? w.hi.z() : w.lo.z())));
+          excess = std::max(
+              excess, dev.enclosure.innerExcess(Vec3(i & 1 ? w.hi.x() : w.lo.x(), i & 2 ? w.hi.y() : w.lo.y(),
+                                                     i & 4 ? w.hi.z() : w.lo.z())));
         if (excess <= 0.05) continue;
         ++crossing;
         size_t found = 0;
@@ -623,7 +634,8 @@ TEST_CASE("PrusaSlicer slices the exported crusher enclosure into G-code", "[exp
   std::string dir = outDir("slicer");
   exportOk(dev, *des, dir, opt);
   std::string gcode = dir + "/enclosure.gcode", log = dir + "/prusa-slicer.log";
-  std::string cmd = "prusa-slicer --export-gcode --output '" + gcode + "' '" + dir + "/enclosure.stl' > '" + log + "' 2>&1";
+  std::string cmd =
+      "prusa-slicer --export-gcode --output '" + gcode + "' '" + dir + "/enclosure.stl' > '" + log + "' 2>&1";
   int rc = std::system(cmd.c_str());
   std::ifstream l(log);
   std::string text((std::istreambuf_iterator<char>(l)), std::istreambuf_iterator<char>());

@@ -123,8 +123,8 @@ TEST_CASE("fast path and libccd agree on random pairs of every kind, up to EPA's
         const auto [a, b] = test::randomPair(rng, ka, kb, pool);
         const double fast = signedDistance(a, b);
         const CcdResult r = ccdPenetration(a, b);
-        INFO(int(ka) << " vs " << int(kb) << " pair " << i << ": fast " << fast << " ccd " << r.intersect << " "
-                     << r.depth);
+        INFO(int(ka) << " vs " << int(kb) << " pair " << i << ": fast " << fast << " ccd " << r.intersect
+                     << " " << r.depth);
         if (std::abs(fast) > 1e-6 && r.intersect != (fast < 0)) ++verdict;
         if (fast >= -1e-6 || !r.intersect) continue;
         ++overlapping;

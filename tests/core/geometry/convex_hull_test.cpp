@@ -42,7 +42,8 @@ bool isOutwardAndConvex(const ConvexHull& h, double tol) {
 
 double maxExcess(const ConvexHull& h, const Vec3& p) {
   double w = -kInf;
-  for (size_t k = 0; k < h.planeNormals.size(); ++k) w = std::max(w, h.planeNormals[k].dot(p) - h.planeOffsets[k]);
+  for (size_t k = 0; k < h.planeNormals.size(); ++k)
+    w = std::max(w, h.planeNormals[k].dot(p) - h.planeOffsets[k]);
   return w;
 }
 
@@ -56,7 +57,8 @@ TEST_CASE("hull of a cube with face, edge, interior and duplicate points", "[hul
     p[rng.below(3)] = rng.chance(0.5) ? 0.0 : 2.0;
     pts.push_back(p);
   }
-  for (int i = 0; i < 50; ++i) pts.push_back(Vec3(rng.uniform(0.1, 1.9), rng.uniform(0.1, 1.9), rng.uniform(0.1, 1.9)));
+  for (int i = 0; i < 50; ++i)
+    pts.push_back(Vec3(rng.uniform(0.1, 1.9), rng.uniform(0.1, 1.9), rng.uniform(0.1, 1.9)));
   for (int i = 0; i < 12; ++i) pts.push_back(Vec3(2, 2 * i / 11.0, 0)); // on an edge
   for (const Vec3& c : cubeCorners(0, 2)) {
     pts.push_back(c);
@@ -71,7 +73,8 @@ TEST_CASE("hull of a cube with face, edge, interior and duplicate points", "[hul
   CHECK(h->volume == Approx(8.0).epsilon(1e-12));
   for (size_t k = 0; k < h->planeNormals.size(); ++k) {
     CHECK(h->planeNormals[k].cwiseAbs().maxCoeff() == Approx(1.0).epsilon(1e-12));
-    CHECK((h->planeOffsets[k] == Approx(2.0).margin(1e-12) || h->planeOffsets[k] == Approx(0.0).margin(1e-12)));
+    CHECK(
+        (h->planeOffsets[k] == Approx(2.0).margin(1e-12) || h->planeOffsets[k] == Approx(0.0).margin(1e-12)));
   }
   CHECK(isClosedManifold(h.value()));
   CHECK(isOutwardAndConvex(h.value(), 1e-12));
@@ -145,7 +148,7 @@ TEST_CASE("hull of 10k points, sphere and box surface", "[hull]") {
   CHECK(secs < 5.0); // O(n h) would be ~1e8 plane tests; the conflict lists keep it well under a second
   CHECK(isClosedManifold(h.value()));
   const size_t V = h->vertices.size(), T = h->triangles.size();
-  CHECK(V > 6000); // the points with radius exactly 50 (two thirds) are all extreme
+  CHECK(V > 6000);               // the points with radius exactly 50 (two thirds) are all extreme
   CHECK(V + T - 3 * T / 2 == 2); // Euler
   CHECK(h->volume == Approx(4.0 / 3.0 * kPi * 50 * 50 * 50).epsilon(0.01));
   double worst = -kInf;
@@ -237,7 +240,7 @@ std::vector<Vec3> axisNormals() {
 TEST_CASE("half-space intersection of a box with redundant planes", "[hull][halfspace]") {
   std::vector<Vec3> n = axisNormals();
   std::vector<double> d = {3, -1, 2, 0, 5, 1}; // x in [1,3], y in [0,2], z in [-1,5]
-  n.push_back(Vec3(1, 1, 1).normalized()); // redundant
+  n.push_back(Vec3(1, 1, 1).normalized());     // redundant
   d.push_back(100);
   n.push_back(Vec3(2, 0, 0)); // redundant, unnormalised duplicate of x <= 3
   d.push_back(6);
@@ -265,7 +268,7 @@ TEST_CASE("half-space intersection of a box with redundant planes", "[hull][half
 
 TEST_CASE("inner volume of a trapezoidal prism", "[hull][halfspace]") {
   // Trapezoid in xz: bottom width 100 (z = 0), top width 60 (z = 40), depth 50 along y.
-  std::vector<Vec3> pts = {Vec3(0, 0, 0), Vec3(100, 0, 0), Vec3(80, 0, 40), Vec3(20, 0, 40),
+  std::vector<Vec3> pts = {Vec3(0, 0, 0),  Vec3(100, 0, 0),  Vec3(80, 0, 40),  Vec3(20, 0, 40),
                            Vec3(0, 50, 0), Vec3(100, 50, 0), Vec3(80, 50, 40), Vec3(20, 50, 40)};
   auto hull = convexHull(pts);
   REQUIRE(hull);

@@ -151,20 +151,27 @@ inline Convex convexOf(const Shape& s) {
   std::vector<Vec3> v;
   auto corners = [&](const Aabb& b, const Vec3& off) {
     for (int i = 0; i < 8; ++i)
-      v.push_back(Vec3(i & 1 ? b.hi.x() : b.lo.x(), i & 2 ? b.hi.y() : b.lo.y(), i & 4 ? b.hi.z() : b.lo.z()) + off);
+      v.push_back(
+          Vec3(i & 1 ? b.hi.x() : b.lo.x(), i & 2 ? b.hi.y() : b.lo.y(), i & 4 ? b.hi.z() : b.lo.z()) + off);
   };
   switch (s.kind) {
-  case ShapeKind::Box: corners(s.box, Vec3::Zero()); return Convex(v, 0.0);
+  case ShapeKind::Box:
+    corners(s.box, Vec3::Zero());
+    return Convex(v, 0.0);
   case ShapeKind::SweptBox:
     corners(s.box, Vec3::Zero());
     corners(s.box, s.sweep);
     return Convex(v, 0.0);
-  case ShapeKind::Capsule: return Convex({s.a, s.b}, s.radius);
-  case ShapeKind::Polytope: return Convex(s.poly->vertices, 0.0);
+  case ShapeKind::Capsule:
+    return Convex({s.a, s.b}, s.radius);
+  case ShapeKind::Polytope:
+    return Convex(s.poly->vertices, 0.0);
   }
   return Convex(v, 0.0);
 }
 
-inline double signedDistance(const Shape& a, const Shape& b) { return signedDistance(convexOf(a), convexOf(b)); }
+inline double signedDistance(const Shape& a, const Shape& b) {
+  return signedDistance(convexOf(a), convexOf(b));
+}
 
 } // namespace mw::ref

@@ -94,7 +94,8 @@ TEST_CASE("features of a rotated cube, a tetrahedron and a prism", "[polytope]")
     CHECK(hasDirection(c->faceNormals, R.col(k), true));
     CHECK(hasDirection(c->faceNormals, -R.col(k), true));
   }
-  for (size_t k = 0; k < c->faceNormals.size(); ++k) CHECK(c->faceOffsets[k] == Approx(1 + c->faceNormals[k].x() * 5));
+  for (size_t k = 0; k < c->faceNormals.size(); ++k)
+    CHECK(c->faceOffsets[k] == Approx(1 + c->faceNormals[k].x() * 5));
 
   auto tet = Polytope::fromPoints({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)});
   REQUIRE(tet);
@@ -105,8 +106,8 @@ TEST_CASE("features of a rotated cube, a tetrahedron and a prism", "[polytope]")
   CHECK(tet->planeExcess(Vec3(0.1, 0.1, 0.1)) == Approx(-0.1));
 
   // Triangular prism: 5 faces; edge lines: 3 of the triangle plus one shared by the three sides.
-  auto prism = Polytope::fromPoints({Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(0, 3, 0), Vec3(0, 0, 10), Vec3(4, 0, 10),
-                                     Vec3(0, 3, 10), Vec3(1, 1, 5), Vec3(2, 0, 5)});
+  auto prism = Polytope::fromPoints({Vec3(0, 0, 0), Vec3(4, 0, 0), Vec3(0, 3, 0), Vec3(0, 0, 10),
+                                     Vec3(4, 0, 10), Vec3(0, 3, 10), Vec3(1, 1, 5), Vec3(2, 0, 5)});
   REQUIRE(prism);
   CHECK(prism->vertices.size() == 6);
   CHECK(prism->faceNormals.size() == 5);

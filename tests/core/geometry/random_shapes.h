@@ -65,7 +65,8 @@ inline Polytope randomOrientedBox(Rng& rng, const Vec3& centre) {
   const Mat3 r = Eigen::AngleAxisd(rng.uniform(0.05, kPi - 0.05), randomUnit(rng)).toRotationMatrix();
   const double w = 0.5 * rng.uniform(3.5, 6.0), l = 0.5 * rng.uniform(5, 30);
   std::vector<Vec3> pts;
-  for (int i = 0; i < 8; ++i) pts.push_back(centre + r * Vec3(i & 1 ? w : -w, i & 2 ? w : -w, i & 4 ? l : -l));
+  for (int i = 0; i < 8; ++i)
+    pts.push_back(centre + r * Vec3(i & 1 ? w : -w, i & 2 ? w : -w, i & 4 ? l : -l));
   return Polytope::fromPoints(pts).value();
 }
 
@@ -90,11 +91,16 @@ enum class Kind { Box, SweptBox, Capsule, Polytope, OrientedBox };
 
 inline Shape randomShape(Rng& rng, Kind k, const Vec3& centre, ShapePool& pool) {
   switch (k) {
-  case Kind::Box: return Shape::makeBox(randomBox(rng, centre));
-  case Kind::SweptBox: return randomSweptBox(rng, centre);
-  case Kind::Capsule: return randomCapsule(rng, centre);
-  case Kind::Polytope: return pool.polytope(randomPolytope(rng, centre));
-  case Kind::OrientedBox: return pool.polytope(randomOrientedBox(rng, centre));
+  case Kind::Box:
+    return Shape::makeBox(randomBox(rng, centre));
+  case Kind::SweptBox:
+    return randomSweptBox(rng, centre);
+  case Kind::Capsule:
+    return randomCapsule(rng, centre);
+  case Kind::Polytope:
+    return pool.polytope(randomPolytope(rng, centre));
+  case Kind::OrientedBox:
+    return pool.polytope(randomOrientedBox(rng, centre));
   }
   return Shape::makeBox(randomBox(rng, centre));
 }
@@ -108,12 +114,17 @@ inline std::pair<Shape, Shape> randomPair(Rng& rng, Kind ka, Kind kb, ShapePool&
   const Aabb bb = b.bounds();
   // Centre offset per axis within the sum of half sizes (+ a few mm): overlaps and near misses.
   const Vec3 reach = 0.5 * (ba.size() + bb.size()) + Vec3::Constant(4.0);
-  const Vec3 off(rng.uniform(-1, 1) * reach.x(), rng.uniform(-1, 1) * reach.y(), rng.uniform(-1, 1) * reach.z());
+  const Vec3 off(rng.uniform(-1, 1) * reach.x(), rng.uniform(-1, 1) * reach.y(),
+                 rng.uniform(-1, 1) * reach.z());
   const Vec3 t = ba.center() + off - bb.center();
   switch (b.kind) {
   case ShapeKind::Box:
-  case ShapeKind::SweptBox: b.box = b.box.translated(t); break;
-  case ShapeKind::Capsule: b.a += t, b.b += t; break;
+  case ShapeKind::SweptBox:
+    b.box = b.box.translated(t);
+    break;
+  case ShapeKind::Capsule:
+    b.a += t, b.b += t;
+    break;
   case ShapeKind::Polytope: {
     Polytope& p = pool.polys.back();
     for (Vec3& v : p.vertices) v += t;

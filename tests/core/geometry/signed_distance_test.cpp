@@ -15,7 +15,7 @@ using mw::test::Kind;
 
 namespace {
 
-const double kTol = 1e-9; // hand-computed cases: exact up to rounding
+const double kTol = 1e-9;    // hand-computed cases: exact up to rounding
 const double kRefTol = 1e-6; // vs the brute-force reference at 100 mm scale (its own rounding is ~1e-9)
 
 Aabb box(double x0, double y0, double z0, double x1, double y1, double z1) {
@@ -31,11 +31,16 @@ double sd(const Shape& a, const Shape& b) {
 
 const char* kindName(Kind k) {
   switch (k) {
-  case Kind::Box: return "box";
-  case Kind::SweptBox: return "swept";
-  case Kind::Capsule: return "capsule";
-  case Kind::Polytope: return "polytope";
-  case Kind::OrientedBox: return "oriented box";
+  case Kind::Box:
+    return "box";
+  case Kind::SweptBox:
+    return "swept";
+  case Kind::Capsule:
+    return "capsule";
+  case Kind::Polytope:
+    return "polytope";
+  case Kind::OrientedBox:
+    return "oriented box";
   }
   return "?";
 }
@@ -45,9 +50,15 @@ std::string describe(const Shape& s) {
   o.precision(17);
   auto v = [&](const Vec3& x) { o << "(" << x.x() << ", " << x.y() << ", " << x.z() << ")"; };
   switch (s.kind) {
-  case ShapeKind::Box: o << "box ", v(s.box.lo), o << " ", v(s.box.hi); break;
-  case ShapeKind::SweptBox: o << "swept ", v(s.box.lo), o << " ", v(s.box.hi), o << " + ", v(s.sweep); break;
-  case ShapeKind::Capsule: o << "capsule ", v(s.a), o << " ", v(s.b), o << " r " << s.radius; break;
+  case ShapeKind::Box:
+    o << "box ", v(s.box.lo), o << " ", v(s.box.hi);
+    break;
+  case ShapeKind::SweptBox:
+    o << "swept ", v(s.box.lo), o << " ", v(s.box.hi), o << " + ", v(s.sweep);
+    break;
+  case ShapeKind::Capsule:
+    o << "capsule ", v(s.a), o << " ", v(s.b), o << " r " << s.radius;
+    break;
   case ShapeKind::Polytope:
     o << "polytope {";
     for (const Vec3& x : s.poly->vertices) v(x), o << " ";
@@ -104,21 +115,22 @@ TEST_CASE("capsule signed distance: box edge, face, inside; capsule pairs", "[ge
   CHECK(sd(unit, Shape::makeCapsule(Vec3(1, 1, 1) + 2 * dir, Vec3(1, 1, 1) + 5 * dir, 0.5)) ==
         Approx(1.5).epsilon(kTol));
   // Fully inside: the core leaves by 0.5 (along x or y), then the radius.
-  CHECK(sd(unit, Shape::makeCapsule(Vec3(0.5, 0.5, 0.2), Vec3(0.5, 0.5, 0.8), 0.1)) == Approx(-0.6).epsilon(kTol));
+  CHECK(sd(unit, Shape::makeCapsule(Vec3(0.5, 0.5, 0.2), Vec3(0.5, 0.5, 0.8), 0.1)) ==
+        Approx(-0.6).epsilon(kTol));
   // Capsule pairs: skew, parallel, crossing.
-  CHECK(sd(Shape::makeCapsule(Vec3(0, 0, 0), Vec3(4, 0, 0), 0.5), Shape::makeCapsule(Vec3(2, -3, 2), Vec3(2, 3, 2), 0.5)) ==
-        Approx(1).epsilon(kTol));
-  CHECK(sd(Shape::makeCapsule(Vec3(0, 0, 0), Vec3(4, 0, 0), 1), Shape::makeCapsule(Vec3(1, 1, 0), Vec3(6, 1, 0), 1)) ==
-        Approx(-1).epsilon(kTol));
-  CHECK(sd(Shape::makeCapsule(Vec3(0, 0, 0), Vec3(4, 0, 0), 1), Shape::makeCapsule(Vec3(2, -3, 0), Vec3(2, 3, 0), 2)) ==
-        Approx(-3).epsilon(kTol));
+  CHECK(sd(Shape::makeCapsule(Vec3(0, 0, 0), Vec3(4, 0, 0), 0.5),
+           Shape::makeCapsule(Vec3(2, -3, 2), Vec3(2, 3, 2), 0.5)) == Approx(1).epsilon(kTol));
+  CHECK(sd(Shape::makeCapsule(Vec3(0, 0, 0), Vec3(4, 0, 0), 1),
+           Shape::makeCapsule(Vec3(1, 1, 0), Vec3(6, 1, 0), 1)) == Approx(-1).epsilon(kTol));
+  CHECK(sd(Shape::makeCapsule(Vec3(0, 0, 0), Vec3(4, 0, 0), 1),
+           Shape::makeCapsule(Vec3(2, -3, 0), Vec3(2, 3, 0), 2)) == Approx(-3).epsilon(kTol));
   // Collinear: the cores overlap along x, the depth is the radii (a push sideways). The brute-force
   // reference gets this wrong (see exact_reference.h), so it is checked here by hand.
-  CHECK(sd(Shape::makeCapsule(Vec3(0, 0, 0), Vec3(4, 0, 0), 1), Shape::makeCapsule(Vec3(2, 0, 0), Vec3(6, 0, 0), 0.5)) ==
-        Approx(-1.5).epsilon(kTol));
+  CHECK(sd(Shape::makeCapsule(Vec3(0, 0, 0), Vec3(4, 0, 0), 1),
+           Shape::makeCapsule(Vec3(2, 0, 0), Vec3(6, 0, 0), 0.5)) == Approx(-1.5).epsilon(kTol));
   // Point capsules are spheres.
-  CHECK(sd(Shape::makeCapsule(Vec3(0, 0, 0), Vec3(0, 0, 0), 1), Shape::makeCapsule(Vec3(3, 4, 0), Vec3(3, 4, 0), 1)) ==
-        Approx(3).epsilon(kTol));
+  CHECK(sd(Shape::makeCapsule(Vec3(0, 0, 0), Vec3(0, 0, 0), 1),
+           Shape::makeCapsule(Vec3(3, 4, 0), Vec3(3, 4, 0), 1)) == Approx(3).epsilon(kTol));
   CHECK(sd(Shape::makeCapsule(Vec3(0.5, 0.5, 3), Vec3(0.5, 0.5, 3), 1), unit) == Approx(1).epsilon(kTol));
 }
 
@@ -143,7 +155,8 @@ TEST_CASE("swept box signed distance: passing through, beside, axis sweeps", "[g
   const Shape diag2 = Shape::makeSweptBox(box(-2.5, -2.5, 4.5, -1.5, -1.5, 5.5), Vec3(5, 5, 0));
   CHECK(sd(diag, diag2) == Approx(ref::signedDistance(diag, diag2)).epsilon(1e-9));
   // A zero sweep is the box.
-  CHECK(sd(unit, Shape::makeSweptBox(box(2, 2, 0, 3, 3, 1), Vec3::Zero())) == Approx(std::sqrt(2.0)).epsilon(kTol));
+  CHECK(sd(unit, Shape::makeSweptBox(box(2, 2, 0, 3, 3, 1), Vec3::Zero())) ==
+        Approx(std::sqrt(2.0)).epsilon(kTol));
   // A capsule fastener sweep through a swept component.
   CHECK(sd(through, Shape::makeCapsule(Vec3(0, 0.5, 0.45), Vec3(0, 0.5, 5), 0.1)) ==
         Approx(-0.25).epsilon(kTol)); // leaves along +-y by 0.3 + r or along z by 0.15 + r
@@ -167,7 +180,8 @@ TEST_CASE("polytope signed distance: tetrahedron, rotated box, AABB polytope", "
   const double h = std::sqrt(0.5);
   std::vector<Vec3> diamond;
   for (double z : {0.0, 1.0})
-    for (const Vec3& c : {Vec3(h, 0, 0), Vec3(0, h, 0), Vec3(-h, 0, 0), Vec3(0, -h, 0)}) diamond.push_back(c + Vec3(0, 0, z));
+    for (const Vec3& c : {Vec3(h, 0, 0), Vec3(0, h, 0), Vec3(-h, 0, 0), Vec3(0, -h, 0)})
+      diamond.push_back(c + Vec3(0, 0, z));
   auto rot = Polytope::fromPoints(diamond);
   REQUIRE(rot);
   REQUIRE(!rot->isAabb);
@@ -212,7 +226,8 @@ TEST_CASE("signed distance matches the exact reference on random pairs", "[geome
           worst = err;
           std::ostringstream o;
           o.precision(17);
-          o << describe(a) << " vs " << describe(b) << ": fast " << fast << " / " << fastBa << ", exact " << exact;
+          o << describe(a) << " vs " << describe(b) << ": fast " << fast << " / " << fastBa << ", exact "
+            << exact;
           worstCase = o.str();
         }
         ++total;
@@ -261,7 +276,8 @@ TEST_CASE("signed distance of a point to a shape", "[geometry][sd]") {
   CHECK(signedDistance(Vec3(0.9, 0.5, 0.2), unit) == Approx(-0.1).epsilon(kTol));
   CHECK(signedDistance(Vec3(1, 0.5, 0.5), unit) == Approx(0).margin(kTol));
   CHECK(signedDistance(Vec3(2, 2, 0.5), unit) == Approx(std::sqrt(2.0)).epsilon(kTol));
-  CHECK(signedDistance(Vec3(0, 0, 5), Shape::makeCapsule(Vec3(0, 0, 0), Vec3(0, 0, 2), 1)) == Approx(2).epsilon(kTol));
+  CHECK(signedDistance(Vec3(0, 0, 5), Shape::makeCapsule(Vec3(0, 0, 0), Vec3(0, 0, 2), 1)) ==
+        Approx(2).epsilon(kTol));
   CHECK(signedDistance(Vec3(0.5, 0, 1), Shape::makeCapsule(Vec3(0, 0, 0), Vec3(0, 0, 2), 1)) ==
         Approx(-0.5).epsilon(kTol));
   CHECK(signedDistance(Vec3(0, 0, 0.5), Shape::makeSweptBox(box(0, 0, 0, 1, 1, 1), Vec3(-2, 0, 0))) ==
@@ -276,10 +292,12 @@ TEST_CASE("signed distance of a point to a shape", "[geometry][sd]") {
     for (int i = 0; i < 300; ++i) {
       const Shape s = test::randomShape(rng, k, Vec3(rng.uniform(-50, 50), rng.uniform(-50, 50), 0), pool);
       const Aabb bb = s.bounds().inflated(5);
-      const Vec3 p(rng.uniform(bb.lo.x(), bb.hi.x()), rng.uniform(bb.lo.y(), bb.hi.y()), rng.uniform(bb.lo.z(), bb.hi.z()));
+      const Vec3 p(rng.uniform(bb.lo.x(), bb.hi.x()), rng.uniform(bb.lo.y(), bb.hi.y()),
+                   rng.uniform(bb.lo.z(), bb.hi.z()));
       const double exact = ref::signedDistance(ref::Convex({p}, 0.0), ref::convexOf(s));
       const double got = signedDistance(p, s);
-      INFO(kindName(k) << ": " << describe(s) << " p " << p.transpose() << " exact " << exact << " got " << got);
+      INFO(kindName(k) << ": " << describe(s) << " p " << p.transpose() << " exact " << exact << " got "
+                       << got);
       CHECK(got == Approx(exact).margin(kRefTol));
       worst = std::max(worst, std::abs(got - exact));
     }
@@ -308,7 +326,8 @@ TEST_CASE("gjkDistance is the Euclidean distance, 0 on overlap", "[geometry][sd]
         const double err = std::abs(g - exact);
         if (err > worst) {
           worst = err;
-          worstCase = describe(a) + " vs " + describe(b) + ": gjk " + std::to_string(g) + " exact " + std::to_string(exact);
+          worstCase = describe(a) + " vs " + describe(b) + ": gjk " + std::to_string(g) + " exact " +
+                      std::to_string(exact);
         }
       }
       INFO(kindName(ka) << " vs " << kindName(kb) << ", worst: " << worstCase);
@@ -358,5 +377,6 @@ TEST_CASE("polytope caches: translated, hand-assembled and chamfered polytopes",
   CHECK(sd(c, Shape::makeBox(box(0.9, 0.9, 0.9, 2, 2, 2))) == Approx(0.2 / std::sqrt(3.0)).epsilon(kTol));
   // ...and into it: its depth is along that normal (0.4 / sqrt 3 < 0.3 along an axis).
   CHECK(sd(c, Shape::makeBox(box(0.7, 0.7, 0.7, 2, 2, 2))) == Approx(-0.4 / std::sqrt(3.0)).epsilon(kTol));
-  CHECK(sd(c, Shape::makeCapsule(Vec3(2, 2, 2), Vec3(3, 3, 3), 0.25)) == Approx((6 - 2.5) / std::sqrt(3.0) - 0.25).epsilon(kTol));
+  CHECK(sd(c, Shape::makeCapsule(Vec3(2, 2, 2), Vec3(3, 3, 3), 0.25)) ==
+        Approx((6 - 2.5) / std::sqrt(3.0) - 0.25).epsilon(kTol));
 }

@@ -61,7 +61,8 @@ Result<Device> deviceWith(const json::Value& enclosure, const std::vector<Compon
   return parseDevice(d);
 }
 
-const std::set<std::string> kCategories = {"board", "motor", "power", "sensor", "display", "input", "output", "misc"};
+const std::set<std::string> kCategories = {"board",   "motor", "power",  "sensor",
+                                           "display", "input", "output", "misc"};
 
 } // namespace
 

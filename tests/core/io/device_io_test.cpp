@@ -52,12 +52,14 @@ TEST_CASE("bad device input names the field", "[device_io]") {
   expectError(variant("\"device/1\"", "\"device/2\""), "format: expected \"device/1\"");
   expectError(variant("\"format\": \"device/1\",", ""), "missing required key 'format'");
   expectError(variant("\"wall_thickness\": 2,", ""), "enclosure: missing required key 'wall_thickness'");
-  expectError(variant("\"wall_thickness\": 2", "\"wall_thickness\": \"2\""), "enclosure.wall_thickness: expected a number");
+  expectError(variant("\"wall_thickness\": 2", "\"wall_thickness\": \"2\""),
+              "enclosure.wall_thickness: expected a number");
   expectError(variant("[100,0,0]", "[100,NaN,0]"), "enclosure.hull[1][1]: must be a finite number");
   expectError(variant("[100,0,0]", "[100,Infinity,0]"), "enclosure.hull[1][1]: must be a finite number");
   expectError(variant("[100,0,0]", "[100,0]"), "enclosure.hull[1]: expected 3 numbers");
   expectError(variant("\"lids\": [[0,0,1]]", "\"lids\": [[1,1,1]]"), "enclosure.lids[0]: no hull face");
-  expectError(variant("\"max\": [20,15,10]", "\"max\": [20,-15,10]"), "components[0] 'board': boxes[0].max: must exceed min");
+  expectError(variant("\"max\": [20,15,10]", "\"max\": [20,-15,10]"),
+              "components[0] 'board': boxes[0].max: must exceed min");
   expectError(variant("\"length\": 16, \"radius\": 1.5},\n", "\"length\": 0, \"radius\": 1.5},\n"),
               "'board': fasteners[0].length: must be positive");
   expectError(variant("\"dir\": [0,0,-1], \"length\": 16", "\"dir\": [0,0,0], \"length\": 16"),
@@ -65,10 +67,12 @@ TEST_CASE("bad device input names the field", "[device_io]") {
   expectError(variant("\"id\": \"cell\"", "\"id\": \"board\""), "components[1].id: duplicate id 'board'");
   expectError(variant("\"rotations\": \"z4\"", "\"rotations\": \"any\""), "'board': rotations: expected");
   expectError(variant("\"mount\": true", "\"mount\": 1"), "'board': mount: expected true or false");
-  expectError(variant("\"mount\": true", "\"mount\": true, \"lock\": {\"rotation\": [[0,0,1],[0,1,0],[-1,0,0]]}"),
-              "'board': lock.rotation: not in the component's allowed set 'z4'");
-  expectError(variant("\"mount\": true", "\"mount\": true, \"lock\": {\"rotation\": [[2,0,0],[0,1,0],[0,0,1]]}"),
-              "lock.rotation: must be a proper rotation");
+  expectError(
+      variant("\"mount\": true", "\"mount\": true, \"lock\": {\"rotation\": [[0,0,1],[0,1,0],[-1,0,0]]}"),
+      "'board': lock.rotation: not in the component's allowed set 'z4'");
+  expectError(
+      variant("\"mount\": true", "\"mount\": true, \"lock\": {\"rotation\": [[2,0,0],[0,1,0],[0,0,1]]}"),
+      "lock.rotation: must be a proper rotation");
   expectError(variant("\"mount\": true", "\"mount\": true, \"slide\": {\"dir\": [0,0,1], \"length\": -2}"),
               "slide.length: must be positive");
   expectError(variant("{\"id\": \"cell\"", "{\"idx\": \"cell\""), "components[1]: missing required key 'id'");
@@ -102,10 +106,14 @@ TEST_CASE("design files: unknown ids are bad input, the writer round-trips", "[d
   auto bad = parseDesign(*json::parse(unknown), d);
   REQUIRE(!bad.isOk());
   REQUIRE_THAT(bad.message(), Catch::Contains("placements[1].id: unknown component 'gizmo'"));
-  std::string badOwner = std::regex_replace(std::string(design), std::regex("\"owner\": \"board\""), "\"owner\": \"zz\"");
-  REQUIRE_THAT(parseDesign(*json::parse(badOwner), d).message(), Catch::Contains("mounts[0].owner: unknown component 'zz'"));
-  std::string shortPath = std::regex_replace(std::string(design), std::regex("\\[\\[70,40,100\\],\\[70,40,3\\]\\]"), "[[70,40,3]]");
-  REQUIRE_THAT(parseDesign(*json::parse(shortPath), d).message(), Catch::Contains("'cell'.path: needs at least 2 points"));
+  std::string badOwner =
+      std::regex_replace(std::string(design), std::regex("\"owner\": \"board\""), "\"owner\": \"zz\"");
+  REQUIRE_THAT(parseDesign(*json::parse(badOwner), d).message(),
+               Catch::Contains("mounts[0].owner: unknown component 'zz'"));
+  std::string shortPath = std::regex_replace(
+      std::string(design), std::regex("\\[\\[70,40,100\\],\\[70,40,3\\]\\]"), "[[70,40,3]]");
+  REQUIRE_THAT(parseDesign(*json::parse(shortPath), d).message(),
+               Catch::Contains("'cell'.path: needs at least 2 points"));
   std::string fmt = std::regex_replace(std::string(design), std::regex("design/1"), "design/0");
   REQUIRE_THAT(parseDesign(*json::parse(fmt), d).message(), Catch::Contains("format: expected \"design/1\""));
 }

@@ -1,10 +1,10 @@
 #include "core/io/file_io.h"
 
 #include <catch2/catch.hpp>
+#include <csignal>
 #include <cstdlib>
 #include <dirent.h>
 #include <string>
-#include <csignal>
 #include <sys/wait.h>
 #include <unistd.h>
 

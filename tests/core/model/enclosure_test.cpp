@@ -26,7 +26,7 @@ TEST_CASE("a box enclosure has six faces, five walls and the inner volume", "[en
 
 TEST_CASE("a trapezoid's slanted walls and inner volume", "[enclosure]") {
   // Bottom 100 x 60, top 60 x 60, height 40: the x faces lean in.
-  std::vector<Vec3> pts = {{0, 0, 0}, {100, 0, 0}, {0, 60, 0}, {100, 60, 0},
+  std::vector<Vec3> pts = {{0, 0, 0},   {100, 0, 0}, {0, 60, 0},   {100, 60, 0},
                            {20, 0, 40}, {80, 0, 40}, {20, 60, 40}, {80, 60, 40}};
   auto e = Enclosure::build(pts, 2.0, {Vec3(0, 0, 1), Vec3(0, 0, -1)});
   REQUIRE(e.isOk());
@@ -85,7 +85,8 @@ TEST_CASE("a dense UV sphere's hull has an inner volume", "[enclosure]") {
 }
 
 TEST_CASE("enclosure errors name the field", "[enclosure]") {
-  std::vector<Vec3> cube = {{0, 0, 0}, {10, 0, 0}, {0, 10, 0}, {10, 10, 0}, {0, 0, 10}, {10, 0, 10}, {0, 10, 10}, {10, 10, 10}};
+  std::vector<Vec3> cube = {{0, 0, 0},  {10, 0, 0},  {0, 10, 0},  {10, 10, 0},
+                            {0, 0, 10}, {10, 0, 10}, {0, 10, 10}, {10, 10, 10}};
   auto flat = Enclosure::build({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}}, 1.0, {});
   REQUIRE(!flat.isOk());
   REQUIRE_THAT(flat.message(), Catch::Contains("enclosure.hull"));
@@ -97,7 +98,8 @@ TEST_CASE("enclosure errors name the field", "[enclosure]") {
   REQUIRE_THAT(thick.message(), Catch::Contains("wall_thickness"));
   auto zero = Enclosure::build(cube, 0.0, {Vec3(0, 0, 1)});
   REQUIRE_THAT(zero.message(), Catch::Contains("wall_thickness"));
-  std::vector<Vec3> all = {Vec3(0, 0, 1), Vec3(0, 0, -1), Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0)};
+  std::vector<Vec3> all = {Vec3(0, 0, 1),  Vec3(0, 0, -1), Vec3(1, 0, 0),
+                           Vec3(-1, 0, 0), Vec3(0, 1, 0),  Vec3(0, -1, 0)};
   auto lids = Enclosure::build(cube, 1.0, all);
   REQUIRE_THAT(lids.message(), Catch::Contains("solid wall"));
 }

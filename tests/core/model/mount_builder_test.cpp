@@ -1,7 +1,7 @@
 #include "core/model/mount_builder.h"
 
-#include "core/geometry/signed_distance.h"
 #include "../model_fixtures.h"
+#include "core/geometry/signed_distance.h"
 
 using namespace mw;
 using namespace mw::test;
@@ -65,10 +65,12 @@ TEST_CASE("benchmark parts get sound mounts at their locked poses", "[mount]") {
       const Component& comp = d.components[c];
       if (!comp.lock.fullyLocked() || !comp.mount) continue;
       INFO(name << " " << comp.id);
-      ComponentMount m = buildMount(d, int(c), Vec3(*comp.lock.x, *comp.lock.y, *comp.lock.z), *comp.lock.rotation);
+      ComponentMount m =
+          buildMount(d, int(c), Vec3(*comp.lock.x, *comp.lock.y, *comp.lock.z), *comp.lock.rotation);
       REQUIRE(m.ok());
       REQUIRE(m.pieces.size() == comp.fasteners.size());
-      for (const auto& p : m.pieces) REQUIRE(d.enclosure.hullPolytope().planeExcess(p.solid.bounds.center()) < 0);
+      for (const auto& p : m.pieces)
+        REQUIRE(d.enclosure.hullPolytope().planeExcess(p.solid.bounds.center()) < 0);
     }
   }
 }

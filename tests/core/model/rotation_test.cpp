@@ -20,7 +20,8 @@ TEST_CASE("the 24 axis rotations are distinct proper rotations", "[rotation]") {
     Aabb b(Vec3(-1, 2, 3), Vec3(4, 5, 9));
     Aabb want;
     for (int i = 0; i < 8; ++i)
-      want.extend(m * Vec3(i & 1 ? b.hi.x() : b.lo.x(), i & 2 ? b.hi.y() : b.lo.y(), i & 4 ? b.hi.z() : b.lo.z()));
+      want.extend(
+          m * Vec3(i & 1 ? b.hi.x() : b.lo.x(), i & 2 ? b.hi.y() : b.lo.y(), i & 4 ? b.hi.z() : b.lo.z()));
     Aabb got = r.apply(b);
     REQUIRE((got.lo - want.lo).norm() < 1e-12);
     REQUIRE((got.hi - want.hi).norm() < 1e-12);

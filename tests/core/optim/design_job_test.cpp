@@ -1,8 +1,8 @@
 #include "core/optim/design_job.h"
 
+#include "../model_fixtures.h"
 #include "core/check/checker.h"
 #include "core/io/device_io.h"
-#include "../model_fixtures.h"
 
 #include <algorithm>
 #include <chrono>
@@ -13,7 +13,9 @@ using namespace mw::test;
 
 namespace {
 
-std::shared_ptr<const Device> smallDevice() { return std::make_shared<const Device>(deviceFromJson(kSmallBox)); }
+std::shared_ptr<const Device> smallDevice() {
+  return std::make_shared<const Device>(deviceFromJson(kSmallBox));
+}
 
 DesignState runOptimizer(const Device& d, uint64_t seed, TaskRunner& runner, int maxIterations = 20000) {
   OptimizerOptions o;

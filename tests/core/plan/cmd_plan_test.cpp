@@ -54,7 +54,8 @@ TEST_CASE("mountwise plan: a scrambled design in, a valid one out; an interlocke
   // No plan: exit 1, the blocked parts named, a best-effort design written.
   Device di = deviceFromJson(kInterlocked);
   REQUIRE(writeFileAtomic(tmp + "_idev.json", json::write(deviceToJson(di))).isOk());
-  REQUIRE(writeFileAtomic(tmp + "_iin.json", json::write(designToJson(originLayout(di, {0, 1, 2}), di))).isOk());
+  REQUIRE(
+      writeFileAtomic(tmp + "_iin.json", json::write(designToJson(originLayout(di, {0, 1, 2}), di))).isOk());
   CHECK(run("plan " + tmp + "_idev.json " + tmp + "_iin.json -o " + tmp + "_iout.json", err) == 1);
   CHECK(err.find("hook: its least-blocked approach") != std::string::npos);
   CHECK(err.find("is blocked by block") != std::string::npos);

@@ -19,9 +19,15 @@ Design scramble(const Design& g, unsigned seed) {
   std::uniform_real_distribution<double> u(-300, 300);
   for (auto& p : s.placements) {
     switch (rng() % 3) {
-    case 0: p.path = {p.position, p.position}; break;
-    case 1: p.path = {p.position + Vec3(u(rng), u(rng), u(rng)), p.position}; break;
-    default: p.path = {p.position + Vec3(300, 0, 0), p.position}; break;
+    case 0:
+      p.path = {p.position, p.position};
+      break;
+    case 1:
+      p.path = {p.position + Vec3(u(rng), u(rng), u(rng)), p.position};
+      break;
+    default:
+      p.path = {p.position + Vec3(300, 0, 0), p.position};
+      break;
     }
   }
   return s;
@@ -71,7 +77,8 @@ TEST_CASE("plan turns scrambled orders and paths of the example into valid desig
       const Placement* q = g.placementOf(p.component);
       CHECK((p.position - q->position).norm() == 0.0);
       CHECK(p.rotation == q->rotation);
-      CHECK(r->design.mounts[size_t(p.component)].pieces.size() == g.mounts[size_t(p.component)].pieces.size());
+      CHECK(r->design.mounts[size_t(p.component)].pieces.size() ==
+            g.mounts[size_t(p.component)].pieces.size());
     }
     if (seed <= 2) expectSharedValid(d, r->design, "scrambled" + std::to_string(seed));
   }
