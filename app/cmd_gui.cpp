@@ -9,7 +9,7 @@
 #include <sstream>
 
 #ifdef MW_WITH_GUI
-#include "ui/gui_app.h"
+#include "ui/view/gui_app.h"
 #endif
 
 namespace mw::app {

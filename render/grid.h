@@ -3,7 +3,7 @@
 // with the world x and y axes tinted. Drawn after opaque meshes, without depth writes.
 #pragma once
 
-#include "render/camera.h"
+#include "render/math/camera.h"
 #include "render/shader_program.h"
 
 namespace mw::render {

@@ -3,8 +3,8 @@
 // anti-aliased edges). LineBatch holds the segments and their GPU buffer; LineRenderer draws it.
 #pragma once
 
-#include "render/camera.h"
 #include "render/gl.h"
+#include "render/math/camera.h"
 #include "render/shader_program.h"
 
 #include <glm/vec3.hpp>

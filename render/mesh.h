@@ -2,7 +2,7 @@
 #pragma once
 
 #include "render/gl.h"
-#include "render/mesh_data.h"
+#include "render/math/mesh_data.h"
 
 namespace mw::render {
 

@@ -3,7 +3,7 @@
 // back faces first, which is exact for the convex shapes of this app.
 #pragma once
 
-#include "render/camera.h"
+#include "render/math/camera.h"
 #include "render/mesh.h"
 #include "render/shader_program.h"
 

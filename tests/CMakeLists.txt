@@ -49,3 +49,7 @@ add_test(NAME bad_input COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:
 # Formatting (.clang-format, docs/style.md); skipped (exit 77) only where clang-format is missing.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh)
 set_tests_properties(format PROPERTIES SKIP_RETURN_CODE 77)
+
+# Layering (docs/architecture.md): GL, GLFW and ImGui only in ui/view/ and render/ (not
+# render/math/), the UI logic never includes the view, CGAL only in core/export/cgal_booleans.cpp.
+add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.sh)

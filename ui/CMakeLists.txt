@@ -1,8 +1,12 @@
-# The desktop front end, in two parts:
-#   mw_ui_logic: the document, edits, undo, selection, highlighting, automatic-mode and animation
-#                state. No GL, GLFW or ImGui header: tests/ui drives it without a display.
-#   mw_ui:       the GLFW window, the Dear ImGui panels and the workspace view (OpenGL through
-#                mw_render). Only the UI thread calls into it.
+# The desktop front end, in two libraries and four folders:
+#   mw_ui_logic: no GL, GLFW or ImGui header (tests/format/check_layering.sh); tests/ui drives it
+#                without a display.
+#     state/  the document, edits, undo, selection, commands (controller), autosave;
+#     jobs/   the background work seen from the UI thread: automatic mode, analyses, export;
+#     scene/  what the workspace shows (scene, highlights, animation, gizmo, layout, palette)
+#             and the pointer gestures on it.
+#   mw_ui (view/): the only place with GLFW, Dear ImGui and GL: the window, the ImGui panels, the
+#                workspace view (OpenGL through mw_render), the frame loop. UI thread only.
 find_package(OpenGL REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 find_package(glm REQUIRED)
@@ -16,29 +20,29 @@ if(NOT EXISTS ${MW_IMGUI_BACKENDS}/imgui_impl_glfw.cpp)
 endif()
 
 add_library(mw_ui_logic STATIC
-  actions.cpp
-  animation.cpp
-  automatic.cpp
-  autosave.cpp
-  controller.cpp
-  design_analyses.cpp
-  document.cpp
-  editing.cpp
-  export_runner.cpp
-  gizmo.cpp
-  jobs.cpp
-  layout.cpp
-  part_icon.cpp
-  part_library.cpp
-  scene.cpp
-  scene_builder.cpp
-  workspace_input.cpp
+  state/actions.cpp
+  state/autosave.cpp
+  state/controller.cpp
+  state/document.cpp
+  state/editing.cpp
+  jobs/automatic.cpp
+  jobs/design_analyses.cpp
+  jobs/export_runner.cpp
+  jobs/jobs.cpp
+  scene/animation.cpp
+  scene/gizmo.cpp
+  scene/layout.cpp
+  scene/part_icon.cpp
+  scene/part_library.cpp
+  scene/scene.cpp
+  scene/scene_builder.cpp
+  scene/workspace_input.cpp
 )
 target_include_directories(mw_ui_logic PUBLIC ${MW_ROOT})
-# mw_render only for its pure-math camera and ray helpers; no GL call is made from here.
-target_link_libraries(mw_ui_logic PUBLIC mw_core mw_render glm::glm)
+# mw_render_math: the camera, rays and CPU meshes (render/math/, no GL).
+target_link_libraries(mw_ui_logic PUBLIC mw_core mw_render_math glm::glm)
 target_compile_definitions(mw_ui_logic PUBLIC MW_DEFAULT_ASSETS_DIR="${MW_ASSETS_DIR}")
-# The STL export (CGAL) when it is built: ui/export_runner.cpp runs mw::ExportJob. Without it the
+# The STL export (CGAL) when it is built: ui/jobs/export_runner.cpp runs mw::ExportJob. Without it the
 # GUI builds the same and File > Export STL says why it is unavailable.
 if(TARGET mw_export)
   target_link_libraries(mw_ui_logic PUBLIC mw_export)
@@ -61,13 +65,13 @@ if(MW_SANITIZE STREQUAL "address")
 endif()
 
 add_library(mw_ui STATIC
-  analysis_panels.cpp
-  gui_app.cpp
-  icons.cpp
-  imgui_layer.cpp
-  inspector.cpp
-  panels.cpp
-  window.cpp
-  workspace_view.cpp
+  view/analysis_panels.cpp
+  view/gui_app.cpp
+  view/icons.cpp
+  view/imgui_layer.cpp
+  view/inspector.cpp
+  view/panels.cpp
+  view/window.cpp
+  view/workspace_view.cpp
 )
 target_link_libraries(mw_ui PUBLIC mw_ui_logic mw_render mw_imgui_backends glfw)

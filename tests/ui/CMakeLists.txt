@@ -1,5 +1,7 @@
-# tests/ui: the UI logic without a display (Catch2), and the real window under Xvfb.
-file(GLOB MW_UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+# tests/ui mirrors ui/: state/, jobs/, scene/ are the UI logic without a display (Catch2, one
+# binary); view/ drives the real window under Xvfb (shell scripts).
+file(GLOB MW_UI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/state/*_test.cpp
+     ${CMAKE_CURRENT_SOURCE_DIR}/jobs/*_test.cpp ${CMAKE_CURRENT_SOURCE_DIR}/scene/*_test.cpp)
 add_executable(mw_ui_tests ${MW_UI_TEST_SOURCES})
 target_link_libraries(mw_ui_tests PRIVATE mw_test_main mw_ui_logic)
 target_include_directories(mw_ui_tests PRIVATE ${MW_ROOT})
@@ -13,7 +15,7 @@ set(MW_GUI_TEST_ENV MOUNTWISE=$<TARGET_FILE:mountwise> MW_ASSETS_DIR=${MW_ASSETS
     # Autosaves of unsaved work go here, not into the user's ~/.local/state.
     XDG_STATE_HOME=${CMAKE_BINARY_DIR}/gui-test-output/state)
 add_test(NAME ui_screenshots COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}
-         bash ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.sh)
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/view/screenshot_test.sh)
 add_test(NAME ui_end_to_end COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}
-         bash ${CMAKE_CURRENT_SOURCE_DIR}/e2e_test.sh)
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/view/e2e_test.sh)
 set_tests_properties(ui_screenshots ui_end_to_end PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

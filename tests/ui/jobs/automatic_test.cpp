@@ -1,0 +1,59 @@
+// Automatic mode: the optimizer improves the design on its worker while the UI polls.
+#include "tests/ui/ui_fixtures.h"
+
+#include "core/check/checker.h"
+#include "core/io/device_io.h"
+#include "tests/core/model_fixtures.h"
+#include "ui/jobs/background.h"
+#include "ui/jobs/design_analyses.h"
+#include "ui/scene/animation.h"
+#include "ui/scene/gizmo.h"
+#include "ui/scene/workspace_input.h"
+#include "ui/state/autosave.h"
+#include "ui/state/editing.h"
+#include "ui/state/undo_history.h"
+
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
+#include <thread>
+
+using namespace mw;
+using namespace mw::ui;
+namespace fs = std::filesystem;
+
+TEST_CASE("automatic mode: the worker improves the design while the UI polls, then it is adopted") {
+  AppState s;
+  auto doc = openDocument(test::assetPath("devices/crusher.json"));
+  REQUIRE(doc);
+  s.document = std::move(doc).value();
+  refreshScene(s, defaultServices());
+  REQUIRE_FALSE(s.analysis.valid); // every part starts in the middle
+  s.runner.options.threads = 1;
+  apply(s, defaultServices(), Action::Automatic);
+  REQUIRE(s.automatic == AutoState::Running);
+  CHECK_FALSE(isEnabled(s, defaultServices(), Action::Undo)); // no edits while it runs
+
+  // Pause and resume once while it works.
+  const auto t0 = std::chrono::steady_clock::now();
+  bool paused = false;
+  while (s.runner.active() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120)) {
+    const auto f0 = std::chrono::steady_clock::now();
+    pollAutomatic(s);
+    CHECK(std::chrono::steady_clock::now() - f0 < std::chrono::milliseconds(500)); // never blocks
+    if (!paused && s.runner.preview()) {
+      apply(s, defaultServices(), Action::PauseResume);
+      CHECK(s.automatic == AutoState::Paused);
+      apply(s, defaultServices(), Action::PauseResume);
+      CHECK(s.automatic == AutoState::Running);
+      paused = true;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(16));
+  }
+  CHECK(s.automatic == AutoState::Idle);
+  CHECK(s.analysis.valid);
+  CHECK(s.history.canUndo());
+}

@@ -1,0 +1,188 @@
+#include "ui/scene/scene.h"
+
+#include "core/geometry/convex_hull.h"
+
+#include <glm/common.hpp>
+#include <glm/gtc/matrix_inverse.hpp>
+
+#include <algorithm>
+#include <limits>
+
+namespace mw::ui {
+namespace {
+
+constexpr float kInfF = std::numeric_limits<float>::infinity();
+
+void localBounds(const SceneItem& it, glm::vec3& lo, glm::vec3& hi) {
+  switch (it.shape) {
+  case ItemShape::Box:
+    lo = glm::min(it.a, it.b);
+    hi = glm::max(it.a, it.b);
+    return;
+  case ItemShape::Capsule:
+    lo = glm::min(it.a, it.b) - glm::vec3(it.radius);
+    hi = glm::max(it.a, it.b) + glm::vec3(it.radius);
+    return;
+  case ItemShape::Polytope:
+  case ItemShape::Mesh:
+    lo = glm::vec3(kInfF);
+    hi = glm::vec3(-kInfF);
+    for (const auto& p : it.vertices) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+    return;
+  }
+}
+
+// Ray parameter of the hit in the item's local frame; world t is the same when the transform is
+// rigid (rotation + translation), which is all the device model uses.
+std::optional<float> hitLocal(const SceneItem& it, const render::Ray& local) {
+  switch (it.shape) {
+  case ItemShape::Box:
+    return render::hitBox(local, glm::min(it.a, it.b), glm::max(it.a, it.b));
+  case ItemShape::Capsule:
+    return render::hitCapsule(local, it.a, it.b, it.radius);
+  case ItemShape::Polytope:
+  case ItemShape::Mesh: {
+    std::optional<float> best;
+    for (const auto& t : it.triangles) {
+      auto h = render::hitTriangle(local, it.vertices[size_t(t[0])], it.vertices[size_t(t[1])],
+                                   it.vertices[size_t(t[2])]);
+      if (h && (!best || *h < *best)) best = h;
+    }
+    return best;
+  }
+  }
+  return std::nullopt;
+}
+
+} // namespace
+
+SceneItem SceneItem::box(const glm::vec3& lo, const glm::vec3& hi, const glm::vec4& color) {
+  SceneItem it;
+  it.shape = ItemShape::Box;
+  it.a = lo;
+  it.b = hi;
+  it.color = color;
+  return it;
+}
+
+SceneItem SceneItem::capsule(const glm::vec3& a, const glm::vec3& b, float radius, const glm::vec4& color) {
+  MW_ASSERT(radius > 0.0f, "SceneItem::capsule needs a positive radius");
+  SceneItem it;
+  it.shape = ItemShape::Capsule;
+  it.a = a;
+  it.b = b;
+  it.radius = radius;
+  it.color = color;
+  return it;
+}
+
+SceneItem SceneItem::polytope(std::vector<glm::vec3> vertices, std::vector<std::array<int, 3>> triangles,
+                              const glm::vec4& color) {
+  for (const auto& t : triangles)
+    for (int k : t)
+      MW_ASSERT(k >= 0 && size_t(k) < vertices.size(), "SceneItem::polytope: triangle index out of range");
+  SceneItem it;
+  it.shape = ItemShape::Polytope;
+  it.vertices = std::move(vertices);
+  it.triangles = std::move(triangles);
+  it.color = color;
+  return it;
+}
+
+SceneItem SceneItem::mesh(std::vector<glm::vec3> vertices, std::vector<std::array<int, 3>> triangles,
+                          const glm::vec4& color) {
+  SceneItem it = polytope(std::move(vertices), std::move(triangles), color);
+  it.shape = ItemShape::Mesh;
+  return it;
+}
+
+Result<SceneItem> SceneItem::hullOf(const std::vector<Vec3>& points, const glm::vec4& color) {
+  auto hull = convexHull(points);
+  if (!hull) return hull.status();
+  std::vector<glm::vec3> v;
+  v.reserve(hull->vertices.size());
+  for (const auto& p : hull->vertices) v.push_back(toGlm(p));
+  return polytope(std::move(v), hull->triangles, color);
+}
+
+void SceneItem::bounds(glm::vec3& lo, glm::vec3& hi) const {
+  glm::vec3 l(0.0f), h(0.0f);
+  localBounds(*this, l, h);
+  lo = glm::vec3(kInfF);
+  hi = glm::vec3(-kInfF);
+  if (l.x > h.x) return;
+  for (int i = 0; i < 8; ++i) {
+    const glm::vec3 c(i & 1 ? h.x : l.x, i & 2 ? h.y : l.y, i & 4 ? h.z : l.z);
+    const glm::vec3 w = glm::vec3(transform * glm::vec4(c, 1.0f));
+    lo = glm::min(lo, w);
+    hi = glm::max(hi, w);
+  }
+}
+
+bool Scene::hasEnclosure() const {
+  return std::any_of(items.begin(), items.end(), [](const SceneItem& it) {
+    return it.role == ItemRole::Enclosure || it.role == ItemRole::Printed;
+  });
+}
+
+void Scene::clear() {
+  items.clear();
+  paths.clear();
+  ++geometryRevision;
+  ++revision;
+}
+
+bool Scene::bounds(glm::vec3& lo, glm::vec3& hi) const {
+  lo = glm::vec3(kInfF);
+  hi = glm::vec3(-kInfF);
+  for (const auto& it : items) {
+    if (it.role == ItemRole::Sweep) continue; // shown on hover: framing and the grid ignore it
+    glm::vec3 l, h;
+    it.bounds(l, h);
+    lo = glm::min(lo, l);
+    hi = glm::max(hi, h);
+  }
+  for (const auto& p : paths)
+    for (const auto& q : p.points) {
+      lo = glm::min(lo, q);
+      hi = glm::max(hi, q);
+    }
+  return lo.x <= hi.x;
+}
+
+float Scene::floorZ() const {
+  float z = kInfF;
+  for (const auto& it : items) {
+    if (it.role == ItemRole::Sweep) continue;
+    glm::vec3 l, h;
+    it.bounds(l, h);
+    z = std::min(z, l.z);
+  }
+  return z == kInfF ? 0.0f : z;
+}
+
+PickHit pick(const Scene& scene, const render::Ray& ray) {
+  PickHit opaque, glass;
+  for (size_t i = 0; i < scene.items.size(); ++i) {
+    const SceneItem& it = scene.items[i];
+    if (!it.pickable || !it.visible) continue;
+    const glm::mat4 inv = glm::inverse(it.transform);
+    render::Ray local;
+    local.origin = glm::vec3(inv * glm::vec4(ray.origin, 1.0f));
+    local.dir = glm::normalize(glm::vec3(inv * glm::vec4(ray.dir, 0.0f)));
+    auto t = hitLocal(it, local);
+    if (!t) continue;
+    PickHit& best = it.transparent ? glass : opaque;
+    if (!best || *t < best.t) {
+      best.item = int(i);
+      best.t = *t;
+      best.point = ray.at(*t);
+    }
+  }
+  return opaque ? opaque : glass;
+}
+
+} // namespace mw::ui

@@ -1,0 +1,386 @@
+#include "ui/state/document.h"
+
+#include "core/io/device_io.h"
+#include "core/io/file_io.h"
+#include "core/io/json.h"
+#include "core/io/mesh_import.h"
+#include "core/model/rotation.h"
+#include "core/plan/planner.h"
+
+#include <sstream>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <set>
+
+namespace mw::ui {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string designPathFor(const std::string& devicePath) {
+  if (endsWith(devicePath, ".device.json"))
+    return devicePath.substr(0, devicePath.size() - 12) + ".design.json";
+  if (endsWith(devicePath, ".json")) return devicePath.substr(0, devicePath.size() - 5) + ".design.json";
+  return devicePath + ".design.json";
+}
+
+std::string displayName(const std::string& path) {
+  std::string n = fs::path(path).filename().string();
+  for (const char* suf : {".design.json", ".device.json", ".json"})
+    if (endsWith(n, suf)) return n.substr(0, n.size() - std::string(suf).size());
+  return n;
+}
+
+Aabb innerBox(const Enclosure& e) {
+  Aabb b;
+  b.lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  b.hi = -b.lo;
+  for (const auto& v : e.inner().vertices) {
+    b.lo = b.lo.cwiseMin(v);
+    b.hi = b.hi.cwiseMax(v);
+  }
+  return b;
+}
+
+// ---- Built-in enclosure shapes -----------------------------------------------------------------
+
+struct Builtin {
+  const char* id;
+  const char* name;
+};
+const Builtin kBuiltins[] = {
+    {"box", "Box"}, {"trapezoid", "Trapezoid"}, {"hexagonal_prism", "Hexagonal prism"}, {"owl", "Owl"}};
+
+void ring(std::vector<Vec3>& pts, int n, double rx, double ry, double z, double phase = 0.0) {
+  for (int i = 0; i < n; ++i) {
+    const double a = phase + 2.0 * kPi * i / n;
+    pts.emplace_back(rx * std::cos(a), ry * std::sin(a), z);
+  }
+}
+
+// Hull points and lid normals of a built-in shape.
+bool builtinShape(const std::string& id, std::vector<Vec3>& pts, std::vector<Vec3>& lids) {
+  pts.clear();
+  lids.clear();
+  if (id == "box") {
+    for (int i = 0; i < 8; ++i) pts.emplace_back(i & 1 ? 65 : -65, i & 2 ? 45 : -45, i & 4 ? 55 : 0);
+    lids.emplace_back(0, 0, 1);
+  } else if (id == "trapezoid") {
+    for (int i = 0; i < 4; ++i) pts.emplace_back(i & 1 ? 70 : -70, i & 2 ? 50 : -50, 0);
+    for (int i = 0; i < 4; ++i) pts.emplace_back(i & 1 ? 50 : -50, i & 2 ? 38 : -38, 60);
+    lids.emplace_back(0, 0, 1);
+  } else if (id == "hexagonal_prism") {
+    ring(pts, 6, 65, 65, 0);
+    ring(pts, 6, 65, 65, 55);
+    lids.emplace_back(0, 0, 1);
+  } else if (id == "owl") {
+    // A round-bellied body, narrower head, two ear tufts; it opens at the flat bottom.
+    ring(pts, 10, 48, 40, 0);
+    ring(pts, 10, 58, 48, 35, kPi / 10);
+    ring(pts, 10, 46, 38, 75);
+    pts.emplace_back(-32, 0, 100);
+    pts.emplace_back(32, 0, 100);
+    pts.emplace_back(0, -20, 88);
+    lids.emplace_back(0, 0, -1);
+  } else {
+    return false;
+  }
+  return true;
+}
+
+PartInfo builtinInfo(const Builtin& b) {
+  PartInfo p;
+  p.kind = PartKind::Enclosure;
+  p.path = std::string("builtin:") + b.id;
+  p.id = b.id;
+  p.name = b.name;
+  p.category = "enclosure";
+  std::vector<Vec3> pts, lids;
+  builtinShape(b.id, pts, lids);
+  Vec3 lo = pts[0], hi = pts[0];
+  for (const auto& q : pts) {
+    lo = lo.cwiseMin(q);
+    hi = hi.cwiseMax(q);
+  }
+  p.size = glm::vec3(float(hi.x() - lo.x()), float(hi.y() - lo.y()), float(hi.z() - lo.z()));
+  return p;
+}
+
+Result<Enclosure> enclosureFromJson(const json::Value& root) {
+  const json::Value* enc = root.find("enclosure");
+  if (!enc) enc = &root;
+  // parseDevice owns the enclosure rules: wrap it as a device with no components.
+  json::Value dev = json::Value::object();
+  dev.set("format", "device/1");
+  dev.set("name", "enclosure");
+  dev.set("enclosure", *enc);
+  dev.set("components", json::Value::array());
+  auto d = parseDevice(dev);
+  if (!d) return d.status();
+  return d->enclosure;
+}
+
+std::string uniqueId(const Device& d, const std::string& base) {
+  std::string id = base.empty() ? std::string("part") : base;
+  if (d.indexOf(id) < 0) return id;
+  for (int k = 2;; ++k) {
+    std::string c = id + "_" + std::to_string(k);
+    if (d.indexOf(c) < 0) return c;
+  }
+}
+
+} // namespace
+
+std::vector<const Infeasibility*> Analysis::issuesOf(int component) const {
+  std::vector<const Infeasibility*> out;
+  for (const auto& i : report.issues)
+    if (i.component == component || i.other == component) out.push_back(&i);
+  return out;
+}
+
+Analysis analyze(const Document& doc) {
+  Analysis a;
+  if (!doc.device) return a;
+  const auto t0 = std::chrono::steady_clock::now();
+  a.design = realizeDesign(*doc.device, doc.state);
+  a.design.device = doc.device->name;
+  a.report = checkDesign(*doc.device, a.design);
+  a.conflicts = a.report.componentsInConflict();
+  a.valid = a.report.valid();
+  a.design.stats.valid = a.valid;
+  a.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return a;
+}
+
+std::string devicePathFor(const std::string& designPath) {
+  if (endsWith(designPath, ".design.json"))
+    return designPath.substr(0, designPath.size() - 12) + ".device.json";
+  if (endsWith(designPath, ".json")) return designPath.substr(0, designPath.size() - 5) + ".device.json";
+  return designPath + ".device.json";
+}
+
+Result<Document> openDocument(const std::string& path) {
+  auto text = readFile(path);
+  if (!text) return text.status();
+  auto root = json::parse(text.value());
+  if (!root) return Status::badInput(path + ": " + root.message());
+  const json::Value* fmt = root->isObject() ? root->find("format") : nullptr;
+  const std::string format = fmt && fmt->isString() ? fmt->asString() : std::string();
+  Document doc;
+  std::error_code ec;
+  std::string designPath;
+  if (format == "design/1") {
+    std::string devPath = devicePathFor(path);
+    if (!fs::exists(devPath, ec)) {
+      const json::Value* name = root->find("device");
+      if (name && name->isString())
+        devPath = (fs::path(path).parent_path() / (name->asString() + ".json")).string();
+    }
+    auto dev = readDeviceFile(devPath);
+    if (!dev) return Status::badInput("the device of design '" + path + "': " + dev.message());
+    doc.device = std::make_shared<Device>(std::move(dev).value());
+    designPath = path;
+  } else {
+    auto dev = parseDevice(root.value());
+    if (!dev) return Status::badInput(path + ": " + dev.message());
+    doc.device = std::make_shared<Device>(std::move(dev).value());
+    const std::string sibling = designPathFor(path);
+    if (fs::exists(sibling, ec)) designPath = sibling;
+  }
+  if (!designPath.empty()) {
+    auto des = readDesignFile(designPath, *doc.device);
+    if (!des) return Status::badInput(designPath + ": " + des.message());
+    doc.state = stateFromDesign(*doc.device, des.value());
+    doc.path = designPath;
+  } else {
+    doc.state = initialState(*doc.device);
+  }
+  doc.name = doc.device->name.empty() ? displayName(path) : doc.device->name;
+  doc.enclosureName = "from " + fs::path(path).filename().string();
+  doc.syncFlags();
+  return doc;
+}
+
+Status saveDocument(const Document& doc, const std::string& path) {
+  if (!doc.device) return Status::badInput("nothing to save: add an enclosure first");
+  Device dev = *doc.device;
+  if (dev.name.empty()) dev.name = displayName(path);
+  Design design = realizeDesign(dev, doc.state);
+  design.device = dev.name;
+  design.stats.valid = checkDesign(dev, design).valid();
+  design.stats.method = "manual";
+  const std::string devPath = devicePathFor(path);
+  Status st = writeFileAtomic(devPath, json::write(deviceToJson(dev)));
+  if (!st) return st;
+  return writeDesignFile(path, design, dev);
+}
+
+void addBuiltinEnclosures(PartLibrary& lib) {
+  std::vector<PartInfo> b;
+  for (const auto& e : kBuiltins) b.push_back(builtinInfo(e));
+  lib.parts.insert(lib.parts.begin(), b.begin(), b.end());
+}
+
+Result<Enclosure> loadEnclosure(const std::string& path, std::string* name) {
+  if (path.rfind("builtin:", 0) == 0) {
+    const std::string id = path.substr(8);
+    std::vector<Vec3> pts, lids;
+    if (!builtinShape(id, pts, lids)) return Status::badInput("no built-in enclosure '" + id + "'");
+    if (name)
+      for (const auto& b : kBuiltins)
+        if (id == b.id) *name = b.name;
+    return Enclosure::build(pts, 2.0, lids);
+  }
+  if (isMeshPath(path)) {
+    auto enc = enclosureFromMesh(path); // 2 mm walls, the lid on the face pointing most up
+    if (enc && name) *name = fs::path(path).stem().string();
+    return enc;
+  }
+  auto text = readFile(path);
+  if (!text) return text.status();
+  auto root = json::parse(text.value());
+  if (!root) return Status::badInput(path + ": " + root.message());
+  if (!root->isObject()) return Status::badInput(path + ": not a JSON object");
+  auto enc = enclosureFromJson(root.value());
+  if (!enc) return Status::badInput(path + ": " + enc.message());
+  if (name) {
+    const json::Value* n = root->find("name");
+    *name = n && n->isString() ? n->asString() : fs::path(path).stem().string();
+  }
+  return enc;
+}
+
+Result<int> addComponent(Document& doc, Component c, const glm::vec3& where) {
+  if (!doc.device) return Status::badInput("Add an enclosure first: components go inside it");
+  auto dev = std::make_shared<Device>(*doc.device);
+  c.id = uniqueId(*dev, c.id);
+  const Enclosure& enc = dev->enclosure;
+  ComponentState cs;
+  const auto choices = c.rotationChoices();
+  cs.rotation = choices.empty() ? 0 : choices.front();
+  // Inserted through the main lid, straight in.
+  if (enc.mainLid() >= 0) {
+    const Vec3 n = enc.faces()[size_t(enc.mainLid())].normal;
+    approachAngles(-n, cs.alpha, cs.beta);
+  }
+  const Aabb local = axisRotation(cs.rotation).apply(c.insideBounds());
+  const Aabb inner = innerBox(enc);
+  const Vec3 target(where.x, where.y, where.z);
+  Vec3 pos = target - 0.5 * (local.lo + local.hi);
+  for (int k = 0; k < 3; ++k) {
+    const double lo = inner.lo[k] - local.lo[k] + 0.5, hi = inner.hi[k] - local.hi[k] - 0.5;
+    pos[k] = lo <= hi ? std::clamp(pos[k], lo, hi) : 0.5 * (lo + hi);
+  }
+  // Rest on the floor of the inner volume (parts sit on the bottom unless moved up).
+  {
+    const double lo = inner.lo.z() - local.lo.z() + 0.5;
+    pos.z() = lo;
+  }
+  cs.position = pos;
+  const int index = int(dev->components.size());
+  dev->components.push_back(std::move(c));
+  doc.state.components.resize(dev->components.size());
+  doc.state.components[size_t(index)] = cs;
+  applyLocks(*dev, index, doc.state.components[size_t(index)]);
+  doc.state.order.push_back(index);
+  doc.device = std::move(dev);
+  doc.syncFlags();
+  return index;
+}
+
+Result<int> addPart(Document& doc, const PartInfo& part, const glm::vec3& where) {
+  if (part.kind == PartKind::Enclosure) {
+    std::string name;
+    auto enc = loadEnclosure(part.path, &name);
+    if (!enc) return enc.status();
+    auto dev = doc.device ? std::make_shared<Device>(*doc.device) : std::make_shared<Device>();
+    dev->enclosure = std::move(enc).value();
+    if (dev->name.empty()) dev->name = doc.name == "Untitled" ? "my-device" : doc.name;
+    doc.device = std::move(dev);
+    doc.enclosureName = name.empty() ? part.name : name;
+    if (doc.state.components.size() != doc.device->components.size()) doc.state = initialState(*doc.device);
+    doc.syncFlags();
+    return -1;
+  }
+  auto text = readFile(part.path);
+  if (!text) return text.status();
+  auto root = json::parse(text.value());
+  if (!root) return Status::badInput(part.path + ": " + root.message());
+  auto c = parseComponent(root.value(), fs::path(part.path).filename().string());
+  if (!c) return c.status();
+  return addComponent(doc, std::move(c).value(), where);
+}
+
+Status planDocument(Document& doc, PlanOutcome& out) {
+  out = PlanOutcome{};
+  if (!doc.device) return Status::badInput("Add an enclosure first");
+  if (doc.device->components.empty())
+    return Status::badInput("Add components first: there is nothing to plan");
+  const Device& dev = *doc.device;
+  auto name = [&](int c) {
+    if (c < 0 || size_t(c) >= dev.components.size()) return std::string("?");
+    const Component& comp = dev.components[size_t(c)];
+    return comp.name.empty() ? comp.id : comp.name;
+  };
+  DesignState state = doc.state;
+  PlanResult r;
+  const bool found = planState(dev, state, PlanOptions{}, &r);
+  out.found = found;
+  if (found) {
+    doc.state = state;
+    out.checkIssues = int(r.check.issues.size());
+    out.summary =
+        "Planned the assembly: " + std::to_string(r.steps.size()) + " parts, order and paths updated";
+    if (out.checkIssues > 0)
+      out.summary +=
+          "; the check still reports " + std::to_string(out.checkIssues) + " issue(s) in the layout itself";
+    return Status::ok();
+  }
+  std::string text = "No assembly plan: ";
+  for (size_t i = 0; i < r.stuck.size(); ++i) {
+    const StuckPart& p = r.stuck[i];
+    out.stuck.push_back(p.component);
+    if (i) text += "; ";
+    text += name(p.component);
+    if (p.noOrderHelps) {
+      text += " is blocked by walls or mounts in every direction";
+    } else if (!p.blockers.empty()) {
+      text += " is blocked by ";
+      for (size_t k = 0; k < p.blockers.size(); ++k)
+        text += (k ? (k + 1 == p.blockers.size() ? " and " : ", ") : "") + name(p.blockers[k]);
+    } else {
+      text += " is stuck";
+    }
+  }
+  if (r.stuck.empty())
+    text +=
+        r.explanation.empty() ? "the planner found none" : r.explanation.substr(0, r.explanation.find('\n'));
+  out.summary = text;
+  std::stringstream in(r.explanation);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) out.details.push_back(line);
+  return Status::badInput(text);
+}
+
+DocumentServices defaultServices() {
+  DocumentServices s;
+  s.open = [](const std::string& p) { return openDocument(p); };
+  s.save = [](Document& d, const std::string& p) { return saveDocument(d, p); };
+  s.addPart = [](Document& d, const PartInfo& part, const glm::vec3& where) -> Status {
+    auto r = addPart(d, part, where);
+    return r ? Status::ok() : r.status();
+  };
+  s.plan = [](Document& d, PlanOutcome& out) { return planDocument(d, out); };
+  return s;
+}
+
+} // namespace mw::ui

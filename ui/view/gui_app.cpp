@@ -1,0 +1,437 @@
+// The frame loop: one UI thread owns the document and is the only one calling GL. Each frame:
+// events, panels (which emit actions), actions applied, pointer gestures, the optimizer's
+// snapshot and events, the animation clock, the 3-D view, ImGui on top, and for --screenshot the
+// PNG of the whole window after the requested number of frames.
+#include "ui/view/gui_app.h"
+
+#include "core/io/device_io.h"
+#include "core/io/mesh_import.h"
+#include "render/framebuffer.h"
+#include "render/gl.h"
+#include "render/png_writer.h"
+#include "ui/jobs/jobs.h"
+#include "ui/scene/workspace_input.h"
+#include "ui/state/controller.h"
+#include "ui/state/editing.h"
+#include "ui/view/analysis_panels.h"
+#include "ui/view/imgui_layer.h"
+#include "ui/view/inspector.h"
+#include "ui/view/panels.h"
+#include "ui/view/window.h"
+#include "ui/view/workspace_view.h"
+
+#define GLFW_INCLUDE_NONE
+#include <GLFW/glfw3.h>
+#include <glm/trigonometric.hpp>
+#include <imgui.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <thread>
+
+namespace mw::ui {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string findAssets() {
+  if (const char* e = std::getenv("MW_ASSETS_DIR"); e && *e) return e;
+  std::error_code ec;
+  if (fs::is_directory(MW_DEFAULT_ASSETS_DIR, ec)) return MW_DEFAULT_ASSETS_DIR;
+  // Next to the binary: <prefix>/bin/mountwise and <prefix>/share/mountwise/assets.
+  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
+  for (const fs::path& p : {exe.parent_path() / "assets", exe.parent_path() / "../share/mountwise/assets"})
+    if (fs::is_directory(p, ec)) return p.string();
+  return "assets";
+}
+
+void openInitial(AppState& st, const DocumentServices& sv, const GuiOptions& opt) {
+  // Scripted runs (screenshots, benchmarks) never stop on the recovery dialog.
+  const bool mayAsk = opt.recover && opt.screenshotPath.empty() && opt.benchFrames == 0;
+  std::string path = opt.devicePath;
+  const bool example = path.empty() && !opt.empty;
+  if (example) path = st.library.assetsDir + "/devices/example-n8.device.json";
+  if (path.empty()) {
+    offerRecovery(st, mayAsk); // unsaved work from last time
+    return;
+  }
+  auto doc = openDocument(path);
+  if (!doc) {
+    st.setStatus(doc.message(), true);
+    std::fprintf(stderr, "mountwise gui: %s\n", doc.message().c_str());
+    return;
+  }
+  st.document = std::move(doc).value();
+  if (example) {
+    st.document->path.clear(); // Save asks where: never overwrite the bundled example
+    st.document->name = "example";
+  }
+  refreshScene(st, sv);
+  frameScene(st);
+  st.setStatus(std::string("Opened ") + path +
+               (st.analysis.valid ? "  (valid)"
+                                  : "  (" + std::to_string(st.analysis.report.issues.size()) +
+                                        " issue(s): red parts, hover for why)"));
+  offerRecovery(st, mayAsk);
+}
+
+// Scripted edits for screenshots and tests, applied before the first frame.
+void applyScript(AppState& st, const GuiOptions& opt) {
+  if (!st.document || !st.document->device) return;
+  const Device& dev = *st.document->device;
+  for (const auto& m : opt.moves) {
+    const int c = dev.indexOf(m.id);
+    if (c < 0) {
+      std::fprintf(stderr, "mountwise gui: --move: no component '%s'\n", m.id.c_str());
+      continue;
+    }
+    setPosition(st, c, m.position, true);
+  }
+  if (!opt.select.empty()) {
+    const int c = st.document->device->indexOf(opt.select);
+    if (c >= 0) selectComponent(st, c);
+  }
+  if (opt.animate >= 0.0) {
+    startAnimation(st);
+    st.anim.playing = false;
+    setAnimationTime(st, opt.animate * st.timeline.duration);
+  }
+  if (opt.insertionMap) apply(st, defaultServices(), Action::InsertionMap);
+  if (!opt.exportPreview.empty()) {
+    if (Status s = startExport(st, opt.exportPreview); !s)
+      std::fprintf(stderr, "mountwise gui: --export-preview: %s\n", s.message().c_str());
+  }
+  if (opt.automatic) apply(st, defaultServices(), Action::Automatic);
+}
+
+// --bench-frames: per-frame wall time (input, panels, hand-over from the workers, the 3-D view,
+// ImGui, swap, glFinish) and the time the UI thread spends taking the workers' results.
+struct FrameBench {
+  std::vector<double> frameMs, pollMs, logicMs; // logic: everything before the GL draw
+  int runningFrames = 0, snapshots = 0, restarts = 0;
+  static double quantile(std::vector<double> v, double q) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[size_t(std::min<double>(double(v.size() - 1), std::floor(q * double(v.size() - 1) + 0.5)))];
+  }
+  void print(const char* mode, int components) const {
+    std::printf("frame_bench mode=%s components=%d frames=%zu median_ms=%.2f p95_ms=%.2f max_ms=%.2f "
+                "logic_median_ms=%.2f poll_median_ms=%.3f poll_max_ms=%.3f optimizer_running_frames=%d "
+                "optimizer_restarts=%d\n",
+                mode, components, frameMs.size(), quantile(frameMs, 0.5), quantile(frameMs, 0.95),
+                quantile(frameMs, 1.0), quantile(logicMs, 0.5), quantile(pollMs, 0.5), quantile(pollMs, 1.0),
+                runningFrames, restarts);
+    std::fflush(stdout);
+  }
+};
+
+glm::vec3 dropPoint(const AppState& st, const Rect& ws, glm::vec2 pos) {
+  const render::Ray ray = st.camera.screenRay(pos.x - ws.x, pos.y - ws.y);
+  // On the ray where it crosses the enclosure (the far half so the part lands inside), else on
+  // the horizontal plane through the camera target.
+  const PickHit hit = pick(st.scene, ray);
+  if (hit) return hit.point + 10.0f * ray.dir;
+  const float z = st.camera.target().z;
+  if (std::abs(ray.dir.z) > 1e-4f) {
+    const float t = (z - ray.origin.z) / ray.dir.z;
+    if (t > 0) return ray.at(t);
+  }
+  return st.camera.target();
+}
+
+// MW_GUI_TRACE=FILE: the end-to-end test reads where things are and what state the app is in
+// (palette rows, gizmo handles in window pixels; automatic mode, validity, animation time).
+void writeTrace(const std::string& path, const AppState& st, const PanelContext& ctx, const Rect& ws,
+                int frame) {
+  std::string t = "frame " + std::to_string(frame) + "\n";
+  char buf[256];
+  for (const auto& [i, c] : ctx.rowCentres) {
+    std::snprintf(buf, sizeof buf, "row %s %.0f %.0f\n", st.library.parts[size_t(i)].id.c_str(), c.x, c.y);
+    t += buf;
+  }
+  if (st.gizmo.visible) {
+    for (int a = 0; a < 3; ++a) {
+      const glm::vec3 o = st.camera.project(st.gizmo.origin), e = st.camera.project(st.gizmo.tip(a));
+      std::snprintf(buf, sizeof buf, "handle %d %.1f %.1f %.1f %.1f\n", a, o.x + ws.x, o.y + ws.y, e.x + ws.x,
+                    e.y + ws.y);
+      t += buf;
+    }
+  }
+  const int sel = selectedComponent(st);
+  if (sel >= 0) {
+    const Vec3 p = st.document->state.components[size_t(sel)].position;
+    std::snprintf(buf, sizeof buf, "selected %d %.3f %.3f %.3f\n", sel, p.x(), p.y(), p.z());
+    t += buf;
+  }
+  std::snprintf(
+      buf, sizeof buf,
+      "enclosure %d\ncomponents %d\nauto %s\nvalid %d\npending %d\nanim %d %d %.3f\ndirty %d\nprompt %d\n",
+      st.document && st.document->hasEnclosure ? 1 : 0, st.document ? st.document->componentCount() : 0,
+      st.automatic == AutoState::Idle      ? "idle"
+      : st.automatic == AutoState::Running ? "running"
+                                           : "paused",
+      st.analysis.valid ? 1 : 0, st.checkPending ? 1 : 0, st.anim.active ? 1 : 0, st.anim.playing ? 1 : 0,
+      st.anim.time, st.document && st.document->dirty ? 1 : 0, st.prompt.isOpen() ? 1 : 0);
+  t += buf;
+  t += "status " + st.status + "\n";
+  std::snprintf(buf, sizeof buf,
+                "export %d\npreview %d\nimap %d %d\nloose %zu\ntools %zu\nrecovery %d\nbusy %d\n",
+                st.exporter.active() ? 1 : 0, st.preview.active ? 1 : 0, st.insertion.open ? 1 : 0,
+                st.insertion.result.ok ? st.insertion.result.map.freeCount() : -1, loosePartsShown(st).size(),
+                st.extras.data.toolIssues.size(), st.recovery.open ? 1 : 0, backgroundBusy(st) ? 1 : 0);
+  t += buf;
+  std::snprintf(buf, sizeof buf, "imgui %d %d %d\n", ImGui::GetIO().WantCaptureKeyboard ? 1 : 0,
+                ImGui::GetIO().WantTextInput ? 1 : 0, ImGui::GetIO().WantCaptureMouse ? 1 : 0);
+  t += buf;
+  const std::string tmp = path + ".tmp";
+  if (FILE* f = std::fopen(tmp.c_str(), "w")) {
+    std::fputs(t.c_str(), f);
+    std::fclose(f);
+    std::rename(tmp.c_str(), path.c_str());
+  }
+}
+
+} // namespace
+
+int runGui(const GuiOptions& opt) {
+  const bool shot = !opt.screenshotPath.empty();
+  WindowOptions wo;
+  wo.width = opt.width;
+  wo.height = opt.height;
+  wo.vsync = !shot;
+  auto win = Window::create(wo);
+  if (!win) {
+    std::fprintf(stderr, "mountwise gui: %s\n", win.message().c_str());
+    return 1;
+  }
+  Window& window = win.value();
+  const float uiScale = window.contentScale();
+  auto layer = ImGuiLayer::create(window.handle(), uiScale);
+  if (!layer) {
+    std::fprintf(stderr, "mountwise gui: %s\n", layer.message().c_str());
+    return 1;
+  }
+  auto viewR = WorkspaceView::create();
+  if (!viewR) {
+    std::fprintf(stderr, "mountwise gui: %s\n", viewR.message().c_str());
+    return 1;
+  }
+  std::unique_ptr<WorkspaceView> view = std::move(viewR).value();
+
+  DocumentServices services = defaultServices();
+  auto st = std::make_unique<AppState>();
+  AppState& state = *st;
+  state.runner.options.threads =
+      opt.threads > 0 ? opt.threads : int(std::max(1u, std::min(2u, std::thread::hardware_concurrency())));
+  state.runner.options.stallSeconds = opt.stallSeconds;
+  state.library = loadPartLibrary(findAssets());
+  addBuiltinEnclosures(state.library);
+  state.camera.setAngles(glm::radians(-60.0f), glm::radians(28.0f));
+  openInitial(state, services, opt);
+  if (!state.document) frameScene(state);
+  const Layout first = computeLayout(window.windowSize().x, window.windowSize().y, uiScale);
+  state.camera.setViewport(first.workspace.w, first.workspace.h);
+  if (state.document) frameScene(state);
+  applyScript(state, opt);
+
+  state.autosaveClock.lastWrite =
+      std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  const std::string glInfo = render::glDescription();
+  const bool bench = opt.benchFrames > 0;
+  FrameBench benchStats;
+  const auto shotStart = std::chrono::steady_clock::now();
+  const char* trace = std::getenv("MW_GUI_TRACE");
+  if (trace && !*trace) trace = nullptr;
+  WorkspaceInput input;
+  int frame = 0;
+  auto last = std::chrono::steady_clock::now();
+  int exitCode = 0;
+  bool wasRunning = false;
+  while (!window.shouldClose() && !state.quitRequested) {
+    const auto frameStart = std::chrono::steady_clock::now();
+    const bool busy = shot || bench || trace || state.runner.active() || state.anim.playing ||
+                      state.framesOwed > 0 || backgroundBusy(state);
+    if (busy)
+      window.pollEvents();
+    else
+      window.waitEvents(0.25);
+    for (const std::string& p : window.takeDroppedPaths()) {
+      if (isMeshPath(p)) {
+        PartInfo part;
+        part.kind = PartKind::Enclosure;
+        part.path = p;
+        part.name = fs::path(p).stem().string();
+        dropPart(state, services, part, glm::vec3(0.0f));
+      } else if (auto doc = openDocument(p)) {
+        state.document = std::move(doc).value();
+        state.history.clear();
+        state.selection.clear();
+        state.planNotice = PlanNotice{};
+        refreshScene(state, services);
+        frameScene(state);
+        state.setStatus("Opened " + p);
+        offerRecovery(state, opt.recover);
+      } else {
+        // Maybe an enclosure file.
+        PartInfo part;
+        part.kind = PartKind::Enclosure;
+        part.path = p;
+        part.name = fs::path(p).stem().string();
+        if (loadEnclosure(p))
+          dropPart(state, services, part, glm::vec3(0.0f));
+        else
+          state.setStatus("Cannot open " + p + ": " + doc.message(), true);
+      }
+    }
+    const auto now = std::chrono::steady_clock::now();
+    const double dt = std::min(0.1, std::chrono::duration<double>(now - last).count());
+    last = now;
+
+    layer->beginFrame();
+    const glm::vec2 winSize = window.windowSize();
+    const Layout layout = computeLayout(winSize.x, winSize.y, uiScale);
+    if (state.camera.viewport() != glm::vec2(layout.workspace.w, layout.workspace.h)) {
+      state.camera.setViewport(layout.workspace.w, layout.workspace.h);
+      updateGizmo(state);
+    }
+    PanelContext ctx{state, services, layout, layer->fonts(), uiScale, glInfo, {}, std::nullopt,
+                     false, {},       {}};
+    ctx.keyPresses = window.takeKeyPresses();
+    drawToolPanel(ctx);
+    drawPartsPanel(ctx);
+    drawStatusBar(ctx);
+    drawWorkspaceOverlay(ctx);
+    drawAutomaticPanel(ctx);
+    drawAnimationPanel(ctx);
+    drawExportPanel(ctx);
+    drawInsertionMapPanel(ctx);
+    drawDialogs(ctx);
+    collectShortcuts(ctx);
+    for (Action a : ctx.actions) apply(state, services, a);
+    if (ctx.drop && size_t(ctx.drop->part) < state.library.parts.size()) {
+      const PartInfo part = state.library.parts[size_t(ctx.drop->part)];
+      dropPart(state, services, part, dropPoint(state, layout.workspace, ctx.drop->pos));
+    }
+    if (ctx.rescanLibrary) {
+      state.library = loadPartLibrary(state.library.assetsDir);
+      addBuiltinEnclosures(state.library);
+      state.setStatus("Parts library: " + std::to_string(state.library.parts.size()) + " parts");
+    }
+
+    // Pointer gestures on the workspace.
+    const ImGuiIO& io = ImGui::GetIO();
+    PointerState ptr;
+    ptr.pos = glm::vec2(io.MousePos.x, io.MousePos.y);
+    ptr.delta = glm::vec2(io.MouseDelta.x, io.MouseDelta.y);
+    if (!ImGui::IsMousePosValid()) ptr.delta = glm::vec2(0.0f);
+    for (int b = 0; b < 3; ++b) {
+      ptr.down[b] = io.MouseDown[b];
+      ptr.pressed[b] = ImGui::IsMouseClicked(b);
+      ptr.released[b] = ImGui::IsMouseReleased(b);
+    }
+    ptr.wheel = io.MouseWheel;
+    ptr.shift = io.KeyShift;
+    ptr.captured = io.WantCaptureMouse || ImGui::GetDragDropPayload() != nullptr;
+    handlePointer(state, input, ptr, layout.workspace);
+
+    if (trace) writeTrace(trace, state, ctx, layout.workspace, frame);
+    const auto pollStart = std::chrono::steady_clock::now();
+    pollAutomatic(state);
+    pollBackground(state);
+    const double pollMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - pollStart).count();
+    if (wasRunning && !state.runner.active()) {
+      frameScene(state);
+      // The bench measures frames with the optimizer at work: start it again when it finishes.
+      if (bench && opt.automatic && frame < opt.frames + opt.benchFrames) {
+        stopAutomatic(state, false);
+        if (state.document && state.document->device)
+          state.document->state = initialState(*state.document->device);
+        documentChanged(state);
+        apply(state, services, Action::Automatic);
+        ++benchStats.restarts;
+      }
+    }
+    wasRunning = state.runner.active();
+    tickAnimation(state, dt);
+
+    // Draw.
+    const double logicMs =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
+    const glm::ivec2 fb = window.framebufferSize();
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fb.x, fb.y);
+    glClearColor(0.118f, 0.126f, 0.141f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    const float pxScale = winSize.x > 0 ? float(fb.x) / winSize.x : 1.0f;
+    if (Status s = view->render(state, layout.workspace, pxScale, fb.y); !s) {
+      std::fprintf(stderr, "mountwise gui: %s\n", s.message().c_str());
+    }
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fb.x, fb.y);
+    layer->endFrame();
+    ++frame;
+    if (state.framesOwed > 0) --state.framesOwed;
+
+    if (bench) {
+      glFinish(); // count the GL work of this frame, not of the next one
+      window.swapBuffers();
+      const double ms =
+          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
+      if (frame > opt.frames) {
+        benchStats.frameMs.push_back(ms);
+        benchStats.pollMs.push_back(pollMs);
+        benchStats.logicMs.push_back(logicMs);
+        benchStats.runningFrames += state.runner.running() ? 1 : 0;
+      }
+      if (frame >= opt.frames + opt.benchFrames) {
+        benchStats.print(opt.automatic ? "running" : "idle",
+                         state.document ? state.document->componentCount() : 0);
+        break;
+      }
+      continue;
+    }
+    if (shot && frame >= opt.frames) {
+      // With --auto, wait (bounded) for the optimizer to finish so the picture shows its result;
+      // likewise for the export, the insertion map and the rattle check on their workers.
+      const double waited =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - shotStart).count();
+      // framesOwed: panels that just appeared settle their size within a few frames.
+      const bool waiting =
+          (opt.automatic && state.runner.active()) || backgroundBusy(state) || state.framesOwed > 0;
+      if (!(waiting && waited < 600.0)) {
+        if (!opt.exportPreview.empty() && !state.preview.active) {
+          std::fprintf(stderr, "mountwise gui: --export-preview: no preview (%s)\n", state.status.c_str());
+          exitCode = 1;
+        }
+        std::vector<uint8_t> rgba;
+        Status s = render::readWindowPixels(0, 0, fb.x, fb.y, rgba);
+        if (s) s = render::writePng(opt.screenshotPath, fb.x, fb.y, rgba);
+        if (!s) {
+          std::fprintf(stderr, "mountwise gui: %s\n", s.message().c_str());
+          exitCode = 1;
+        } else {
+          std::printf("wrote %s (%dx%d)\n", opt.screenshotPath.c_str(), fb.x, fb.y);
+        }
+        break;
+      }
+    }
+    window.swapBuffers();
+
+    // Autosave a dirty, saved-before project at most every 30 s to its sidecar (on a worker).
+    if (!shot) tickAutosave(state, std::chrono::duration<double>(now.time_since_epoch()).count());
+  }
+  stopAutomatic(state, false);
+  if (!opt.saveOnExit.empty() && state.document && state.document->device) {
+    if (Status s = saveDocument(*state.document, opt.saveOnExit); !s) {
+      std::fprintf(stderr, "mountwise gui: %s\n", s.message().c_str());
+      exitCode = 1;
+    }
+  }
+  return exitCode;
+}
+
+} // namespace mw::ui

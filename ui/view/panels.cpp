@@ -1,0 +1,604 @@
+#include "ui/view/panels.h"
+
+#include "ui/jobs/jobs.h"
+#include "ui/state/controller.h"
+#include "ui/state/editing.h"
+#include "ui/view/icons.h"
+#include "ui/view/inspector.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace mw::ui {
+namespace {
+
+constexpr ImGuiWindowFlags kPanelFlags =
+    ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoMove |
+    ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+
+const ImVec4 kAccent(0.259f, 0.525f, 0.957f, 1.0f);
+const ImVec4 kError(0.96f, 0.42f, 0.40f, 1.0f);
+const ImVec4 kDeep(0.090f, 0.096f, 0.108f, 1.0f);
+
+void placeWindow(const Rect& r) {
+  ImGui::SetNextWindowPos(ImVec2(r.x, r.y));
+  ImGui::SetNextWindowSize(ImVec2(r.w, r.h));
+}
+
+void disabledTooltip(PanelContext& ctx, Action a) {
+  if (!ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) return;
+  const char* why = disabledReason(ctx.state, ctx.services, a);
+  ImGui::SetTooltip("%s", why[0] ? why : actionInfo(a).tooltip);
+}
+
+void menuItem(PanelContext& ctx, Action a, const char* label = nullptr) {
+  const ActionInfo& info = actionInfo(a);
+  const bool enabled = isEnabled(ctx.state, ctx.services, a);
+  if (ImGui::MenuItem(label ? label : info.label, info.shortcutText, isChecked(ctx.state, a), enabled))
+    ctx.actions.push_back(a);
+  if (!enabled) disabledTooltip(ctx, a);
+}
+
+void sectionLabel(const char* text) {
+  ImGui::Spacing();
+  ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+  ImGui::TextUnformatted(text);
+  ImGui::PopStyleColor();
+}
+
+// A full-width tool-bar button: icon, label, shortcut; pressed look for the active tool.
+void toolButton(PanelContext& ctx, Action a, const char* labelOverride = nullptr, bool iconState = false) {
+  const ActionInfo& info = actionInfo(a);
+  const bool enabled = isEnabled(ctx.state, ctx.services, a);
+  const bool checked = isChecked(ctx.state, a);
+  const float s = ctx.uiScale;
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  const ImVec2 size(ImGui::GetContentRegionAvail().x, 32.0f * s);
+  ImGui::PushID(int(a));
+  ImGui::BeginDisabled(!enabled);
+  if (ImGui::InvisibleButton("##tool", size)) ctx.actions.push_back(a);
+  ImGui::EndDisabled();
+  const bool hovered = ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled);
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 q(p.x + size.x, p.y + size.y);
+  if (checked)
+    dl->AddRectFilled(p, q, ImGui::GetColorU32(ImVec4(kAccent.x, kAccent.y, kAccent.z, 0.30f)), 4.0f * s);
+  else if (hovered && enabled)
+    dl->AddRectFilled(p, q, ImGui::GetColorU32(ImGuiCol_FrameBgHovered), 4.0f * s);
+  if (checked) dl->AddRectFilled(p, ImVec2(p.x + 3.0f * s, q.y), ImGui::GetColorU32(kAccent), 2.0f * s);
+  const ImU32 ink = ImGui::GetColorU32(enabled ? ImGuiCol_Text : ImGuiCol_TextDisabled);
+  const float icon = 18.0f * s;
+  drawActionIcon(dl, ImVec2(p.x + 10.0f * s, p.y + 0.5f * (size.y - icon)), icon, a, ink, iconState);
+  const char* label = labelOverride ? labelOverride : info.label;
+  const float th = ImGui::GetTextLineHeight();
+  dl->AddText(ImVec2(p.x + 38.0f * s, p.y + 0.5f * (size.y - th)), ink, label);
+  if (info.shortcutText[0]) {
+    const float w = ImGui::CalcTextSize(info.shortcutText).x;
+    dl->AddText(ImVec2(q.x - w - 10.0f * s, p.y + 0.5f * (size.y - th)),
+                ImGui::GetColorU32(ImGuiCol_TextDisabled), info.shortcutText);
+  }
+  if (hovered) {
+    const char* why = disabledReason(ctx.state, ctx.services, a);
+    ImGui::SetTooltip("%s", why[0] ? why : info.tooltip);
+  }
+  ImGui::PopID();
+}
+
+std::string titleCase(std::string s) {
+  bool start = true;
+  for (char& c : s) {
+    if (c == '_' || c == '-') c = ' ';
+    if (start && std::isalpha(static_cast<unsigned char>(c)))
+      c = char(std::toupper(static_cast<unsigned char>(c)));
+    start = c == ' ';
+  }
+  return s;
+}
+
+bool matchesFilter(const PartInfo& p, const std::string& filter) {
+  if (filter.empty()) return true;
+  auto lower = [](std::string s) {
+    for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return s;
+  };
+  const std::string f = lower(filter);
+  return lower(p.name).find(f) != std::string::npos || lower(p.id).find(f) != std::string::npos ||
+         p.category.find(f) != std::string::npos;
+}
+
+void partRow(PanelContext& ctx, int index) {
+  const PartInfo& part = ctx.state.library.parts[size_t(index)];
+  const float s = ctx.uiScale;
+  const float rowH = 40.0f * s, icon = 28.0f * s;
+  const ImVec2 p = ImGui::GetCursorScreenPos();
+  ImGui::PushID(index);
+  ImGui::Selectable("##part", false, ImGuiSelectableFlags_AllowDoubleClick, ImVec2(0.0f, rowH));
+  if (ImGui::IsItemVisible()) {
+    const ImVec2 mn = ImGui::GetItemRectMin(), mx = ImGui::GetItemRectMax();
+    ctx.rowCentres.emplace_back(index, glm::vec2(0.5f * (mn.x + mx.x), 0.5f * (mn.y + mx.y)));
+  }
+  const bool hovered = ImGui::IsItemHovered();
+  if (hovered && ImGui::IsMouseDoubleClicked(0)) {
+    const Rect& ws = ctx.layout.workspace;
+    ctx.drop = PartDrop{index, glm::vec2(ws.x + 0.5f * ws.w, ws.y + 0.5f * ws.h)};
+  }
+  if (ImGui::BeginDragDropSource()) {
+    ImGui::SetDragDropPayload(kPartPayload, &index, sizeof index);
+    const ImVec2 c = ImGui::GetCursorScreenPos();
+    drawPartIcon(ImGui::GetWindowDrawList(), c, 20.0f * s, partIconFor(part.category, part.id));
+    ImGui::Dummy(ImVec2(20.0f * s, 20.0f * s));
+    ImGui::SameLine();
+    ImGui::TextUnformatted(part.name.c_str());
+    ImGui::EndDragDropSource();
+  } else if (hovered) {
+    ImGui::BeginTooltip();
+    ImGui::TextUnformatted(part.name.c_str());
+    ImGui::TextDisabled("%s  (%s)", part.id.c_str(), part.category.c_str());
+    ImGui::Text("%s", formatSize(part.size).c_str());
+    if (part.kind == PartKind::Component) {
+      ImGui::Text("%d box%s, %d port%s, %d fastener%s%s", part.boxCount, part.boxCount == 1 ? "" : "es",
+                  part.portCount, part.portCount == 1 ? "" : "s", part.fastenerCount,
+                  part.fastenerCount == 1 ? "" : "s", part.mount ? ", printed mount" : "");
+    }
+    ImGui::TextDisabled("Drag into the workspace, or double-click");
+    ImGui::EndTooltip();
+  }
+  ImDrawList* dl = ImGui::GetWindowDrawList();
+  drawPartIcon(dl, ImVec2(p.x + 4.0f * s, p.y + 0.5f * (rowH - icon)), icon,
+               partIconFor(part.category, part.id));
+  const float tx = p.x + icon + 14.0f * s, lh = ImGui::GetTextLineHeight();
+  const float top = p.y + 0.5f * (rowH - 2.0f * lh - 1.0f * s);
+  dl->PushClipRect(p, ImVec2(p.x + ImGui::GetContentRegionAvail().x, p.y + rowH), true);
+  dl->AddText(ImVec2(tx, top), ImGui::GetColorU32(ImGuiCol_Text), part.name.c_str());
+  dl->AddText(ImVec2(tx, top + lh + 1.0f * s), ImGui::GetColorU32(ImGuiCol_TextDisabled),
+              formatSize(part.size).c_str());
+  dl->PopClipRect();
+  ImGui::PopID();
+}
+
+void dashedRect(ImDrawList* dl, ImVec2 a, ImVec2 b, ImU32 col, float dash, float thickness) {
+  auto line = [&](ImVec2 p, ImVec2 q) {
+    const float len = std::hypot(q.x - p.x, q.y - p.y);
+    const ImVec2 d((q.x - p.x) / len, (q.y - p.y) / len);
+    for (float t = 0.0f; t < len; t += 2.0f * dash) {
+      const float e = std::min(t + dash, len);
+      dl->AddLine(ImVec2(p.x + d.x * t, p.y + d.y * t), ImVec2(p.x + d.x * e, p.y + d.y * e), col, thickness);
+    }
+  };
+  line(a, ImVec2(b.x, a.y));
+  line(ImVec2(b.x, a.y), b);
+  line(b, ImVec2(a.x, b.y));
+  line(ImVec2(a.x, b.y), a);
+}
+
+void centredText(ImDrawList* dl, ImFont* font, float size, ImVec2 centre, ImU32 col, const char* text) {
+  const ImVec2 ts = font->CalcTextSizeA(size, 1e9f, 0.0f, text);
+  dl->AddText(font, size, ImVec2(centre.x - 0.5f * ts.x, centre.y - 0.5f * ts.y), col, text);
+}
+
+// World axes at the workspace's lower-left corner, turning with the camera.
+void axesGizmo(PanelContext& ctx, ImDrawList* dl) {
+  const Rect& ws = ctx.layout.workspace;
+  const float s = ctx.uiScale, len = 26.0f * s;
+  const ImVec2 o(ws.x + 44.0f * s, ws.bottom() - 44.0f * s);
+  const glm::mat4 view = ctx.state.camera.view();
+  struct Axis {
+    glm::vec3 dir;
+    ImU32 col;
+    const char* name;
+    float depth;
+  } axes[3] = {{{1, 0, 0}, IM_COL32(230, 92, 86, 255), "x", 0},
+               {{0, 1, 0}, IM_COL32(110, 200, 100, 255), "y", 0},
+               {{0, 0, 1}, IM_COL32(96, 148, 240, 255), "z", 0}};
+  for (auto& a : axes) a.depth = (view * glm::vec4(a.dir, 0.0f)).z;
+  std::sort(std::begin(axes), std::end(axes), [](const Axis& a, const Axis& b) { return a.depth < b.depth; });
+  dl->AddCircleFilled(o, len + 12.0f * s, IM_COL32(20, 22, 26, 110), 32);
+  for (const auto& a : axes) { // far first, so the near axis is drawn on top
+    const glm::vec4 v = view * glm::vec4(a.dir, 0.0f);
+    const ImVec2 tip(o.x + v.x * len, o.y - v.y * len);
+    dl->AddLine(o, tip, a.col, 2.0f * s);
+    dl->AddCircleFilled(tip, 7.0f * s, a.col, 16);
+    const ImVec2 ts = ImGui::CalcTextSize(a.name);
+    dl->AddText(ImVec2(tip.x - 0.5f * ts.x, tip.y - 0.5f * ts.y), IM_COL32(20, 22, 26, 255), a.name);
+  }
+}
+
+} // namespace
+
+void drawToolPanel(PanelContext& ctx) {
+  AppState& st = ctx.state;
+  placeWindow(ctx.layout.left);
+  ImGui::Begin("Tools", nullptr, kPanelFlags | ImGuiWindowFlags_MenuBar);
+  if (ImGui::BeginMenuBar()) {
+    if (ImGui::BeginMenu("File")) {
+      menuItem(ctx, Action::FileNew);
+      menuItem(ctx, Action::FileOpen);
+      ImGui::Separator();
+      menuItem(ctx, Action::FileSave);
+      menuItem(ctx, Action::FileSaveAs);
+      ImGui::Separator();
+      menuItem(ctx, Action::ExportStl);
+      ImGui::Separator();
+      menuItem(ctx, Action::Quit);
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Edit")) {
+      const std::string undo = st.history.canUndo() ? "Undo " + st.history.undoLabel() : "Undo";
+      const std::string redo = st.history.canRedo() ? "Redo " + st.history.redoLabel() : "Redo";
+      menuItem(ctx, Action::Undo, undo.c_str());
+      menuItem(ctx, Action::Redo, redo.c_str());
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("View")) {
+      menuItem(ctx, Action::ViewFit);
+      menuItem(ctx, Action::ViewIso);
+      menuItem(ctx, Action::ViewTop);
+      menuItem(ctx, Action::ViewFront);
+      ImGui::Separator();
+      menuItem(ctx, Action::ViewToggleGrid);
+      menuItem(ctx, Action::ViewTogglePaths);
+      menuItem(ctx, Action::ViewToggleEnclosure);
+      menuItem(ctx, Action::ViewToggleSweeps);
+      ImGui::EndMenu();
+    }
+    if (ImGui::BeginMenu("Help")) {
+      menuItem(ctx, Action::HelpControls);
+      menuItem(ctx, Action::HelpAbout);
+      ImGui::EndMenu();
+    }
+    ImGui::EndMenuBar();
+  }
+
+  sectionLabel("MANUAL DESIGN");
+  toolButton(ctx, Action::ToolSelect);
+  toolButton(ctx, Action::ToolMove);
+  toolButton(ctx, Action::ToolRotate);
+  sectionLabel("AUTOMATIC DESIGN");
+  toolButton(ctx, Action::Automatic);
+  const bool paused = st.automatic == AutoState::Paused;
+  toolButton(ctx, Action::PauseResume, paused ? "Resume" : "Pause", paused);
+  sectionLabel("ASSEMBLY");
+  toolButton(ctx, Action::Plan);
+  toolButton(ctx, Action::InsertionMap);
+  toolButton(ctx, Action::Animate, st.animating ? "Stop" : nullptr);
+  sectionLabel("VIEW");
+  toolButton(ctx, Action::ViewFit);
+  drawInspector(ctx);
+  ImGui::End();
+}
+
+void drawPartsPanel(PanelContext& ctx) {
+  AppState& st = ctx.state;
+  const PartLibrary& lib = st.library;
+  const float s = ctx.uiScale;
+  placeWindow(ctx.layout.right);
+  ImGui::Begin("Parts", nullptr, kPanelFlags);
+  ImGui::PushFont(ctx.fonts.large);
+  ImGui::TextUnformatted("Parts");
+  ImGui::PopFont();
+  ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - ImGui::CalcTextSize("Rescan").x -
+                  2.0f * ImGui::GetStyle().FramePadding.x);
+  if (ImGui::SmallButton("Rescan")) ctx.rescanLibrary = true;
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Read %s/enclosures and /components again", lib.assetsDir.c_str());
+  static std::string filter; // UI-only text: no one else needs it
+  ImGui::SetNextItemWidth(-1.0f);
+  ImGui::InputTextWithHint("##filter", "Filter by name or category", &filter);
+  ImGui::Spacing();
+
+  ImGui::BeginChild("##list", ImVec2(0, 0), false);
+  const int enclosures = lib.count(PartKind::Enclosure), components = lib.count(PartKind::Component);
+  ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (ImGui::CollapsingHeader("Enclosures")) {
+    if (enclosures == 0) ImGui::TextDisabled("None in assets/enclosures yet");
+    for (size_t i = 0; i < lib.parts.size(); ++i)
+      if (lib.parts[i].kind == PartKind::Enclosure && matchesFilter(lib.parts[i], filter))
+        partRow(ctx, int(i));
+  }
+  ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (ImGui::CollapsingHeader("Components")) {
+    if (components == 0) ImGui::TextDisabled("None in assets/components yet");
+    std::string category;
+    for (size_t i = 0; i < lib.parts.size(); ++i) {
+      const PartInfo& p = lib.parts[i];
+      if (p.kind != PartKind::Component || !matchesFilter(p, filter)) continue;
+      if (p.category != category) { // parts are sorted by category: a heading per run
+        category = p.category;
+        ImGui::Spacing();
+        ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+        ImGui::TextUnformatted(titleCase(category).c_str());
+        ImGui::PopStyleColor();
+      }
+      partRow(ctx, int(i));
+    }
+  }
+  if (!lib.problems.empty()) {
+    ImGui::Spacing();
+    ImGui::PushStyleColor(ImGuiCol_Text, kError);
+    char head[64];
+    std::snprintf(head, sizeof head, "%zu file%s not readable###problems", lib.problems.size(),
+                  lib.problems.size() == 1 ? "" : "s");
+    const bool open = ImGui::CollapsingHeader(head);
+    ImGui::PopStyleColor();
+    if (open) {
+      ImGui::PushTextWrapPos(0.0f);
+      for (const auto& msg : lib.problems) ImGui::TextDisabled("%s", msg.c_str());
+      ImGui::PopTextWrapPos();
+    }
+  }
+  ImGui::Dummy(ImVec2(0, 8.0f * s));
+  ImGui::EndChild();
+  ImGui::End();
+}
+
+void drawStatusBar(PanelContext& ctx) {
+  const AppState& st = ctx.state;
+  placeWindow(ctx.layout.status);
+  ImGui::PushStyleColor(ImGuiCol_WindowBg, kDeep);
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(10.0f * ctx.uiScale, 0.0f));
+  ImGui::Begin("Status", nullptr,
+               kPanelFlags | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  const float h = ImGui::GetWindowHeight(), lh = ImGui::GetTextLineHeight();
+  ImGui::SetCursorPosY(0.5f * (h - lh));
+  if (st.statusIsError)
+    ImGui::TextColored(kError, "%s", st.status.c_str());
+  else
+    ImGui::TextUnformatted(st.status.c_str());
+
+  const char* tool = st.tool == Tool::Select ? "Select" : st.tool == Tool::Move ? "Move" : "Rotate";
+  std::string right = std::string("Tool: ") + tool;
+  if (st.automatic != AutoState::Idle)
+    right += st.automatic == AutoState::Running ? "  |  Optimizing" : "  |  Paused";
+  if (st.document && st.document->device && st.automatic == AutoState::Idle)
+    right += st.checkPending     ? "  |  checking"
+             : st.analysis.valid ? "  |  VALID"
+                                 : "  |  " + std::to_string(st.analysis.report.issues.size()) + " issue(s)";
+  if (st.document) {
+    right += "  |  " + st.document->name + (st.document->dirty ? " *" : "");
+  } else {
+    right += "  |  No design";
+  }
+  char parts[48];
+  std::snprintf(parts, sizeof parts, "  |  %d enclosures, %d components",
+                st.library.count(PartKind::Enclosure), st.library.count(PartKind::Component));
+  right += parts;
+  const float w = ImGui::CalcTextSize(right.c_str()).x;
+  ImGui::SameLine(
+      std::max(ImGui::GetWindowWidth() - w - 10.0f * ctx.uiScale, ImGui::GetCursorPosX() + 20.0f));
+  ImGui::SetCursorPosY(0.5f * (h - lh));
+  ImGui::TextDisabled("%s", right.c_str());
+  ImGui::End();
+  ImGui::PopStyleVar();
+  ImGui::PopStyleColor();
+}
+
+void drawWorkspaceOverlay(PanelContext& ctx) {
+  AppState& st = ctx.state;
+  const Rect& ws = ctx.layout.workspace;
+  const float s = ctx.uiScale;
+  ImDrawList* dl = ImGui::GetBackgroundDrawList(); // over the 3-D view, under every window
+  const ImGuiPayload* payload = ImGui::GetDragDropPayload();
+  const bool dragging = payload && payload->IsDataType(kPartPayload);
+  const ImVec2 mouse = ImGui::GetIO().MousePos;
+  const bool overWorkspace =
+      ws.contains(mouse.x, mouse.y) && !ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow);
+
+  if (!st.scene.hasEnclosure()) {
+    const ImVec2 c(ws.x + 0.5f * ws.w, ws.y + 0.5f * ws.h);
+    const float bw = std::min(440.0f * s, ws.w - 40.0f * s), bh = 132.0f * s;
+    const ImVec2 a(c.x - 0.5f * bw, c.y - 0.5f * bh), b(c.x + 0.5f * bw, c.y + 0.5f * bh);
+    const bool hot = dragging && overWorkspace;
+    const ImU32 edge = hot ? ImGui::GetColorU32(kAccent) : IM_COL32(200, 206, 216, 110);
+    dl->AddRectFilled(a, b, hot ? IM_COL32(66, 134, 244, 40) : IM_COL32(18, 20, 24, 90), 10.0f * s);
+    dashedRect(dl, a, b, edge, 9.0f * s, 1.5f * s);
+    ImFont* big = ctx.fonts.large;
+    centredText(dl, big, big->FontSize, ImVec2(c.x, c.y - 14.0f * s), IM_COL32(226, 230, 236, 235),
+                "Drag an enclosure here");
+    const char* sub = st.library.count(PartKind::Enclosure) > 0 ? "from the Parts palette on the right"
+                                                                : "(assets/enclosures has no enclosures yet)";
+    ImFont* reg = ctx.fonts.regular;
+    centredText(dl, reg, reg->FontSize, ImVec2(c.x, c.y + 18.0f * s), IM_COL32(170, 176, 186, 220), sub);
+  }
+  if (dragging && overWorkspace) {
+    dl->AddRect(ImVec2(ws.x + 2.0f, ws.y + 2.0f), ImVec2(ws.right() - 2.0f, ws.bottom() - 2.0f),
+                ImGui::GetColorU32(kAccent), 0.0f, 0, 2.0f * s);
+    if (ImGui::IsMouseReleased(0)) {
+      int index = -1;
+      std::memcpy(&index, payload->Data, sizeof index);
+      if (index >= 0 && size_t(index) < st.library.parts.size())
+        ctx.drop = PartDrop{index, glm::vec2(mouse.x, mouse.y)};
+    }
+  }
+  axesGizmo(ctx, dl);
+
+  // Why a red part is red: the checker's short reasons for the part under the pointer.
+  if (!dragging && overWorkspace && st.hoveredItem >= 0 && size_t(st.hoveredItem) < st.scene.items.size() &&
+      st.document && !st.anim.active) {
+    const int owner = st.scene.items[size_t(st.hoveredItem)].owner;
+    if (owner >= 0) {
+      const auto issues = st.analysis.issuesOf(owner);
+      const auto loose = loosePartsShown(st);
+      const LoosePart* lp = std::find(loose.begin(), loose.end(), owner) != loose.end()
+                                ? st.extras.data.looseOf(owner)
+                                : nullptr;
+      const auto tools = st.automatic == AutoState::Running ? std::vector<const ToolAccessIssue*>{}
+                                                            : st.extras.data.toolIssuesOf(owner);
+      ImGui::BeginTooltip();
+      ImGui::TextUnformatted(componentLabel(*st.document, owner).c_str());
+      if (lp) ImGui::TextColored(ImVec4(0.98f, 0.86f, 0.30f, 1.0f), "%s", looseText(*lp, true).c_str());
+      for (const auto* t : tools)
+        ImGui::TextColored(ImVec4(1.0f, 0.70f, 0.30f, 1.0f), "%s", t->message.c_str());
+      if (issues.empty()) {
+        if (!lp && tools.empty())
+          ImGui::TextDisabled(st.automatic == AutoState::Running ? "optimizing" : "no conflict");
+      } else {
+        for (const auto* i : issues) {
+          std::string text = i->reason.empty() ? i->message : i->reason;
+          if (i->component != owner && i->component >= 0)
+            text = componentLabel(*st.document, i->component) + ": " + text;
+          ImGui::TextColored(kError, "%s", text.c_str());
+        }
+      }
+      ImGui::EndTooltip();
+    }
+  }
+}
+
+void drawDialogs(PanelContext& ctx) {
+  AppState& st = ctx.state;
+  const float s = ctx.uiScale;
+  const ImVec2 centre = ImGui::GetMainViewport()->GetCenter();
+
+  // Open / Save As / Export: one modal, titled by purpose.
+  if (st.prompt.isOpen()) {
+    const char* title = st.prompt.purpose == Action::FileOpen     ? "Open###prompt"
+                        : st.prompt.purpose == Action::FileSaveAs ? "Save As###prompt"
+                                                                  : "Export STL###prompt";
+    if (!ImGui::IsPopupOpen("###prompt")) ImGui::OpenPopup(title);
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+      ImGui::TextUnformatted(st.prompt.purpose == Action::ExportStl ? "Folder for the STL files:" : "File:");
+      ImGui::SetNextItemWidth(520.0f * s);
+      if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+      bool submit = ImGui::InputText("##path", &st.prompt.path, ImGuiInputTextFlags_EnterReturnsTrue);
+      for (const auto& kp : ctx.keyPresses)
+        submit |= kp.first == 257 || kp.first == 335; // Enter, keypad Enter
+      if (st.prompt.purpose == Action::ExportStl) {
+        ImGui::TextDisabled("Writes enclosure.stl, lid_K.stl and print.3mf there (the folder is created).");
+        if (!st.analysis.valid) {
+          ImGui::TextColored(kError, "The check reports %zu issue(s).", st.analysis.report.issues.size());
+          ImGui::Checkbox("Export anyway", &st.exportAnyway);
+        }
+      }
+      if (!st.prompt.error.empty()) {
+        ImGui::PushTextWrapPos(520.0f * s);
+        ImGui::TextColored(kError, "%s", st.prompt.error.c_str());
+        ImGui::PopTextWrapPos();
+      }
+      ImGui::Spacing();
+      submit |= ImGui::Button(st.prompt.purpose == Action::FileOpen    ? "Open"
+                              : st.prompt.purpose == Action::ExportStl ? "Export"
+                                                                       : "Save",
+                              ImVec2(110.0f * s, 0));
+      ImGui::SameLine();
+      if (ImGui::Button("Cancel", ImVec2(110.0f * s, 0)) ||
+          ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
+        cancelPrompt(st);
+      } else if (submit) {
+        submitPrompt(st, ctx.services);
+      }
+      if (!st.prompt.isOpen()) ImGui::CloseCurrentPopup();
+      ImGui::EndPopup();
+    }
+  }
+
+  if (st.confirmDiscard != Action::Count) {
+    if (!ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+      ImGui::Text("'%s' has unsaved changes.", st.document ? st.document->name.c_str() : "");
+      ImGui::TextDisabled("Discard them?");
+      ImGui::Spacing();
+      const bool discard = ImGui::Button("Discard", ImVec2(110.0f * s, 0));
+      ImGui::SameLine();
+      const bool keep = ImGui::Button("Cancel", ImVec2(110.0f * s, 0));
+      if (discard || keep) {
+        answerDiscard(st, ctx.services, discard);
+        ImGui::CloseCurrentPopup();
+      }
+      ImGui::EndPopup();
+    }
+  }
+
+  if (st.recovery.open) {
+    if (!ImGui::IsPopupOpen("Recover unsaved changes?")) ImGui::OpenPopup("Recover unsaved changes?");
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::BeginPopupModal("Recover unsaved changes?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+      ImGui::TextUnformatted(st.recovery.projectPath.c_str());
+      ImGui::PushTextWrapPos(520.0f * s);
+      ImGui::TextDisabled("%s: Mountwise was closed before these changes were saved.",
+                          st.recovery.reason.c_str());
+      ImGui::PopTextWrapPos();
+      ImGui::Spacing();
+      const bool recover = ImGui::Button("Recover", ImVec2(110.0f * s, 0));
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("Open the autosave (unsaved: Ctrl+S keeps it)");
+      ImGui::SameLine();
+      const bool discard = ImGui::Button("Discard", ImVec2(110.0f * s, 0));
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("Delete the autosave and keep the project as it was saved");
+      if (recover || discard) {
+        answerRecovery(st, recover);
+        ImGui::CloseCurrentPopup();
+      }
+      ImGui::EndPopup();
+    }
+  }
+
+  if (st.showAbout) {
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::Begin("About Mountwise", &st.showAbout,
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
+                         ImGuiWindowFlags_NoSavedSettings)) {
+      ImGui::PushFont(ctx.fonts.large);
+      ImGui::TextUnformatted("Mountwise");
+      ImGui::PopFont();
+      ImGui::TextUnformatted("Place parts in a 3-D printed enclosure, plan how they go in,\nand export the "
+                             "enclosure with its mounts for printing.");
+      ImGui::Spacing();
+      ImGui::TextDisabled("OpenGL %s", ctx.glInfo.c_str());
+      ImGui::TextDisabled("Dear ImGui %s", IMGUI_VERSION);
+    }
+    ImGui::End();
+  }
+
+  if (st.showControls) {
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+    if (ImGui::Begin("Controls", &st.showControls,
+                     ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
+                         ImGuiWindowFlags_NoSavedSettings)) {
+      if (ImGui::BeginTable("##controls", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
+        const char* rows[][2] = {{"Left drag", "Orbit"},
+                                 {"Right or middle drag, Shift + left drag", "Pan"},
+                                 {"Wheel", "Zoom"},
+                                 {"Click", "Select a part (Shift: add or remove)"},
+                                 {"Drag from the palette", "Add a part"},
+                                 {"F / 0 / 7 / 1", "Fit, isometric, top, front view"},
+                                 {"Q / W / E", "Select, move, rotate tool"}};
+        for (const auto& r : rows) {
+          ImGui::TableNextRow();
+          ImGui::TableNextColumn();
+          ImGui::TextUnformatted(r[0]);
+          ImGui::TableNextColumn();
+          ImGui::TextDisabled("%s", r[1]);
+        }
+        ImGui::EndTable();
+      }
+    }
+    ImGui::End();
+  }
+}
+
+void collectShortcuts(PanelContext& ctx) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantTextInput || ctx.state.prompt.isOpen() || ctx.state.confirmDiscard != Action::Count ||
+      ctx.state.recovery.open)
+    return;
+  for (const auto& [key, mods] : ctx.keyPresses) {
+    const bool ctrl = (mods & 0x0002) != 0, shift = (mods & 0x0001) != 0; // GLFW_MOD_CONTROL, GLFW_MOD_SHIFT
+    const Action a = actionForShortcut(key, ctrl, shift);
+    if (a == Action::Count) continue;
+    // Plain keys belong to a focused widget when ImGui wants the keyboard; chords never do.
+    if (!ctrl && io.WantCaptureKeyboard) continue;
+    ctx.actions.push_back(a);
+  }
+}
+
+} // namespace mw::ui

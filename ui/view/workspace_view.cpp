@@ -1,0 +1,281 @@
+#include "ui/view/workspace_view.h"
+
+#include "render/gl.h"
+#include "render/math/mesh_builders.h"
+#include "ui/jobs/jobs.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+#include <map>
+
+namespace mw::ui {
+namespace {
+
+render::MeshData meshOf(const SceneItem& it) {
+  switch (it.shape) {
+  case ItemShape::Box:
+    return render::boxMesh(glm::min(it.a, it.b), glm::max(it.a, it.b));
+  case ItemShape::Capsule:
+    return render::capsuleMesh(it.a, it.b, it.radius);
+  case ItemShape::Polytope:
+    return render::polytopeMesh(it.vertices, it.triangles);
+  case ItemShape::Mesh:
+    return render::triangleMesh(it.vertices, it.triangles);
+  }
+  return {};
+}
+
+// Edges between triangles of different planes, as point pairs.
+std::vector<glm::vec3> featureEdges(const SceneItem& it) {
+  std::map<std::pair<int, int>, std::vector<glm::vec3>> normals;
+  for (const auto& t : it.triangles) {
+    const glm::vec3 a = it.vertices[size_t(t[0])], b = it.vertices[size_t(t[1])],
+                    c = it.vertices[size_t(t[2])];
+    const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+    for (int k = 0; k < 3; ++k) {
+      int i = t[size_t(k)], j = t[size_t((k + 1) % 3)];
+      if (i > j) std::swap(i, j);
+      normals[{i, j}].push_back(n);
+    }
+  }
+  std::vector<glm::vec3> out;
+  for (const auto& [e, ns] : normals) {
+    if (ns.size() == 2 && std::abs(glm::dot(ns[0], ns[1])) > 0.9995f) continue;
+    out.push_back(it.vertices[size_t(e.first)]);
+    out.push_back(it.vertices[size_t(e.second)]);
+  }
+  return out;
+}
+
+const glm::vec4 kRed(0.93f, 0.20f, 0.18f, 1.0f);
+const glm::vec4 kOrange(0.98f, 0.60f, 0.10f, 1.0f);
+const glm::vec4 kYellow(1.0f, 0.93f, 0.0f, 1.0f);
+const glm::vec4 kBlocking(1.0f, 0.42f, 0.36f, 1.0f);
+
+render::MeshStyle styleOf(const SceneItem& it) {
+  render::MeshStyle st;
+  st.color = it.color;
+  st.transparent = it.transparent;
+  // A sweep shares faces with its part's final box: no z-fighting, the part shows in its own colour.
+  st.behindCoplanar = it.role == ItemRole::Sweep;
+  switch (it.highlight) {
+  case Highlight::None:
+    break;
+  case Highlight::Hovered:
+    st.emphasis = glm::vec4(1.0f, 1.0f, 1.0f, 0.35f);
+    break;
+  case Highlight::Selected:
+    st.emphasis = glm::vec4(0.35f, 0.65f, 1.0f, 0.9f);
+    break;
+  case Highlight::Infeasible:
+    st.color = glm::vec4(glm::mix(glm::vec3(kRed), glm::vec3(it.color), 0.12f), it.color.a);
+    st.emphasis = glm::vec4(1.0f, 0.25f, 0.2f, 0.6f);
+    break;
+  case Highlight::Costly:
+    st.color = glm::vec4(glm::mix(glm::vec3(kOrange), glm::vec3(it.color), 0.25f), it.color.a);
+    st.emphasis = glm::vec4(1.0f, 0.7f, 0.2f, 0.6f);
+    break;
+  case Highlight::Loose:
+    st.color = glm::vec4(glm::mix(glm::vec3(kYellow), glm::vec3(it.color), 0.05f), it.color.a);
+    st.emphasis = glm::vec4(1.0f, 1.0f, 0.55f, 0.7f);
+    break;
+  case Highlight::Blocking: // what a shown sweep runs into: a lighter, glowing red
+    st.color = glm::vec4(glm::mix(glm::vec3(kBlocking), glm::vec3(it.color), 0.10f), it.color.a);
+    st.emphasis = glm::vec4(1.0f, 0.80f, 0.70f, 0.95f);
+    break;
+  }
+  return st;
+}
+
+glm::vec4 axisColor(int axis, bool hot, bool locked) {
+  if (locked) return glm::vec4(0.45f, 0.46f, 0.50f, 0.9f);
+  glm::vec4 c = axis == 0   ? glm::vec4(0.93f, 0.30f, 0.28f, 1.0f)
+                : axis == 1 ? glm::vec4(0.36f, 0.80f, 0.32f, 1.0f)
+                            : glm::vec4(0.30f, 0.52f, 0.98f, 1.0f);
+  if (hot) c = glm::vec4(1.0f, 0.92f, 0.35f, 1.0f);
+  return c;
+}
+
+} // namespace
+
+Result<std::unique_ptr<WorkspaceView>> WorkspaceView::create() {
+  auto v = std::make_unique<WorkspaceView>();
+  auto m = render::MeshRenderer::create();
+  if (!m) return m.status();
+  v->meshes_ = std::move(m).value();
+  auto l = render::LineRenderer::create();
+  if (!l) return l.status();
+  v->lineRenderer_ = std::move(l).value();
+  auto g = render::Grid::create();
+  if (!g) return g.status();
+  v->grid_ = std::move(g).value();
+  auto b = render::Backdrop::create();
+  if (!b) return b.status();
+  v->backdrop_ = std::move(b).value();
+  auto t = render::Framebuffer::create(64, 64, render::FramebufferOptions{4});
+  if (!t) return t.status();
+  v->target_ = std::move(t).value();
+  return v;
+}
+
+Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHeight) {
+  const int w = std::max(1, int(std::lround(ws.w * scale))), h = std::max(1, int(std::lround(ws.h * scale)));
+  if (target_.width() != w || target_.height() != h) {
+    Status st = target_.resize(w, h);
+    if (!st) return st;
+  }
+  Scene& scene = s.scene;
+  if (cachedGeometry_ != scene.geometryRevision || cache_.size() != scene.items.size()) {
+    cache_.clear();
+    for (const auto& it : scene.items) cache_.push_back(render::Mesh::upload(meshOf(it)));
+    cachedGeometry_ = scene.geometryRevision;
+    ++uploads_;
+  }
+  const render::Camera& cam = s.camera;
+  target_.bind();
+  glEnable(GL_DEPTH_TEST);
+  glDepthMask(GL_TRUE);
+  glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
+  glClearDepth(1.0);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  backdrop_.draw(glm::vec3(0.30f, 0.33f, 0.38f), glm::vec3(0.13f, 0.14f, 0.16f));
+
+  // Opaque parts.
+  meshes_.begin(cam);
+  for (size_t i = 0; i < scene.items.size(); ++i) {
+    const SceneItem& it = scene.items[i];
+    if (!it.visible || it.transparent) continue;
+    meshes_.submit(cache_[i], it.transform, styleOf(it));
+  }
+  meshes_.flush();
+
+  if (s.view.grid) {
+    render::GridOptions g;
+    g.height = scene.floorZ() - 0.05f;
+    glm::vec3 lo, hi;
+    if (scene.bounds(lo, hi)) g.fadeRadius = std::max(300.0f, 2.5f * glm::length(hi - lo));
+    grid_.draw(cam, g);
+  }
+
+  // Outlines, paths.
+  lines_.clear();
+  for (const auto& it : scene.items) {
+    if (!it.visible || !it.outline || it.shape != ItemShape::Box) continue;
+    const glm::vec3 off(it.transform[3]);
+    glm::vec4 col(0.05f, 0.06f, 0.08f, 0.55f);
+    if (it.highlight == Highlight::Infeasible) col = glm::vec4(0.55f, 0.02f, 0.02f, 0.9f);
+    if (it.highlight == Highlight::Loose) col = glm::vec4(0.40f, 0.33f, 0.0f, 1.0f);
+    if (it.highlight == Highlight::Selected) col = glm::vec4(0.55f, 0.80f, 1.0f, 1.0f);
+    if (it.highlight == Highlight::Blocking) col = glm::vec4(1.0f, 0.90f, 0.84f, 1.0f);
+    const float width = it.highlight == Highlight::Blocking   ? 2.6f
+                        : it.highlight == Highlight::Selected ? 2.0f
+                                                              : 1.2f;
+    lines_.addSegments(render::boxEdges(glm::min(it.a, it.b) + off, glm::max(it.a, it.b) + off), col, width);
+  }
+  // What a shown sweep runs into, when it is a mount (a polytope): its edges, bright.
+  for (const auto& it : scene.items)
+    if (it.visible && it.highlight == Highlight::Blocking && it.shape == ItemShape::Polytope)
+      lines_.addSegments(featureEdges(it), glm::vec4(1.0f, 0.90f, 0.84f, 1.0f), 2.6f);
+  if (s.view.paths && !s.anim.active) {
+    for (const auto& p : scene.paths) {
+      glm::vec4 col = p.color;
+      col.a = s.selection.contains(p.owner) ? 1.0f : 0.55f;
+      lines_.addPolyline(p.points, col, s.selection.contains(p.owner) ? 3.0f : 1.6f);
+    }
+  }
+  if (!lines_.empty()) lineRenderer_.draw(lines_, cam);
+
+  // Glass enclosure, and the insertion-direction sphere around the selected part.
+  glm::vec3 sphereCentre(0.0f);
+  float sphereRadius = 0.0f;
+  const bool sphere = insertionSphereFrame(s, sphereCentre, sphereRadius);
+  if (sphere && sphereRevision_ != s.insertion.sphereRevision) {
+    sphere_ = render::Mesh::upload(s.insertion.sphere);
+    sphereRevision_ = s.insertion.sphereRevision;
+  }
+  meshes_.begin(cam);
+  for (size_t i = 0; i < scene.items.size(); ++i) {
+    const SceneItem& it = scene.items[i];
+    if (!it.visible || !it.transparent) continue;
+    meshes_.submit(cache_[i], it.transform, styleOf(it));
+  }
+  if (sphere) {
+    render::MeshStyle st;
+    st.transparent = true;
+    const glm::mat4 model =
+        glm::scale(glm::translate(glm::mat4(1.0f), sphereCentre), glm::vec3(sphereRadius));
+    meshes_.submit(sphere_, model, st);
+  }
+  meshes_.flush();
+
+  // Enclosure feature edges (not the triangulation), so the hull reads where the glass is faint.
+  overlay_.clear();
+  for (const auto& it : scene.items) {
+    if (it.role != ItemRole::Enclosure || !it.visible) continue;
+    overlay_.addSegments(featureEdges(it), glm::vec4(0.80f, 0.88f, 0.98f, 0.55f), 1.4f);
+  }
+  // Colliding sweeps: darker edges on the translucent red solid, so its shape reads.
+  const glm::vec4 sweepEdge(0.50f, 0.03f, 0.03f, 0.95f);
+  for (const auto& it : scene.items) {
+    if (it.role != ItemRole::Sweep || !it.visible) continue;
+    if (it.shape == ItemShape::Polytope)
+      overlay_.addSegments(featureEdges(it), sweepEdge, 1.8f);
+    else if (it.shape == ItemShape::Capsule)
+      overlay_.add(it.a, it.b, sweepEdge, 1.8f);
+    else if (it.shape == ItemShape::Box)
+      overlay_.addSegments(render::boxEdges(glm::min(it.a, it.b), glm::max(it.a, it.b)), sweepEdge, 1.8f);
+  }
+  if (!overlay_.empty()) lineRenderer_.draw(overlay_, cam);
+
+  // The part's current approach on the sphere: a white arrow coming in from where it starts.
+  if (sphere) {
+    overlay_.clear();
+    const InsertionMapResult& r = s.insertion.result;
+    const Vec3 u = approachDirection(r.currentAlpha, r.currentBeta);
+    const glm::vec3 d(float(u.x()), float(u.y()), float(u.z()));
+    const glm::vec3 from = sphereCentre - 1.7f * sphereRadius * d,
+                    to = sphereCentre - 1.02f * sphereRadius * d;
+    const glm::vec4 white(1.0f, 1.0f, 1.0f, 0.95f);
+    overlay_.add(from, to, white, 3.0f);
+    const glm::vec3 side = glm::normalize(glm::abs(d.z) < 0.9f ? glm::cross(d, glm::vec3(0, 0, 1))
+                                                               : glm::cross(d, glm::vec3(1, 0, 0)));
+    const float hl = 0.18f * sphereRadius;
+    overlay_.add(to, to - hl * d + 0.5f * hl * side, white, 3.0f);
+    overlay_.add(to, to - hl * d - 0.5f * hl * side, white, 3.0f);
+    render::LineStyle ls;
+    ls.depthTest = false;
+    lineRenderer_.draw(overlay_, cam, ls);
+  }
+
+  // The gizmo, over everything.
+  if (s.gizmo.visible) {
+    overlay_.clear();
+    const Gizmo& g = s.gizmo;
+    for (int a = 0; a < 3; ++a) {
+      const glm::vec4 col = axisColor(a, g.hot == a, g.kind == GizmoKind::Translate && g.locked[size_t(a)]);
+      if (g.kind == GizmoKind::Translate) {
+        const glm::vec3 tip = g.tip(a);
+        overlay_.add(g.origin, tip, col, g.hot == a ? 5.0f : 3.5f);
+        // Arrow head: a small cross of segments.
+        const glm::vec3 u = axisVector((a + 1) % 3), v = axisVector((a + 2) % 3), d = axisVector(a);
+        const float hl = 0.18f * g.length;
+        for (const glm::vec3& side : {u, -u, v, -v})
+          overlay_.add(tip, tip - hl * d + 0.45f * hl * side, col, 3.0f);
+      } else {
+        overlay_.addPolyline(g.ring(a), col, g.hot == a ? 4.5f : 3.0f);
+      }
+    }
+    render::LineStyle ls;
+    ls.depthTest = false;
+    lineRenderer_.draw(overlay_, cam, ls);
+  }
+
+  glDisable(GL_DEPTH_TEST);
+  const int x = int(std::lround(ws.x * scale));
+  const int y = fbHeight - int(std::lround((ws.y + ws.h) * scale));
+  target_.blitToWindow(x, y);
+  return render::glStatus("workspace view");
+}
+
+} // namespace mw::ui
