@@ -22,7 +22,9 @@ const char* kUsage =
     "  mountwise plan DEVICE DESIGN -o DESIGN2     order and paths for a fixed layout\n"
     "  mountwise export DEVICE DESIGN --out DIR    printable STL of enclosure, mounts and lids\n"
     "  mountwise import MESH -o DEVICE [--wall MM] [--scale S] [--name NAME]\n"
-    "                   device file from the convex hull of an STL (mm) or glTF (m) mesh\n";
+    "                   device file from the convex hull of an STL (mm) or glTF (m) mesh\n"
+    "  mountwise import-board BOARD.kicad_pcb -o PART [--name NAME] [--max-boxes N]\n"
+    "                   component file from a KiCad board (outline, holes, footprints)\n";
 
 bool parseNumber(const std::string& text, double& out) {
   if (text.empty()) return false;
@@ -49,6 +51,7 @@ int runCli(int argc, char** argv) {
   if (cmd == "export") return cmdExport(argc, argv, 2);
   if (cmd == "plan") return cmdPlan(argc, argv, 2);
   if (cmd == "import") return cmdImport(argc, argv, 2);
+  if (cmd == "import-board") return cmdImportBoard(argc, argv, 2);
   if (cmd == "gui") return cmdGui(argc, argv, 2);
   if (cmd == "-h" || cmd == "--help" || cmd == "help") {
     std::fputs(kUsage, stdout);

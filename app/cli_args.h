@@ -85,6 +85,7 @@ int cmdDesign(int argc, char** argv, int first);
 int cmdExport(int argc, char** argv, int first);
 int cmdPlan(int argc, char** argv, int first);
 int cmdImport(int argc, char** argv, int first);
+int cmdImportBoard(int argc, char** argv, int first);
 int cmdGui(int argc, char** argv, int first);
 
 } // namespace mw::app

@@ -49,3 +49,13 @@ add_test(NAME bad_input COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:
 # Formatting (.clang-format, docs/style.md); skipped (exit 77) only where clang-format is missing.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh)
 set_tests_properties(format PROPERTIES SKIP_RETURN_CODE 77)
+
+# KiCad import on Debian's kicad-demos boards (issue 18): the [kicad-demos] Catch2 cases, and each
+# board designed alone in a box and accepted by the shared checker. Skipped (77) only where the
+# package (or, for the designs, ../shared) is absent; setup.sh installs kicad-demos.
+add_test(NAME kicad_demos COMMAND ${CMAKE_COMMAND} -E env MW_CORE_TESTS=$<TARGET_FILE:mw_core_tests>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/core/io/run_kicad_demos.sh)
+add_test(NAME board_import COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountwise>
+         MW_SHARED_DIR=${MW_SHARED_DIR} MW_PYTHON=${MW_PYTHON} bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_board_import.sh)
+set_tests_properties(kicad_demos board_import PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(board_import PROPERTIES TIMEOUT 1800)

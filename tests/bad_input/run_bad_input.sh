@@ -72,6 +72,19 @@ expect_bad_import() {
   judge "$name (import)" "$rc" "$out" "$pattern"
 }
 
+# KiCad boards go through `mountwise import-board`: exit 2, one message with line and column, no
+# part written.
+boards=0
+expect_bad_board() {
+  local board=$1 pattern=$2 name=$3
+  rm -rf "$T/out.json"
+  local out rc
+  out=$(timeout 60 "$MOUNTWISE" import-board "$board" -o "$T/out.json" 2>&1)
+  rc=$?
+  boards=$((boards + 1))
+  judge "$name (import-board)" "$rc" "$out" "$pattern"
+}
+
 DES="$A/example-n8.design.json"
 DEV="$A/example-n8.device.json"
 while IFS='|' read -r file pattern; do
@@ -80,6 +93,7 @@ while IFS='|' read -r file pattern; do
   *.device.json) expect_bad "$C/$file" "$DES" "$pattern" "$file" ;;
   *.design.json) expect_bad "$DEV" "$C/$file" "$pattern" "$file" ;;
   *.stl | *.gltf | *.glb) expect_bad_import "$C/$file" "$pattern" "$file" ;;
+  *.kicad_pcb) expect_bad_board "$C/$file" "$pattern" "$file" ;;
   esac
 done <"$C/cases.txt"
 
@@ -106,5 +120,17 @@ expect_bad_import "$T" "is a directory" "directory as mesh"
 printf 'solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n' >"$T/open.stl"
 expect_bad_import "$T/open.stl" "ends inside facet 0 \(begun on line 2\): truncated" "ASCII STL cut inside a facet"
 
-echo "bad-input corpus: $pass passed, $fails failed (commands: $cmds; $imports mesh cases through import)"
+# Boards that are generated: nesting far past the reader's depth cap, a file over its size cap,
+# a missing file, a directory, binary junk.
+printf '%0.s(' $(seq 1 100000) >"$T/deep.kicad_pcb"
+expect_bad_board "$T/deep.kicad_pcb" "line 1, column 101: lists nested deeper than 100 levels" "deep nesting (board)"
+head -c $((65 * 1024 * 1024)) /dev/zero | tr '\0' ' ' >"$T/huge.kicad_pcb"
+expect_bad_board "$T/huge.kicad_pcb" "files over 64 MB are refused" "65 MB board"
+rm -f "$T/huge.kicad_pcb"
+expect_bad_board "$T/missing.kicad_pcb" "cannot open" "missing board"
+expect_bad_board "$T" "is a directory" "directory as board"
+printf '\x7fELF\x02\x01' >"$T/binary.kicad_pcb"
+expect_bad_board "$T/binary.kicad_pcb" "line 1, column 1: expected '\(' to open the file's list, got byte 0x7f" "binary junk (board)"
+
+echo "bad-input corpus: $pass passed, $fails failed (commands: $cmds; $imports mesh cases through import; $boards boards through import-board)"
 [ "$fails" = 0 ]
