@@ -9,6 +9,7 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <limits>
 
 namespace mw {
@@ -292,8 +293,10 @@ bool coversAnyHole(const Aabb& b, const std::vector<Vec2>& holes, double r) {
   return false;
 }
 
+// `harmful(box)`: a merged box that must not be made (it buries a screw hole, or stands out past a
+// port towards its edge) unless one of its two boxes already did; allowed as a last resort.
 void mergeBoxes(std::vector<MergeItem>& items, size_t firstMergeable, int maxBoxes,
-                const std::vector<Vec2>& holes, double holeR) {
+                const std::function<bool(const Aabb&)>& harmful) {
   // Boxes inside another box of their group go first: they add nothing.
   for (size_t i = firstMergeable; i < items.size();) {
     bool inside = false;
@@ -308,7 +311,7 @@ void mergeBoxes(std::vector<MergeItem>& items, size_t firstMergeable, int maxBox
     else
       ++i;
   }
-  for (bool allowHoles = false;; allowHoles = true) {
+  for (bool allowHarm = false;; allowHarm = true) {
     while (int(items.size()) > maxBoxes) {
       double best = kInf;
       size_t bi = 0, bj = 0;
@@ -317,9 +320,7 @@ void mergeBoxes(std::vector<MergeItem>& items, size_t firstMergeable, int maxBox
           if (items[i].group != items[j].group) continue;
           Aabb m = items[i].box;
           m.extend(items[j].box);
-          if (!allowHoles && coversAnyHole(m, holes, holeR) && !coversAnyHole(items[i].box, holes, holeR) &&
-              !coversAnyHole(items[j].box, holes, holeR))
-            continue;
+          if (!allowHarm && harmful(m) && !harmful(items[i].box) && !harmful(items[j].box)) continue;
           const double added = m.volume() - items[i].box.volume() - items[j].box.volume() +
                                overlapVolume(items[i].box, items[j].box);
           if (added < best) {
@@ -332,7 +333,7 @@ void mergeBoxes(std::vector<MergeItem>& items, size_t firstMergeable, int maxBox
       items[bi].box.extend(items[bj].box);
       items.erase(items.begin() + long(bj));
     }
-    if (int(items.size()) <= maxBoxes || allowHoles) break;
+    if (int(items.size()) <= maxBoxes || allowHarm) break;
   }
 }
 
@@ -852,40 +853,24 @@ Result<BoardImport> importKicadBoard(std::string_view text, const std::string& w
       double d = kInf;
       for (const auto& s : outline.segments)
         d = std::min(d, rectSegmentDistance(g->lo, g->hi, s.first, s.second));
-      if (d <= opt.portEdgeDistance) {
-        // The nearest edge: towards the closest outline point when the courtyard is inside,
-        // else (it crosses the outline) the side of the outline's bounds it comes closest to.
-        Vec2 dir(0, 0);
-        if (d > 1e-9) {
-          Vec2 best(0, 0);
-          double bd = kInf;
-          for (const auto& s : outline.segments)
-            for (int k = 0; k <= 8; ++k) {
-              const Vec2 p = s.first + (s.second - s.first) * (k / 8.0);
-              const double pd = pointRectDistance(p, g->lo, g->hi);
-              if (pd < bd) {
-                bd = pd;
-                best = p - p.cwiseMax(g->lo).cwiseMin(g->hi);
-              }
-            }
-          const int axis = std::abs(best.x()) >= std::abs(best.y()) ? 0 : 1;
-          dir[axis] = best[axis] > 0 ? 1 : -1;
-        } else {
-          const double gaps[4] = {outline.hi.x() - g->hi.x(), g->lo.x() - outline.lo.x(),
-                                  outline.hi.y() - g->hi.y(), g->lo.y() - outline.lo.y()};
-          const int k = int(std::min_element(gaps, gaps + 4) - gaps);
-          dir = k == 0 ? Vec2(1, 0) : k == 1 ? Vec2(-1, 0) : k == 2 ? Vec2(0, 1) : Vec2(0, -1);
-        }
+      // The nearest edge of the board's box (the outline's bounds): the access must leave the
+      // part there, since every body box has to stay inside the enclosure. A connector that is
+      // only near an inner edge (a notch) stays a body box.
+      const double gaps[4] = {outline.hi.x() - g->hi.x(), g->lo.x() - outline.lo.x(),
+                              outline.hi.y() - g->hi.y(), g->lo.y() - outline.lo.y()};
+      const int k = int(std::min_element(gaps, gaps + 4) - gaps);
+      if (d <= opt.portEdgeDistance && gaps[k] > opt.portEdgeDistance + 1e-9)
+        st.notes.push_back(
+            "connector " + (f.ref.empty() ? f.name : f.ref) + " is " + formatMm(gaps[k]) +
+            " mm inside the board's edge (near an inner edge of the outline only): a body box");
+      if (d <= opt.portEdgeDistance && gaps[k] <= opt.portEdgeDistance + 1e-9) {
         PortAccess a;
-        a.dir = Vec3(dir.x(), -dir.y(), 0); // KiCad's y points down
+        // KiCad's y points down: its +y edge is the frame's -y side.
+        a.dir = k == 0 ? Vec3(1, 0, 0) : k == 1 ? Vec3(-1, 0, 0) : k == 2 ? Vec3(0, -1, 0) : Vec3(0, 1, 0);
         a.clearance = opt.portClearance;
         m.port = true;
         m.access = a;
-        m.group = 10 + (f.bottom ? 8 : 0) +
-                  (a.dir.x() > 0.5    ? 0
-                   : a.dir.x() < -0.5 ? 1
-                   : a.dir.y() > 0.5  ? 2
-                                      : 3);
+        m.group = 10 + (f.bottom ? 8 : 0) + k; // ports merge only with ports of the same side and edge
       }
     }
     ++st.boxedFootprints;
@@ -903,7 +888,36 @@ Result<BoardImport> importKicadBoard(std::string_view text, const std::string& w
     holes2.emplace_back(f.head.x(), f.head.y());
     holeR = std::max(holeR, f.radius + 0.8 + opt.holeKeepout);
   }
-  mergeBoxes(items, 1, opt.maxBoxes, holes2, holeR);
+  // A port's access has to reach the outside within a few mm (rule 6: reach, default wall + 2),
+  // while every body box stays inside: no body box may stand out past the port's face towards its
+  // edge by more than portMaxRecess.
+  auto recess = [](const MergeItem& port, const Aabb& body) {
+    const Vec3& d = port.access->dir;
+    const int axis = std::abs(d.x()) > 0.5 ? 0 : std::abs(d.y()) > 0.5 ? 1 : 2;
+    return d[axis] > 0 ? body.hi[axis] - port.box.hi[axis] : port.box.lo[axis] - body.lo[axis];
+  };
+  std::vector<MergeItem> ports;
+  for (const auto& m : items)
+    if (m.port) ports.push_back(m);
+  auto harmful = [&](const Aabb& b) {
+    if (coversAnyHole(b, holes2, holeR)) return true;
+    for (const auto& p : ports)
+      if (recess(p, b) > opt.portMaxRecess) return true;
+    return false;
+  };
+  mergeBoxes(items, 1, opt.maxBoxes, harmful);
+  for (auto& p : items) {
+    if (!p.port) continue;
+    double worst = -kInf;
+    for (const auto& b : items)
+      if (!b.port) worst = std::max(worst, recess(p, b.box));
+    if (worst > opt.portMaxRecess) {
+      st.notes.push_back("a port box at the edge has body boxes " + formatMm(worst) +
+                         " mm past its face towards that edge: its access could never reach out; a body box");
+      p.port = false;
+      p.access.reset();
+    }
+  }
   if (int(items.size()) > opt.maxBoxes)
     st.notes.push_back(std::to_string(items.size()) +
                        " boxes remain: the board and its ports alone exceed maxBoxes " +

@@ -36,6 +36,10 @@ struct KicadImportOptions {
   int maxBoxes = 12;             // boxes of the component, the board's own box and ports included
   double portEdgeDistance = 1.0; // a connector's courtyard this close to the outline makes a port
   double portClearance = 1.0;    // access.clearance of a port: room for the plug's housing (mm)
+  double portMaxRecess = 1.0;    // no body box may stand out more than this past a port's face
+                                 // towards its edge (else the port stays a body box): with the
+                                 // default reach (wall + 2 mm) and 1 mm of margin the access still
+                                 // reaches out
   double minHoleDrill = 2.2;     // unplated holes of this drill and up are mounting holes (M2)
   double screwBelowBoard = 6.4;  // a screw's tip this far below the board, where the printed
                                  // pillar grips it (8 mm screws on 1.6 mm boards, as assets/components)

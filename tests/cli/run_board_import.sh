@@ -21,6 +21,22 @@ fails=0
 pass=0
 fail() { echo "FAIL $1"; fails=$((fails + 1)); }
 
+# Port access (spec rule 6) is written by import-board. A build whose device reader does not know
+# "access" yet (it accepts access on a body box, which the spec calls bad input) cannot design for
+# it: then the designs are made and checked without the access keys, and the run reports itself
+# skipped at the end instead of passing.
+cat >"$T/probe.json" <<'JSON'
+{"format": "device/1", "name": "probe", "enclosure": {"hull": [[0,0,0],[50,0,0],[0,50,0],[50,50,0],
+ [0,0,50],[50,0,50],[0,50,50],[50,50,50]], "wall_thickness": 2, "lids": [[0,0,1]]},
+ "components": [{"id": "a", "boxes": [{"min": [0,0,0], "max": [5,5,5],
+ "access": {"dir": [1,0,0]}}]}]}
+JSON
+ACCESS=yes
+if "$MOUNTWISE" design "$T/probe.json" -o "$T/probe.design.json" --time-limit 5 --quiet >/dev/null 2>&1; then
+  ACCESS=no
+  echo "NOTE: this mountwise does not read port access yet: designs are checked without rule 6"
+fi
+
 BOARDS="pic_programmer/pic_programmer video/video complex_hierarchy/complex_hierarchy ecc83/ecc83-pp
 stickhub/StickHub interf_u/interf_u flat_hierarchy/flat_hierarchy microwave/microwave"
 for b in $BOARDS; do
@@ -35,7 +51,7 @@ for b in $BOARDS; do
   echo "$out" | head -1
   # The part alone in a box: 8 mm of room around it, 14 mm below (pillars, bottom-side parts), a
   # lid on top.
-  if ! "$PY" - "$part" "$dev" "$name" <<'PY'; then
+  if ! "$PY" - "$part" "$dev" "$name" "$ACCESS" <<'PY'; then
 import json, sys
 part = json.load(open(sys.argv[1]))
 lo = [min(b["min"][k] for b in part["boxes"]) for k in range(3)]
@@ -52,6 +68,9 @@ hull = [[x, y, z] for x in (x0, x1) for y in (y0, y1) for z in (z0, z1)]
 dev = {"format": "device/1", "name": sys.argv[3] + "-alone",
        "enclosure": {"hull": hull, "wall_thickness": wall, "lids": [[0, 0, 1]]},
        "margin": 1.0, "components": [part]}
+if sys.argv[4] == "no":
+    for b in part["boxes"]:
+        b.pop("access", None)
 json.dump(dev, open(sys.argv[2], "w"), indent=1)
 PY
     fail "device for $name"
@@ -74,6 +93,11 @@ done
 
 if [ -z "$VERIFY" ]; then
   echo "board import: $pass imports passed, $fails failed; SKIP the designs: ../shared/tools/verify_design.py (or numpy) not found"
+  [ "$fails" = 0 ] || exit 1
+  exit 77
+fi
+if [ "$ACCESS" = no ]; then
+  echo "board import: $pass passed, $fails failed; SKIP rule 6: this build does not read port access, the designs were checked without it"
   [ "$fails" = 0 ] || exit 1
   exit 77
 fi

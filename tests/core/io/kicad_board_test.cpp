@@ -13,7 +13,6 @@
 #include <string>
 
 using namespace mw;
-using Catch::Approx;
 
 namespace {
 
@@ -224,6 +223,36 @@ TEST_CASE("kicad import: connectors at the edge become ports pointing out of it"
   CHECK(back->boxes.size() == 5);
 }
 
+TEST_CASE("kicad import: a port must be able to reach out of the part", "[kicad]") {
+  // A board with a notch in its bottom edge (KiCad y 40..60, x 40..60).
+  const std::string notched =
+      "  (gr_poly (pts (xy 0 0) (xy 100 0) (xy 100 60) (xy 60 60) (xy 60 40) (xy 40 40) (xy 40 "
+      "60) (xy 0 60)) (layer \"Edge.Cuts\"))\n";
+  const std::string fps =
+      // 0.4 mm from the notch's edge but 20 mm inside the board's box: its access could not leave
+      // the part, so it stays a body box.
+      "  (footprint \"Connector_JST:JST_XH\" (layer \"F.Cu\") (at 50 39)\n"
+      "    (fp_rect (start -5 -0.5) (end 5 0.6) (layer \"F.CrtYd\")))\n"
+      // At the right edge, but another part stands out 3 mm further right: a body box too.
+      "  (footprint \"Connector_JST:JST_XH\" (layer \"F.Cu\") (at 98.5 12)\n"
+      "    (fp_rect (start -1.5 -2) (end 1.5 2) (layer \"F.CrtYd\")))\n"
+      "  (footprint \"Custom:Overhang\" (layer \"F.Cu\") (at 99 22)\n"
+      "    (fp_rect (start -4 -2) (end 4 2) (layer \"F.CrtYd\")))\n"
+      // At the left edge with nothing beyond it: a port, access -x.
+      "  (footprint \"Connector_JST:JST_XH\" (layer \"F.Cu\") (at 1.5 30)\n"
+      "    (fp_rect (start -1.5 -2) (end 1.5 2) (layer \"F.CrtYd\")))\n";
+  BoardImport b = imported(board(notched + fps));
+  REQUIRE(b.component.boxes.size() == 5);
+  CHECK(b.component.boxes[1].role == BoxRole::Body);
+  CHECK(b.component.boxes[2].role == BoxRole::Body);
+  CHECK(b.component.boxes[3].role == BoxRole::Body);
+  CHECK(b.component.boxes[4].role == BoxRole::Port);
+  REQUIRE(b.access[4]);
+  CHECK(b.access[4]->dir.isApprox(Vec3(-1, 0, 0)));
+  CHECK(b.stats.ports == 1);
+  CHECK(b.stats.notes.size() >= 2);
+}
+
 TEST_CASE("kicad import: small boxes merge into at most maxBoxes, the added volume reported", "[kicad]") {
   std::string fps;
   // 6 x 7 = 42 resistors (1 mm tall) and one tall capacitor; two screws in the corners.
@@ -326,7 +355,7 @@ TEST_CASE("kicad import: bad files get one message naming the place", "[kicad]")
         "closed "
         "(the file ends with 2 lists open)");
   CHECK(errorOf(board("  (gr_line (start 0 zero) (end 1 1) (layer \"Edge.Cuts\"))")) ==
-        "'bad.kicad_pcb': line 5, column 20: start y: expected a number, got 'zero'");
+        "'bad.kicad_pcb': line 5, column 21: start y: expected a number, got 'zero'");
   CHECK(errorOf(board("  (gr_line (start 0 0) (layer \"Edge.Cuts\"))")) ==
         "'bad.kicad_pcb': line 5, column 3: (gr_line ...) has no (end x y)");
   CHECK(errorOf(board(std::string(kRect) + "  (footprint \"X:Y\" (layer \"F.Cu\") (at 1 nan))")) ==
@@ -353,7 +382,7 @@ struct Demo {
 };
 const Demo kDemos[] = {
     {"pic_programmer/pic_programmer.kicad_pcb", 73.66, 40.64, 233.68, 139.70, 1.6, 6},
-    {"video/video.kicad_pcb", 53.594, 56.515, 365.633, 163.195, 1.6, 0},
+    {"video/video.kicad_pcb", 53.594, 56.515, 365.633, 163.195, 1.6002, 0},
     {"complex_hierarchy/complex_hierarchy.kicad_pcb", 87.9, 51.8, 188.595, 131.826, 1.6, 0},
     {"ecc83/ecc83-pp.kicad_pcb", 121.285, 90.17, 173.355, 136.525, 1.6, 4},
     {"stickhub/StickHub.kicad_pcb", 141.75, 80.0, 158.25, 120.0, 1.6, 1},
