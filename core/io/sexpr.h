@@ -41,7 +41,8 @@ struct Node {
 struct ParseOptions {
   size_t maxBytes = 64u * 1024 * 1024; // the largest KiCad demo is 7 MB; larger input is refused
   size_t maxDepth = 100;               // KiCad nests about 8 deep; deeper is refused (bounded stack)
-  size_t maxNodes = 20u * 1000 * 1000; // atoms + lists; bounds the memory a crafted file can take
+  size_t maxNodes = 10u * 1000 * 1000; // atoms + lists (the 7 MB demo has 1 M); bounds the memory a
+                                       // crafted file can take (under 1 GB)
 };
 
 // Parses exactly one top-level list. Messages read "line 3, column 7: unbalanced '(' ...".
