@@ -49,8 +49,9 @@ for b in $BOARDS; do
     continue
   fi
   echo "$out" | head -1
-  # The part alone in a box: 8 mm of room around it, 14 mm below (pillars, bottom-side parts), a
-  # lid on top.
+  # The part alone in a box that hugs it: 1.5 mm of room on its four sides (a port's face is then
+  # within the default reach, wall + 2 mm, of the outside, on opposite sides too), 14 mm below
+  # (pillars, cradle, bottom-side parts) and 6 mm above, a lid on top.
   if ! "$PY" - "$part" "$dev" "$name" "$ACCESS" <<'PY'; then
 import json, sys
 part = json.load(open(sys.argv[1]))
@@ -61,8 +62,8 @@ for f in part["fasteners"]:
         tip = f["head"][k] + f["length"] * f["dir"][k]
         lo[k] = min(lo[k], tip - f["radius"]); hi[k] = max(hi[k], f["head"][k] + f["radius"])
 wall = 2.0
-x0, x1 = lo[0] - 8 - wall, hi[0] + 8 + wall
-y0, y1 = lo[1] - 8 - wall, hi[1] + 8 + wall
+x0, x1 = lo[0] - 1.5 - wall, hi[0] + 1.5 + wall
+y0, y1 = lo[1] - 1.5 - wall, hi[1] + 1.5 + wall
 z0, z1 = lo[2] - 14 - wall, hi[2] + 6 + wall
 hull = [[x, y, z] for x in (x0, x1) for y in (y0, y1) for z in (z0, z1)]
 dev = {"format": "device/1", "name": sys.argv[3] + "-alone",
