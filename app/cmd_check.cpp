@@ -64,6 +64,7 @@ int cmdCheck(int argc, char** argv, int first) {
             i.component >= 0 ? json::Value(dev->components[size_t(i.component)].id) : json::Value());
       e.set("other", i.other >= 0 ? json::Value(dev->components[size_t(i.other)].id) : json::Value());
       e.set("amount", i.amount);
+      if (i.kind == IssueKind::Access) e.set("box", i.box); // the port box (rule 6)
       e.set("message", i.message);
       e.set("reason", i.reason);
       v.push(std::move(e));

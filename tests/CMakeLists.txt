@@ -21,7 +21,10 @@ file(GLOB MW_CORE_TEST_SOURCES CONFIGURE_DEPENDS core/io/*_test.cpp core/model/*
 add_executable(mw_core_tests ${MW_CORE_TEST_SOURCES})
 target_link_libraries(mw_core_tests PRIVATE mw_test_main mw_core)
 target_compile_definitions(mw_core_tests PRIVATE ${MW_TEST_DEFS})
-add_test(NAME core COMMAND mw_core_tests)
+add_test(NAME core COMMAND mw_core_tests "~[agreement]")
+# The comparisons with ../shared/tools/verify_design.py: skipped (exit 77) where it or numpy is absent.
+add_test(NAME check_agreement COMMAND mw_core_tests "[agreement]")
+set_tests_properties(check_agreement PROPERTIES SKIP_RETURN_CODE 77)
 
 if(TARGET mw_export AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/export)
   file(GLOB MW_EXPORT_TEST_SOURCES CONFIGURE_DEPENDS core/export/*_test.cpp)

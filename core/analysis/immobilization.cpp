@@ -204,6 +204,17 @@ std::vector<ContactSample> contactsOf(const Device& device, const Layout& L, dou
             out.push_back({-1, int(c), r.point, r.normal, "mount of " + id(int(o)) + " / " + id(int(c))});
       }
   }
+  // Keep-out walls K+ (solid walls too) against parts.
+  for (size_t q = 0; q < enc.keepouts().size(); ++q) {
+    const Polytope& wall = enc.keepouts()[q].wall;
+    for (size_t c = 0; c < n; ++c) {
+      if (!L.placed[c] || wall.bounds.gap(L.parts[c].boxBounds) > tol) continue;
+      for (const auto& b : L.parts[c].boxes)
+        for (const auto& r : polytopeContacts(wall, Polytope::fromAabb(b), tol))
+          out.push_back(
+              {-1, int(c), r.point, r.normal, "keep-out " + std::to_string(q) + "'s wall / " + id(int(c))});
+    }
+  }
   // Walls and closed lids: the planes of the inner volume.
   const auto& faces = enc.faces();
   for (size_t c = 0; c < n; ++c) {

@@ -1,5 +1,6 @@
 #include "core/analysis/tool_access.h"
 
+#include "core/check/blocking_rule.h"
 #include "core/geometry/signed_distance.h"
 #include "core/model/placed_geometry.h"
 
@@ -63,10 +64,7 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
     order.push_back(p.component);
   }
   auto id = [&](int c) { return device.components[size_t(c)].id; };
-  auto overlap = [&](const Shape& a, const Aabb& ab, const Shape& b, const Aabb& bb) {
-    if (ab.gap(bb) >= -tol || !overlapsBeyond(a, b, tol)) return 0.0;
-    return -signedDistance(a, b);
-  };
+  const ObstacleSet world(device, parts); // the blocking rule's obstacles (walls include keep-out walls)
 
   for (size_t i = 0; i < order.size(); ++i) {
     const int c = order[i];
@@ -76,51 +74,49 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
       const Polytope tool = screwdriverSolid(f.head, f.dir, opt);
       const Shape ts = Shape::makePolytope(tool);
       const Aabb tb = tool.bounds;
+      const Mover m = Mover::tool(c, int(k));
       const std::string who = "tool access: the screwdriver of " + id(c) + " screw " + std::to_string(k + 1);
       auto add = [&](ToolAccessKind kind, int other, double amount, const std::string& what) {
         out.push_back({c, int(k), kind, other, amount, who + " " + what});
       };
-      for (const auto& w : enc.walls()) {
-        double o = overlap(ts, tb, Shape::makePolytope(w.solid), w.solid.bounds);
-        if (o > 0) {
-          add(ToolAccessKind::Wall, -1, o,
-              "hits the wall of face " + std::to_string(w.face) + " by " + mm(o));
-          break;
+      bool wallSeen = false;
+      world.fixedBlockers(m, ts, tb, tol, [&](const Obstacle& o) {
+        const double d = -signedDistance(ts, o.shape);
+        if (o.kind == Obstacle::Kind::Wall) {
+          if (!wallSeen) add(ToolAccessKind::Wall, -1, d, "hits " + wallName(enc, o.index) + " by " + mm(d));
+          wallSeen = true;
+        } else {
+          add(ToolAccessKind::Mount, o.owner, d, "hits the mount of " + id(o.owner) + " by " + mm(d));
         }
-      }
-      for (int o : order)
-        for (size_t q = 0; q < parts[size_t(o)].mount.pieces.size(); ++q) {
-          const auto& piece = parts[size_t(o)].mount.pieces[q];
-          double d = overlap(ts, tb, parts[size_t(o)].mountShape(q), piece.solid.bounds);
-          if (d > 0) add(ToolAccessKind::Mount, o, d, "hits the mount of " + id(o) + " by " + mm(d));
-        }
+        return true;
+      });
       // Components present: the earlier ones and the screw's own; screws already in.
       for (size_t j = 0; j <= i; ++j) {
         const int b = order[j];
-        const PlacedComponent& B = parts[size_t(b)];
         double worst = 0;
-        for (size_t q = 0; q < B.boxes.size(); ++q) {
-          // A screw whose head starts inside a box of its own part goes through that box by design:
-          // the box is an envelope (a board with its headers), and the real part is open above its
-          // mounting hole. Only the part's other boxes can be in the tool's way.
-          const Aabb& box = B.boxes[q];
-          if (b == c && ((f.head - box.lo).array() >= -tol).all() &&
-              ((box.hi - f.head).array() >= -tol).all())
-            continue;
-          worst = std::max(worst, overlap(ts, tb, B.boxShape(q), box));
-        }
+        std::vector<std::pair<int, double>> screws;
+        world.partBlockers(m, ts, tb, tol, b, [&](const Obstacle& o) {
+          if (o.kind == Obstacle::Kind::Box) {
+            // A screw whose head starts inside a box of its own part goes through that box by design:
+            // the box is an envelope (a board with its headers), and the real part is open above its
+            // mounting hole. Only the part's other boxes can be in the tool's way.
+            const Aabb& box = o.bounds;
+            if (b == c && ((f.head - box.lo).array() >= -tol).all() &&
+                ((box.hi - f.head).array() >= -tol).all())
+              return true;
+            worst = std::max(worst, -signedDistance(ts, o.shape));
+          } else {
+            screws.push_back({o.index, -signedDistance(ts, o.shape)});
+          }
+          return true;
+        });
         if (worst > 0)
           add(ToolAccessKind::Part, b, worst,
               (b == c ? "hits its own part by " : "hits " + id(b) + " by ") + mm(worst));
-        const size_t nf = b == c ? k : B.fasteners.size();
-        for (size_t q = 0; q < nf; ++q) {
-          const Shape& fs = B.fasteners[q].capsule;
-          double d = overlap(ts, tb, fs, fs.bounds());
-          if (d > 0)
-            add(ToolAccessKind::Screw, b, d,
-                "hits " + (b == c ? std::string("its screw ") : id(b) + " screw ") + std::to_string(q + 1) +
-                    " by " + mm(d));
-        }
+        for (const auto& [q, d] : screws)
+          add(ToolAccessKind::Screw, b, d,
+              "hits " + (b == c ? std::string("its screw ") : id(b) + " screw ") + std::to_string(q + 1) +
+                  " by " + mm(d));
       }
       if (opt.requireReachOutside) {
         const Vec3 end = f.head - (opt.standoff + opt.length) * f.dir.normalized();

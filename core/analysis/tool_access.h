@@ -2,7 +2,8 @@
 // needs a screwdriver, a cylinder of configurable radius and length, coaxial with the screw and
 // outside its head (from the head back against the screw's direction). When the screw goes in, the
 // cylinder must be free of every part present then (earlier components, the screw's own
-// component, its earlier screws, all mounts) and of the solid walls, so that it reaches out
+// component, its earlier screws, all mounts) and of the solid walls (keep-out walls K+ included;
+// the rule lives in core/check/blocking_rule.h), so that it reaches out
 // through a lid opening. A box of the screw's own component that contains the screw's head is the
 // exception: the screw goes through it by design (boxes are envelopes: a board's box includes its
 // headers, but the board is open above its mounting holes). The check command prints these as warnings; the

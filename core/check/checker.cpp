@@ -1,11 +1,14 @@
 #include "core/check/checker.h"
 
+#include "core/check/blocking_rule.h"
 #include "core/geometry/signed_distance.h"
 #include "core/model/placed_geometry.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <map>
+#include <optional>
 #include <set>
 
 namespace mw {
@@ -32,6 +35,8 @@ const char* issueKindName(IssueKind k) {
     return "assembly";
   case IssueKind::Fastener:
     return "fastener";
+  case IssueKind::Access:
+    return "access";
   }
   return "?";
 }
@@ -53,6 +58,26 @@ std::string mm(double v) {
   return buf;
 }
 
+bool mentions(const std::string& name, std::initializer_list<const char*> words) {
+  std::string s = name;
+  for (auto& ch : s) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  for (const char* w : words)
+    if (s.find(w) != std::string::npos) return true;
+  return false;
+}
+
+// What goes along an access corridor, in a maker's words: a cable into a socket, a finger to a
+// switch, a line of sight for a sensor, an LED or a display.
+std::string accessPathNoun(const ComponentBox& b) {
+  if (mentions(b.name, {"usb", "socket", "jack", "plug", "connector", "header", "port", "barrel", "sd card"}))
+    return "cable path";
+  if (mentions(b.name, {"switch", "button", "knob", "key", "toggle", "slide", "lever"})) return "finger path";
+  if (mentions(b.name, {"sensor", "led", "display", "screen", "lens", "camera", "eye", "window", "transducer",
+                        "speaker", "microphone", "light"}))
+    return "line of sight";
+  return "access path";
+}
+
 // A named shape of the final layout.
 struct Named {
   Shape shape;
@@ -72,10 +97,12 @@ public:
     bool geometryOk = poses();
     if (!geometryOk) return std::move(report_);
     build();
+    world_.emplace(dev_, placed_);
     inside();
     layout();
     mounts();
     assembly();
+    access();
     return std::move(report_);
   }
 
@@ -86,6 +113,7 @@ private:
   CheckReport report_;
   std::vector<PlacedComponent> placed_; // by component
   std::vector<int> order_;
+  std::optional<ObstacleSet> world_; // the final layout as the blocking rule's obstacles
 
   const std::string& id(int c) const { return dev_.components[size_t(c)].id; }
 
@@ -217,6 +245,41 @@ private:
           add(IssueKind::Outside, c, -1, worst,
               "outside: mount of " + id(c) + " sticks out of the enclosure by " + mm(worst),
               "its mount sticks out of the enclosure");
+      }
+      keepouts(c, P);
+    }
+  }
+
+  // Rule 2 with keep-outs: body boxes and screws stay out of every keep-out wall K+, mount pieces out
+  // of every keep-out K (they may run into K+, a wall).
+  void keepouts(int c, const PlacedComponent& P) {
+    const auto& ks = dev_.enclosure.keepouts();
+    for (size_t q = 0; q < ks.size(); ++q) {
+      const Shape wall = Shape::makePolytope(ks[q].wall), solid = Shape::makePolytope(ks[q].solid);
+      const std::string k = "keep-out " + std::to_string(q);
+      for (size_t i = 0; i < P.boxes.size(); ++i) {
+        if (P.isPort[i]) continue;
+        double o = overlap(P.boxShape(i), P.boxes[i], wall, ks[q].wall.bounds);
+        if (o > 0)
+          add(IssueKind::Outside, c, -1, o,
+              "keep-out: " + id(c) + " (box " + std::to_string(i) + ") enters " + k + "'s wall by " + mm(o),
+              "enters the keep-out wall");
+      }
+      for (size_t f = 0; f < P.fasteners.size(); ++f) {
+        const Shape& s = P.fasteners[f].capsule;
+        double o = overlap(s, s.bounds(), wall, ks[q].wall.bounds);
+        if (o > 0)
+          add(IssueKind::Outside, c, -1, o,
+              "keep-out: " + id(c) + " (fastener " + std::to_string(f) + ") enters " + k + "'s wall by " +
+                  mm(o),
+              "screw " + std::to_string(f + 1) + " enters the keep-out wall");
+      }
+      for (size_t m = 0; m < P.mount.pieces.size(); ++m) {
+        double o = overlap(P.mountShape(m), P.mount.pieces[m].solid.bounds, solid, ks[q].solid.bounds);
+        if (o > 0)
+          add(IssueKind::Outside, c, -1, o,
+              "keep-out: mount of " + id(c) + " sticks into " + k + " by " + mm(o),
+              "its mount sticks into " + k);
       }
     }
   }
@@ -350,17 +413,13 @@ private:
     }
   }
 
+  // Spec rule 5 through the one blocking rule (blocking_rule.h): each box swept along each path
+  // segment, then each screw's insertion, against the walls, the mounts and the parts already in.
   void assembly() {
-    const Enclosure& enc = dev_.enclosure;
-    std::vector<Shape> walls;
-    for (const auto& w : enc.walls()) walls.push_back(Shape::makePolytope(w.solid));
-    Shape hull = Shape::makePolytope(enc.hullPolytope());
-    std::vector<Named> done;
-    std::vector<Named> mountsAll;
-    for (int o : order_)
-      for (size_t k = 0; k < placed_[size_t(o)].mount.pieces.size(); ++k)
-        mountsAll.push_back({placed_[size_t(o)].mountShape(k),
-                             placed_[size_t(o)].mount.pieces[k].solid.bounds, o, "mount of " + id(o), false});
+    const ObstacleSet& world = *world_;
+    Shape hull = Shape::makePolytope(dev_.enclosure.hullPolytope());
+    std::vector<int> rank(dev_.components.size(), -1);
+    for (size_t i = 0; i < order_.size(); ++i) rank[size_t(order_[i])] = int(i);
     for (int c : order_) {
       const PlacedComponent& P = placed_[size_t(c)];
       for (size_t k = 0; k < P.boxes.size(); ++k) {
@@ -373,81 +432,122 @@ private:
           break;
         }
       }
+      // Parts already in: the earlier ones, and for a screw its own part (the rule exempts its boxes).
+      auto earlier = [&](int b) { return rank[size_t(b)] < rank[size_t(c)]; };
+      auto inserted = [&](int b) { return b == c || earlier(b); };
       const size_t ns = P.segmentCount();
       for (size_t g = 0; g < ns; ++g)
         for (size_t k = 0; k < P.boxes.size(); ++k) {
           const Shape& sw = P.sweep(g, k);
-          Aabb sb = sw.bounds();
-          std::string name = id(c) + " box " + std::to_string(k) + " (segment " + std::to_string(g + 1) + ")";
-          if (!(P.isPort[k] && g + 1 == ns))
-            for (size_t w = 0; w < walls.size(); ++w) {
-              double o = overlap(sw, sb, walls[w], enc.walls()[w].solid.bounds);
-              if (o > 0) {
-                add(IssueKind::Insertion, c, -1, o, "assembly: " + name + " hits a wall by " + mm(o),
-                    "blocked during insertion by a wall");
-                locate(int(g), int(k), -1, false);
-                break;
-              }
-            }
-          for (const auto& m : mountsAll) {
-            double o = overlap(sw, sb, m.shape, m.bounds);
-            if (o > 0) {
-              add(IssueKind::Insertion, c, m.owner, o,
-                  "assembly: " + name + " hits " + m.name + " by " + mm(o),
-                  m.owner == c ? "blocked during insertion by its own mount"
-                               : "blocked during insertion by the mount of " + id(m.owner));
-              locate(int(g), int(k), -1, true);
-            }
-          }
-          for (const auto& s : done) {
-            double o = overlap(sw, sb, s.shape, s.bounds);
-            if (o > 0) {
-              add(IssueKind::Insertion, c, s.owner, o,
-                  "assembly: " + name + " hits " + s.name + " by " + mm(o),
-                  "blocked during insertion by " + id(s.owner));
-              locate(int(g), int(k), -1, false);
-            }
-          }
+          const std::string name =
+              id(c) + " box " + std::to_string(k) + " (segment " + std::to_string(g + 1) + ")";
+          bool wallSeen = false; // one wall message per sweep
+          world.blockers(Mover::box(c, int(k), P.isPort[k] && g + 1 == ns), sw, sw.bounds(), tol_, earlier,
+                         [&](const Obstacle& o) {
+                           if (o.kind == Obstacle::Kind::Wall && wallSeen) return true;
+                           wallSeen |= o.kind == Obstacle::Kind::Wall;
+                           const double d = -signedDistance(sw, o.shape);
+                           if (o.kind == Obstacle::Kind::Wall) {
+                             const std::string w = wallName(dev_.enclosure, o.index);
+                             add(IssueKind::Insertion, c, -1, d,
+                                 "assembly: " + name + " hits " + w + " by " + mm(d),
+                                 "blocked during insertion by " + w);
+                           } else if (o.kind == Obstacle::Kind::Mount) {
+                             add(IssueKind::Insertion, c, o.owner, d,
+                                 "assembly: " + name + " hits mount of " + id(o.owner) + " by " + mm(d),
+                                 o.owner == c ? "blocked during insertion by its own mount"
+                                              : "blocked during insertion by the mount of " + id(o.owner));
+                           } else {
+                             add(IssueKind::Insertion, c, o.owner, d,
+                                 "assembly: " + name + " hits " + shapeName(o) + " by " + mm(d),
+                                 "blocked during insertion by " + id(o.owner));
+                           }
+                           locate(int(g), int(k), -1, o.kind == Obstacle::Kind::Mount);
+                           return true;
+                         });
         }
-      for (size_t k = 0; k < P.boxes.size(); ++k)
-        done.push_back({P.boxShape(k), P.boxes[k], c, id(c) + " box " + std::to_string(k), true});
       for (size_t k = 0; k < P.fasteners.size(); ++k) {
         const Shape& sw = P.fasteners[k].sweep;
-        Aabb sb = sw.bounds();
-        std::string name = id(c) + " fastener " + std::to_string(k) + " (insertion)";
-        std::string screw = "screw " + std::to_string(k + 1);
-        for (size_t w = 0; w < walls.size(); ++w) {
-          double o = overlap(sw, sb, walls[w], enc.walls()[w].solid.bounds);
-          if (o > 0) {
-            add(IssueKind::Fastener, c, -1, o, "assembly: " + name + " hits a wall by " + mm(o),
-                screw + " hits the wall");
-            locate(-1, -1, int(k), false);
-            break;
+        const std::string name = id(c) + " fastener " + std::to_string(k) + " (insertion)";
+        const std::string screw = "screw " + std::to_string(k + 1);
+        bool wallSeen = false;
+        world.blockers(Mover::fastener(c, int(k)), sw, sw.bounds(), tol_, inserted, [&](const Obstacle& o) {
+          if (o.kind == Obstacle::Kind::Wall && wallSeen) return true;
+          wallSeen |= o.kind == Obstacle::Kind::Wall;
+          const double d = -signedDistance(sw, o.shape);
+          if (o.kind == Obstacle::Kind::Wall) {
+            const std::string w = wallName(dev_.enclosure, o.index);
+            add(IssueKind::Fastener, c, -1, d, "assembly: " + name + " hits " + w + " by " + mm(d),
+                screw + " hits " + w);
+          } else if (o.kind == Obstacle::Kind::Mount) {
+            add(IssueKind::Fastener, c, o.owner, d,
+                "assembly: " + name + " hits mount of " + id(o.owner) + " by " + mm(d),
+                screw + " is blocked by the mount of " + id(o.owner));
+          } else {
+            add(IssueKind::Fastener, c, o.owner, d,
+                "assembly: " + name + " hits " + shapeName(o) + " by " + mm(d),
+                o.owner == c ? screw + " is blocked by another of its screws"
+                             : screw + " is blocked by " + id(o.owner));
           }
-        }
-        for (const auto& m : mountsAll) {
-          if (m.owner == c) continue;
-          double o = overlap(sw, sb, m.shape, m.bounds);
-          if (o > 0) {
-            add(IssueKind::Fastener, c, m.owner, o, "assembly: " + name + " hits " + m.name + " by " + mm(o),
-                screw + " is blocked by the mount of " + id(m.owner));
-            locate(-1, -1, int(k), true);
-          }
-        }
-        for (const auto& s : done) {
-          if (s.owner == c && s.isBox) continue;
-          double o = overlap(sw, sb, s.shape, s.bounds);
-          if (o > 0) {
-            add(IssueKind::Fastener, c, s.owner, o, "assembly: " + name + " hits " + s.name + " by " + mm(o),
-                s.owner == c ? screw + " is blocked by another of its screws"
-                             : screw + " is blocked by " + id(s.owner));
-            locate(-1, -1, int(k), false);
-          }
-        }
-        done.push_back({P.fasteners[k].capsule, P.fasteners[k].capsule.bounds(), c,
-                        id(c) + " fastener " + std::to_string(k), false});
+          locate(-1, -1, int(k), o.kind == Obstacle::Kind::Mount);
+          return true;
+        });
       }
     }
+  }
+
+  // Spec rule 6: each port with access reaches the outside (a) along a corridor nothing blocks (b).
+  void access() {
+    const ObstacleSet& world = *world_;
+    auto all = [](int) { return true; };
+    for (int c : order_) {
+      const Component& comp = dev_.components[size_t(c)];
+      const PlacedComponent& P = placed_[size_t(c)];
+      for (const auto& a : P.access) {
+        const std::string port = comp.boxLabel(size_t(a.box));
+        if (a.exit > a.reach + tol_) {
+          char buf[256];
+          std::snprintf(buf, sizeof buf, "%s is %.1f mm inside the wall (it may be %g)", port.c_str(), a.exit,
+                        a.reach);
+          add(IssueKind::Access, c, -1, a.exit - a.reach, "access: " + id(c) + ": " + buf, buf);
+          locate(-1, a.box, -1, false);
+        }
+        // One message per blocking part (and per mount), with its deepest overlap.
+        struct Block {
+          int owner;
+          bool mount;
+          double depth;
+        };
+        std::vector<Block> blocks;
+        const Aabb cb = a.corridor.bounds();
+        world.blockers(Mover::corridor(c, a.box), a.corridor, cb, tol_, all, [&](const Obstacle& o) {
+          const bool mount = o.kind == Obstacle::Kind::Mount;
+          const double d = -signedDistance(a.corridor, o.shape);
+          for (auto& b : blocks)
+            if (b.owner == o.owner && b.mount == mount) {
+              b.depth = std::max(b.depth, d);
+              return true;
+            }
+          blocks.push_back({o.owner, mount, d});
+          return true;
+        });
+        const std::string path =
+            port + "'s " + accessPathNoun(dev_.components[size_t(c)].boxes[size_t(a.box)]);
+        for (const auto& b : blocks) {
+          const std::string by = !b.mount       ? id(b.owner)
+                                 : b.owner == c ? "its own mount"
+                                                : "the mount of " + id(b.owner);
+          const std::string why = path + " is blocked by " + by;
+          add(IssueKind::Access, c, b.owner, b.depth,
+              "access: " + id(c) + ": " + why + " (by " + mm(b.depth) + ")", why);
+          locate(-1, a.box, -1, b.mount);
+        }
+      }
+    }
+  }
+
+  std::string shapeName(const Obstacle& o) const {
+    return id(o.owner) + (o.kind == Obstacle::Kind::Box ? " box " : " fastener ") + std::to_string(o.index);
   }
 };
 

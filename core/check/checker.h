@@ -1,5 +1,5 @@
 // `mountwise check`: every infeasibility of a design, with the parts involved and the reason.
-// It applies exactly the rules of ../shared/spec/device-format.md ("What makes a design valid")
+// It applies exactly the rules 1-6 of ../shared/spec/device-format.md ("What makes a design valid")
 // with exact convex geometry; the GUI draws the same verdict in red.
 #pragma once
 
@@ -17,11 +17,13 @@ enum class IssueKind {
   Lock,      // a locked value moved
   Path,      // the path does not end at the position, or does not start outside
   Slide,     // the last segment is not the component's slide
-  Outside,   // a part leaves the inner volume, or a mount leaves the hull
+  Outside,   // a part leaves the inner volume or enters a keep-out wall; a mount leaves the hull or
+             // enters a keep-out
   Layout,    // two parts overlap in the final placement
   Mount,     // missing mount, a tip outside its mount, a piece not attached to a solid wall
   Insertion, // the swept volume of a component hits something on its way in
   Fastener,  // a screw's insertion is blocked
+  Access,    // a port with access is too deep, or its access corridor is blocked (rule 6)
 };
 
 const char* issueKindName(IssueKind k);
@@ -36,9 +38,9 @@ struct Infeasibility {
   // Where an Insertion or Fastener issue collides, so the GUI can draw the very shape the checker
   // tested (PlacedComponent::sweep(segment, box), PlacedFastener::sweep); -1 when not applicable.
   int segment = -1;        // Insertion: path segment, 0 = path[0] -> path[1]
-  int box = -1;            // Insertion: the box of `component` swept along it
+  int box = -1;            // Insertion: the box of `component` swept along it; Access: the port box
   int fastener = -1;       // Fastener: the screw of `component` whose insertion sweep collides
-  bool otherMount = false; // Insertion / Fastener: it hits the mount of `other` (not its parts)
+  bool otherMount = false; // Insertion / Fastener / Access: it hits the mount of `other` (not its parts)
 };
 
 struct CheckOptions {

@@ -114,7 +114,51 @@ Result<Enclosure> parseEnclosure(const json::Value& v, const std::string& path) 
   MW_TRY(readNumber(*thickV, f.child("wall_thickness"), thick));
   std::vector<Vec3> lids;
   if (const auto* l = v.find("lids")) MW_TRY(readPoints(*l, f.child("lids"), lids, 0));
-  return Enclosure::build(std::move(hull), thick, std::move(lids));
+  std::vector<std::vector<Vec3>> keepouts;
+  if (const auto* k = v.find("keepouts")) {
+    const std::string kp = f.child("keepouts");
+    if (!k->isArray()) return typeError(kp, "an array of {\"hull\": [...]} objects", *k);
+    for (size_t i = 0; i < k->size(); ++i) {
+      const json::Value& x = (*k)[i];
+      const std::string xp = kp + "[" + std::to_string(i) + "]";
+      if (!x.isObject()) return typeError(xp, "an object with a 'hull'", x);
+      const json::Value* h;
+      MW_TRY(Field(x, xp).need("hull", h));
+      keepouts.emplace_back();
+      MW_TRY(readPoints(*h, xp + ".hull", keepouts.back(), 4));
+    }
+  }
+  return Enclosure::build(std::move(hull), thick, std::move(lids), std::move(keepouts));
+}
+
+// Spec rule 6's access object on a port box: dir one of the six axes, clearance and reach >= 0.
+Status readAccess(const json::Value& v, const std::string& path, Access& out) {
+  if (!v.isObject())
+    return typeError(path, "an object {\"dir\": [...], \"clearance\": mm, \"reach\": mm}", v);
+  const json::Value* d;
+  MW_TRY(Field(v, path).need("dir", d));
+  MW_TRY(readVec(*d, path + ".dir", out.dir));
+  int axis = 0, nonzero = 0;
+  for (int a = 0; a < 3; ++a)
+    if (std::abs(out.dir[a]) > 1e-9) {
+      ++nonzero;
+      axis = a;
+    }
+  if (nonzero != 1 || std::abs(std::abs(out.dir[axis]) - 1.0) >= 1e-9)
+    return Status::badInput(path +
+                            ".dir: must be one of the component's six axis directions, e.g. [0, -1, 0]");
+  out.dir = Vec3::Unit(axis) * (out.dir[axis] > 0 ? 1.0 : -1.0);
+  if (const auto* c = v.find("clearance")) {
+    MW_TRY(readNumber(*c, path + ".clearance", out.clearance));
+    if (out.clearance < 0) return Status::badInput(path + ".clearance: must not be negative");
+  }
+  if (const auto* r = v.find("reach")) {
+    double reach;
+    MW_TRY(readNumber(*r, path + ".reach", reach));
+    if (reach < 0) return Status::badInput(path + ".reach: must not be negative");
+    out.reach = reach;
+  }
+  return Status::ok();
 }
 
 std::string where(size_t i, const std::string& id) {
@@ -159,6 +203,14 @@ Result<Component> parseComponent(const json::Value& v, const std::string& path) 
         box.role = BoxRole::Body;
       else
         return Status::badInput(bp + ".role: expected \"body\" or \"port\", got \"" + role + "\"");
+    }
+    // An extension key (unknown to the format, so not an error when it is not a string).
+    if (const auto* n = b.find("name"); n && n->isString()) box.name = n->asString();
+    if (const auto* acc = b.find("access")) {
+      if (box.role != BoxRole::Port)
+        return Status::badInput(bp + ".access: only a box with role \"port\" may have access");
+      box.access.emplace();
+      MW_TRY(readAccess(*acc, bp + ".access", *box.access));
     }
     c.boxes.push_back(box);
   }
@@ -307,6 +359,14 @@ json::Value componentToJson(const Component& c) {
     bo.set("min", vecToJson(b.box.lo));
     bo.set("max", vecToJson(b.box.hi));
     if (b.role == BoxRole::Port) bo.set("role", "port");
+    if (!b.name.empty()) bo.set("name", b.name);
+    if (b.access) {
+      json::Value ao = json::Value::object();
+      ao.set("dir", vecToJson(b.access->dir));
+      ao.set("clearance", b.access->clearance);
+      if (b.access->reach) ao.set("reach", *b.access->reach);
+      bo.set("access", std::move(ao));
+    }
     boxes.push(std::move(bo));
   }
   o.set("boxes", std::move(boxes));
@@ -351,6 +411,17 @@ json::Value deviceToJson(const Device& d) {
   json::Value lids = json::Value::array();
   for (const auto& l : d.enclosure.lidNormals()) lids.push(vecToJson(l));
   enc.set("lids", std::move(lids));
+  if (!d.enclosure.keepouts().empty()) {
+    json::Value ks = json::Value::array();
+    for (const auto& k : d.enclosure.keepouts()) {
+      json::Value ko = json::Value::object();
+      json::Value pts = json::Value::array();
+      for (const auto& p : k.points) pts.push(vecToJson(p));
+      ko.set("hull", std::move(pts));
+      ks.push(std::move(ko));
+    }
+    enc.set("keepouts", std::move(ks));
+  }
   o.set("enclosure", std::move(enc));
   o.set("margin", d.margin);
   json::Value comps = json::Value::array();

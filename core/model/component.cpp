@@ -35,4 +35,16 @@ std::vector<int> Component::rotationChoices() const {
   return allowedRotations(rotations);
 }
 
+bool Component::hasAccess() const {
+  for (const auto& b : boxes)
+    if (b.access) return true;
+  return false;
+}
+
+std::string Component::boxLabel(size_t i) const {
+  const ComponentBox& b = boxes[i];
+  if (!b.name.empty()) return b.name;
+  return std::string(b.role == BoxRole::Port ? "port box " : "box ") + std::to_string(i);
+}
+
 } // namespace mw

@@ -13,9 +13,21 @@ namespace mw {
 
 enum class BoxRole { Body, Port };
 
+// Spec rule 6: a port that must be reachable from outside once the device is closed (a socket a
+// cable plugs into, a switch a finger moves, a sensor that must see out).
+struct Access {
+  Vec3 dir = Vec3(1, 0, 0);    // one of the component frame's six axis directions (unit)
+  double clearance = 0.0;      // the port box grows by this on its four sides across dir (mm)
+  std::optional<double> reach; // how far inside the outer surface its face may sit (mm); unset: the
+                               // spec's default, wall_thickness + 2
+  double reachFor(double wallThickness) const { return reach ? *reach : wallThickness + 2.0; }
+};
+
 struct ComponentBox {
   Aabb box; // component frame, max > min on every axis
   BoxRole role = BoxRole::Body;
+  std::string name;             // optional ("USB-B socket"): messages say it; an extension key
+  std::optional<Access> access; // port boxes only
 };
 
 // A screw or rivet: a capsule from `head` to `tip()` with `radius`, inserted along `dir` from
@@ -65,6 +77,9 @@ struct Component {
   Aabb insideBounds() const;
   // Allowed rotation indices, or just the locked one.
   std::vector<int> rotationChoices() const;
+  bool hasAccess() const;
+  // How messages name box i: its name when the file gives one, else "port box 1" / "box 1".
+  std::string boxLabel(size_t i) const;
 };
 
 } // namespace mw

@@ -11,7 +11,7 @@ int Device::indexOf(const std::string& id) const {
 double Device::fillRatio() const {
   double v = 0.0;
   for (const auto& c : components) v += c.bodyVolume();
-  double inner = enclosure.innerVolume();
+  double inner = enclosure.usableVolume();
   return inner > 0 ? v / inner : 0.0;
 }
 

@@ -1,5 +1,6 @@
 #include "core/model/enclosure.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -12,10 +13,101 @@ std::string fmtVec(const Vec3& v) {
   return os.str();
 }
 
+// Planes of a convex hull as two arrays, optionally shifted outward.
+void planesOf(const ConvexHull& h, double shift, std::vector<Vec3>& n, std::vector<double>& d) {
+  for (size_t k = 0; k < h.planeNormals.size(); ++k) {
+    n.push_back(h.planeNormals[k]);
+    d.push_back(h.planeOffsets[k] + shift);
+  }
+}
+
+Vec3 centroidOf(const std::vector<Vec3>& v) {
+  Vec3 c = Vec3::Zero();
+  for (const auto& p : v) c += p;
+  return v.empty() ? c : Vec3(c / double(v.size()));
+}
+
 } // namespace
 
+Result<Keepout> Enclosure::buildKeepout(const Enclosure& e, std::vector<Vec3> points,
+                                        const std::string& where) {
+  if (points.size() < 4)
+    return Status::badInput(where + ".hull: needs at least 4 points, got " + std::to_string(points.size()));
+  for (size_t i = 0; i < points.size(); ++i)
+    if (!isFinite(points[i]))
+      return Status::badInput(where + ".hull[" + std::to_string(i) + "]: coordinates must be finite numbers");
+  Keepout k;
+  k.points = std::move(points);
+  auto hull = convexHull(k.points);
+  if (!hull) return Status::badInput(where + ".hull: " + hull.message());
+  k.hull = std::move(hull).value();
+  auto solid = Polytope::fromPoints(k.hull.vertices);
+  if (!solid) return Status::badInput(where + ".hull: " + solid.message());
+  k.solid = std::move(solid).value();
+
+  // It must cut into the hull: hull and K share a solid piece.
+  std::vector<Vec3> n;
+  std::vector<double> d;
+  planesOf(e.hull_, 0.0, n, d);
+  planesOf(k.hull, 0.0, n, d);
+  auto cut = intersectHalfspaces(n, d);
+  if (!cut || cut->volume < 1e-6) return Status::badInput(where + ": does not cut into the enclosure");
+
+  // K+: every face plane of K moved outward by the wall thickness.
+  n.clear();
+  d.clear();
+  planesOf(k.hull, e.thickness_, n, d);
+  const Vec3 ctr = centroidOf(k.hull.vertices);
+  auto grown = intersectHalfspaces(n, d, &ctr);
+  if (!grown) return Status::badInput(where + ": its wall is degenerate (" + grown.message() + ")");
+  auto wall = Polytope::fromPoints(grown->vertices);
+  if (!wall) return Status::badInput(where + ": its wall is degenerate (" + wall.message() + ")");
+  k.wall = std::move(wall).value();
+
+  // K+'s share of the inner volume.
+  for (size_t f = 0; f < e.faces_.size(); ++f) {
+    n.push_back(e.faces_[f].normal);
+    d.push_back(e.innerOffset(f));
+  }
+  auto share = intersectHalfspaces(n, d);
+  k.innerShare = share ? share->volume : 0.0;
+  return k;
+}
+
+double Enclosure::usableVolume() const {
+  double v = inner_.volume;
+  for (const auto& k : keepouts_) v -= k.innerShare;
+  return v;
+}
+
+double Enclosure::exitDistance(const Vec3& c, const Vec3& u) const {
+  double t = kInf;
+  for (const auto& f : faces_) {
+    const double inside = f.normal.dot(c) - f.offset;
+    if (inside > 0) return 0.0;
+    const double along = f.normal.dot(u);
+    if (along > 1e-12) t = std::min(t, -inside / along);
+  }
+  for (const auto& k : keepouts_) { // clip the ray c + s u, 0 <= s <= t, to K
+    double lo = 0.0, hi = t;
+    bool empty = false;
+    for (size_t j = 0; j < k.hull.planeNormals.size() && !empty; ++j) {
+      const double a = k.hull.planeNormals[j].dot(u),
+                   b = k.hull.planeOffsets[j] - k.hull.planeNormals[j].dot(c);
+      if (std::abs(a) < 1e-12)
+        empty = b < 0;
+      else if (a > 0)
+        hi = std::min(hi, b / a);
+      else
+        lo = std::max(lo, b / a);
+    }
+    if (!empty && lo <= hi) t = std::min(t, lo);
+  }
+  return t;
+}
+
 Result<Enclosure> Enclosure::build(std::vector<Vec3> hullPoints, double wallThickness,
-                                   std::vector<Vec3> lidNormals) {
+                                   std::vector<Vec3> lidNormals, std::vector<std::vector<Vec3>> keepouts) {
   if (hullPoints.size() < 4)
     return Status::badInput("enclosure.hull: needs at least 4 points, got " +
                             std::to_string(hullPoints.size()));
@@ -112,10 +204,17 @@ Result<Enclosure> Enclosure::build(std::vector<Vec3> hullPoints, double wallThic
     if (!solid)
       return Status::badInput("enclosure: the wall of face " + std::to_string(f) + " is degenerate (" +
                               solid.message() + ")");
-    e.walls_.push_back(Wall{int(f), std::move(solid).value()});
+    e.walls_.push_back(Wall{int(f), -1, std::move(solid).value()});
   }
   if (e.walls_.empty())
     return Status::badInput("enclosure.lids: every face is a lid; mounts need at least one solid wall");
+
+  for (size_t i = 0; i < keepouts.size(); ++i) {
+    auto k = buildKeepout(e, std::move(keepouts[i]), "enclosure.keepouts[" + std::to_string(i) + "]");
+    if (!k) return k.status();
+    e.keepouts_.push_back(std::move(k).value());
+    e.walls_.push_back(Wall{-1, int(i), e.keepouts_.back().wall});
+  }
 
   // Main lid: the largest lid face.
   std::vector<double> area(nf, 0.0);

@@ -1,8 +1,8 @@
 // Printed mounts (seed paper eq. 8): convex pieces that hold a component's fastener tips and reach
 // a solid wall. Mountwise builds one pillar per screw, choosing for each screw among a coaxial
 // boss (continuing the screw to the wall it points at) and four sideways arms (to the wall beside
-// the tip), the shortest that reaches a solid wall without entering its own part; see
-// docs/mounts.md.
+// the tip), the shortest that reaches a solid wall (a hull face's or a keep-out wall K+) without
+// entering its own part or a keep-out.
 #pragma once
 
 #include "core/geometry/polytope.h"
@@ -15,9 +15,10 @@ namespace mw {
 
 struct MountPiece {
   Polytope solid;
-  int fastener = -1; // the screw it holds; -1 for a cradle under a part without screws
-  int direction = 0; // MountDirection index the builder used
-  int wallFace = -1; // enclosure face it attaches to
+  int fastener = -1;    // the screw it holds; -1 for a cradle under a part without screws
+  int direction = 0;    // MountDirection index the builder used
+  int wallFace = -1;    // enclosure face it attaches to, or -1
+  int wallKeepout = -1; // keep-out whose wall K+ it attaches to, or -1
 };
 
 struct ComponentMount {

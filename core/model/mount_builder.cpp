@@ -1,5 +1,7 @@
 #include "core/model/mount_builder.h"
 
+#include "core/geometry/signed_distance.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -36,21 +38,61 @@ void project(const Aabb& b, const Vec3& w, double& lo, double& hi) {
   hi = m + r;
 }
 
-// Where the ray p + t w leaves the hull: the face and the parameter.
-bool rayExit(const Enclosure& enc, const Vec3& p, const Vec3& w, int& face, double& t) {
-  face = -1;
-  t = kInf;
+// The solid a pillar grown along w from p reaches first: where the ray leaves the hull (a hull
+// face's wall, or a lid), or where it enters a keep-out wall K+ before that. A wall's material lies on
+// the side normal . x >= inner (the hull face's inner surface, or K+'s outer surface seen from inside).
+struct WallHit {
+  int face = -1;    // hull face, or -1
+  int keepout = -1; // keep-out whose wall K+ it enters, or -1
+  bool isLid = false;
+  Vec3 normal = Vec3::Zero();
+  double inner = 0.0;
+  double t = kInf; // ray parameter of the hit (the hull's outer surface, or K+'s)
+};
+
+bool firstWall(const Enclosure& enc, const Vec3& p, const Vec3& w, WallHit& hit) {
+  hit = WallHit();
   const auto& faces = enc.faces();
   for (size_t g = 0; g < faces.size(); ++g) {
     double nu = faces[g].normal.dot(w);
     if (nu <= 1e-12) continue;
     double tg = (faces[g].offset - faces[g].normal.dot(p)) / nu;
-    if (tg < t) {
-      t = tg;
-      face = int(g);
+    if (tg < hit.t) {
+      hit.t = tg;
+      hit.face = int(g);
+      hit.isLid = faces[g].isLid;
+      hit.normal = faces[g].normal;
+      hit.inner = faces[g].offset - enc.wallThickness();
     }
   }
-  return face >= 0;
+  if (hit.face < 0) return false;
+  const auto& ks = enc.keepouts();
+  for (size_t q = 0; q < ks.size(); ++q) {
+    const Polytope& K = ks[q].wall;
+    double lo = -kInf, hi = kInf; // the ray's entry into and exit from K+
+    int entry = -1;
+    bool empty = false;
+    for (size_t j = 0; j < K.faceNormals.size() && !empty; ++j) {
+      const double a = K.faceNormals[j].dot(w), b = K.faceOffsets[j] - K.faceNormals[j].dot(p);
+      if (std::abs(a) < 1e-12) {
+        empty = b < 0;
+      } else if (a > 0) {
+        hi = std::min(hi, b / a);
+      } else if (b / a > lo) {
+        lo = b / a;
+        entry = int(j);
+      }
+    }
+    // Entered from outside K+ (p itself inside K+ is a screw in a wall: the checker reports that).
+    if (empty || entry < 0 || lo > hi || lo <= 0.0 || lo >= hit.t) continue;
+    hit.t = lo;
+    hit.face = -1;
+    hit.keepout = int(q);
+    hit.isLid = false;
+    hit.normal = -K.faceNormals[size_t(entry)];
+    hit.inner = -K.faceOffsets[size_t(entry)];
+  }
+  return true;
 }
 
 // A box in frame coordinates: [lo, hi] along (u, e1, e2).
@@ -72,6 +114,15 @@ bool insideHull(const Enclosure& enc, const std::array<Vec3, 8>& pts) {
   return true;
 }
 
+// A mount piece may run into a keep-out wall K+ but never into the keep-out K (spec rule 2).
+bool entersKeepout(const Enclosure& enc, const Polytope& piece) {
+  for (const auto& k : enc.keepouts())
+    if (piece.bounds.gap(k.solid.bounds) < 0.0 &&
+        overlapsBeyond(Shape::makePolytope(piece), Shape::makePolytope(k.solid), 1e-7))
+      return true;
+  return false;
+}
+
 // Penetration of an axis-aligned box into another (> 0 means their interiors overlap).
 double aabbOverlap(const Aabb& a, const Aabb& b) { return -a.gap(b); }
 
@@ -88,22 +139,20 @@ Candidate extendToWall(const Enclosure& enc, const Frame& f, FrameBox box, int a
                        const Vec3& from, const MountOptions& opt) {
   Candidate c;
   Vec3 w = (axis == 0 ? f.u : axis == 1 ? f.e1 : f.e2) * sgn;
-  int face;
-  double tExit;
-  if (!rayExit(enc, from, w, face, tExit)) {
+  WallHit hit;
+  if (!firstWall(enc, from, w, hit)) {
     c.problem = "no wall in that direction";
     return c;
   }
-  const auto& fc = enc.faces()[size_t(face)];
-  if (fc.isLid) {
+  if (hit.isLid) {
     c.problem = "points at a lid";
     return c;
   }
-  double nw = fc.normal.dot(w);
+  double nw = hit.normal.dot(w);
   double bite = std::min(opt.wallBite, enc.wallThickness());
   for (int attempt = 0; attempt < 4; ++attempt, bite *= 0.5) {
-    double target = fc.offset - enc.wallThickness() + (attempt == 3 ? 0.0 : bite);
-    double t = (target - fc.normal.dot(from)) / nw; // distance along w from `from` to the target
+    double target = hit.inner + (attempt == 3 ? 0.0 : bite);
+    double t = (target - hit.normal.dot(from)) / nw; // distance along w from `from` to the target
     FrameBox b = box;
     double reach = (axis == 0 ? f.u : axis == 1 ? f.e1 : f.e2).dot(from) + sgn * t;
     if (sgn > 0)
@@ -113,25 +162,28 @@ Candidate extendToWall(const Enclosure& enc, const Frame& f, FrameBox box, int a
     std::array<Vec3, 8> pts;
     corners(f, b, pts);
     if (!insideHull(enc, pts)) continue;
-    c.valid = true;
-    c.length = (b.hi - b.lo).maxCoeff();
-    c.piece.wallFace = face;
+    MountPiece piece;
+    piece.wallFace = hit.face;
+    piece.wallKeepout = hit.keepout;
     if (f.axisAligned) {
       Aabb world;
       for (const auto& p : pts) world.extend(p);
-      c.piece.solid = Polytope::fromAabb(world);
+      piece.solid = Polytope::fromAabb(world);
     } else {
       auto poly = Polytope::fromPoints(std::vector<Vec3>(pts.begin(), pts.end()));
       if (!poly) {
-        c.valid = false;
         c.problem = "degenerate piece";
         return c;
       }
-      c.piece.solid = std::move(poly).value();
+      piece.solid = std::move(poly).value();
     }
+    if (entersKeepout(enc, piece.solid)) continue; // a slanted bite or a pillar beside a keep-out corner
+    c.valid = true;
+    c.length = (b.hi - b.lo).maxCoeff();
+    c.piece = std::move(piece);
     return c;
   }
-  c.problem = "cannot reach the wall without leaving the enclosure";
+  c.problem = "cannot reach the wall without leaving the enclosure or entering a keep-out";
   return c;
 }
 

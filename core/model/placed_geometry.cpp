@@ -1,5 +1,7 @@
 #include "core/model/placed_geometry.h"
 
+#include <cmath>
+
 namespace mw {
 
 void placeComponent(const Device& device, int component, const Vec3& position, int rotation,
@@ -48,6 +50,28 @@ void placeComponent(const Device& device, int component, const Vec3& position, i
       out.sweepBounds.extend(s.bounds());
       out.sweeps[g * nb + i] = s;
     }
+  }
+
+  out.access.clear();
+  out.accessBounds = Aabb();
+  const Enclosure& enc = device.enclosure;
+  for (size_t i = 0; i < c.boxes.size(); ++i) {
+    if (!c.boxes[i].access) continue;
+    const Access& acc = *c.boxes[i].access;
+    PlacedAccess a;
+    a.box = int(i);
+    a.dir = R.apply(acc.dir);
+    const int axis = std::abs(a.dir.x()) > 0.5 ? 0 : std::abs(a.dir.y()) > 0.5 ? 1 : 2;
+    Vec3 grow = Vec3::Constant(acc.clearance);
+    grow[axis] = 0.0;
+    a.grown = Aabb(out.boxes[i].lo - grow, out.boxes[i].hi + grow);
+    a.face = a.grown.center();
+    a.face[axis] = a.dir[axis] > 0 ? a.grown.hi[axis] : a.grown.lo[axis];
+    a.reach = acc.reachFor(enc.wallThickness());
+    a.exit = enc.exitDistance(a.face, a.dir);
+    a.corridor = Shape::makeSweptBox(a.grown, (a.exit + enc.diameter() + 1.0) * a.dir);
+    out.accessBounds.extend(a.corridor.bounds());
+    out.access.push_back(a);
   }
 
   out.mount = std::move(mount);

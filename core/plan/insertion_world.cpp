@@ -12,6 +12,7 @@ void SweepHits::merge(const SweepHits& o) {
   if (o.wall && !wall) {
     wall = true;
     wallFace = o.wallFace;
+    wallIndex = o.wallIndex;
   }
   if (mountOwner < 0) mountOwner = o.mountOwner;
   ownScrew |= o.ownScrew;
@@ -52,31 +53,7 @@ InsertionWorld::InsertionWorld(const Device& device, const Design& layout, const
                    parts_[size_t(c)]);
   }
   // Shapes point into parts_ (mount polytopes) and the device (walls): built after parts_ is final.
-  for (const auto& w : device.enclosure.walls())
-    walls_.push_back({Shape::makePolytope(w.solid), w.solid.bounds, -1, w.face, -1});
-  partShapes_.resize(n);
-  partBounds_.resize(n);
-  for (size_t c = 0; c < n; ++c) {
-    const PlacedComponent& P = parts_[c];
-    for (const auto& piece : P.mount.pieces)
-      mounts_.push_back({Shape::makePolytope(piece.solid), piece.solid.bounds, int(c), -1, -1});
-    Aabb b;
-    for (size_t k = 0; k < P.boxes.size(); ++k) {
-      partShapes_[c].push_back({P.boxShape(k), P.boxes[k], int(c), -1, -1});
-      b.extend(P.boxes[k]);
-    }
-    for (size_t k = 0; k < P.fasteners.size(); ++k) {
-      Aabb fb = P.fasteners[k].capsule.bounds();
-      partShapes_[c].push_back({P.fasteners[k].capsule, fb, int(c), -1, int(k)});
-      b.extend(fb);
-    }
-    partBounds_[c] = b;
-  }
-}
-
-bool InsertionWorld::hits(const Shape& s, const Aabb& sb, const Obstacle& o) const {
-  if (sb.gap(o.bounds) >= -tol_) return false;
-  return overlapsBeyond(s, o.shape, tol_);
+  world_.emplace(device, parts_); // parts never placed keep component -1: no obstacles
 }
 
 Vec3 InsertionWorld::slideVector(int c) const {
@@ -106,34 +83,34 @@ SweepHits InsertionWorld::sweepSegment(int c, const Vec3& from, const Vec3& delt
     bounds.push_back(sweeps.back().bounds());
     all.extend(bounds.back());
   }
+  const Enclosure& enc = dev_.enclosure;
   // Fixed obstacles first: a direction that meets a wall or a mount is useless whatever the order.
   for (size_t k = 0; k < sweeps.size(); ++k) {
-    if (!(P.isPort[k] && last) && !h.wall)
-      for (const auto& w : walls_)
-        if (hits(sweeps[k], bounds[k], w)) {
-          h.wall = true;
-          h.wallFace = w.face;
-          if (!complete) return h;
-          break;
-        }
-    if (h.mountOwner < 0)
-      for (const auto& m : mounts_)
-        if (hits(sweeps[k], bounds[k], m)) {
-          h.mountOwner = m.owner;
-          if (!complete) return h;
-          break;
-        }
+    const Mover m = Mover::box(c, int(k), P.isPort[k] && last);
+    bool go = world_->fixedBlockers(m, sweeps[k], bounds[k], tol_, [&](const Obstacle& o) {
+      if (o.kind == Obstacle::Kind::Wall) {
+        if (h.wall) return true;
+        h.wall = true;
+        h.wallIndex = o.index;
+        h.wallFace = enc.walls()[size_t(o.index)].face;
+      } else {
+        if (h.mountOwner >= 0) return true;
+        h.mountOwner = o.owner;
+      }
+      return complete;
+    });
+    if (!go) return h;
   }
-  for (size_t b = 0; b < parts_.size(); ++b) {
-    if (int(b) == c || all.gap(partBounds_[b]) >= -tol_) continue;
+  for (int b = 0; b < world_->size(); ++b) {
+    if (b == c || all.gap(world_->partBounds(b)) >= -tol_) continue;
     bool hit = false;
     for (size_t k = 0; k < sweeps.size() && !hit; ++k)
-      for (const auto& o : partShapes_[b])
-        if (hits(sweeps[k], bounds[k], o)) {
-          hit = true;
-          break;
-        }
-    if (hit) h.parts.push_back(int(b));
+      world_->partBlockers(Mover::box(c, int(k), P.isPort[k] && last), sweeps[k], bounds[k], tol_, b,
+                           [&](const Obstacle&) {
+                             hit = true;
+                             return false;
+                           });
+    if (hit) h.parts.push_back(b);
   }
   return h;
 }
@@ -154,26 +131,28 @@ SweepHits InsertionWorld::fastener(int c, size_t k) const {
   const PlacedComponent& P = parts_[size_t(c)];
   const Shape& sw = P.fasteners[k].sweep;
   const Aabb sb = sw.bounds();
-  for (const auto& w : walls_)
-    if (hits(sw, sb, w)) {
+  const Mover m = Mover::fastener(c, int(k));
+  world_->fixedBlockers(m, sw, sb, tol_, [&](const Obstacle& o) {
+    if (o.kind == Obstacle::Kind::Wall && !h.wall) {
       h.wall = true;
-      h.wallFace = w.face;
-      break;
+      h.wallIndex = o.index;
+      h.wallFace = dev_.enclosure.walls()[size_t(o.index)].face;
+    } else if (o.kind == Obstacle::Kind::Mount && h.mountOwner < 0) {
+      h.mountOwner = o.owner;
     }
-  for (const auto& m : mounts_)
-    if (m.owner != c && hits(sw, sb, m)) {
-      h.mountOwner = m.owner;
-      break;
-    }
-  for (const auto& o : partShapes_[size_t(c)])
-    if (o.fastener >= 0 && size_t(o.fastener) < k && hits(sw, sb, o)) h.ownScrew = true;
-  for (size_t b = 0; b < parts_.size(); ++b) {
-    if (int(b) == c || sb.gap(partBounds_[b]) >= -tol_) continue;
-    for (const auto& o : partShapes_[b])
-      if (hits(sw, sb, o)) {
-        h.parts.push_back(int(b));
-        break;
-      }
+    return true;
+  });
+  // Its own part's earlier screws (the rule exempts the part's boxes), then the other parts.
+  world_->partBlockers(m, sw, sb, tol_, c, [&](const Obstacle&) {
+    h.ownScrew = true;
+    return false;
+  });
+  for (int b = 0; b < world_->size(); ++b) {
+    if (b == c) continue;
+    world_->partBlockers(m, sw, sb, tol_, b, [&](const Obstacle&) {
+      h.parts.push_back(b);
+      return false;
+    });
   }
   return h;
 }

@@ -1,9 +1,9 @@
 // The fixed layout of a design seen as obstacles for straight insertions: every component in its
 // final pose (boxes and fastener capsules), every mount piece (mounts exist from the start) and
 // the solid walls. Sweeps a component's straight insertion (approach along a direction, then its
-// slide) and its fasteners' insertions against them with the rules of the spec ("Assembly"), and
-// says which parts block them. The planner, the insertion-direction map and the tool-access check
-// share it.
+// slide) and its fasteners' insertions against them with the one blocking rule the checker uses
+// (core/check/blocking_rule.h: walls include the keep-out walls K+), and says which parts block
+// them. The planner and the insertion-direction map share it.
 //
 // A sweep's blockers are listed against *all* other parts; whether a blocker matters depends on
 // which parts are present (inserted earlier), which the caller decides. This is the directional
@@ -11,10 +11,12 @@
 // for direction u when A's insertion sweep along u meets B in its final pose.
 #pragma once
 
+#include "core/check/blocking_rule.h"
 #include "core/model/design.h"
 #include "core/model/device.h"
 #include "core/model/placed_geometry.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,7 +26,8 @@ namespace mw {
 // order); `parts` are the components whose final boxes or fasteners it meets (sorted, unique).
 struct SweepHits {
   bool wall = false;
-  int wallFace = -1;     // enclosure face of the first wall hit
+  int wallFace = -1;     // enclosure face of the first wall hit (-1 for a keep-out wall)
+  int wallIndex = -1;    // index into Enclosure::walls() of the first wall hit
   int mountOwner = -1;   // owner of the first mount piece hit (-1: none)
   bool ownScrew = false; // a fastener sweep meets an earlier fastener of the same component
   std::vector<int> parts;
@@ -89,31 +92,22 @@ public:
   // slide), or zero when the path has none.
   static Vec3 approachOf(const Device& device, const Placement& p);
 
-  struct Obstacle {
-    Shape shape;
-    Aabb bounds;
-    int owner;    // component, or -1 for a wall
-    int face;     // wall face
-    int fastener; // fastener index for fastener capsules, -1 otherwise
-  };
-  const std::vector<Obstacle>& wallObstacles() const { return walls_; }
-  const std::vector<Obstacle>& mountObstacles() const { return mounts_; }
+  const ObstacleSet& obstacles() const { return *world_; }
+  const std::vector<Obstacle>& wallObstacles() const { return world_->walls(); }
+  const std::vector<Obstacle>& mountObstacles() const { return world_->mounts(); }
   const std::vector<Obstacle>& partObstacles(int c) const {
-    return partShapes_[size_t(c)];
+    return world_->parts(c);
   } // boxes, then fasteners
 
 private:
   SweepHits sweepSegment(int c, const Vec3& from, const Vec3& delta, bool last, bool complete) const;
-  bool hits(const Shape& s, const Aabb& sb, const Obstacle& o) const;
 
   const Device& dev_;
   Design layout_;
   double tol_;
   PathOptions pathOpt_;
   std::vector<PlacedComponent> parts_;
-  std::vector<Obstacle> walls_, mounts_;
-  std::vector<std::vector<Obstacle>> partShapes_; // per component: boxes then fastener capsules
-  std::vector<Aabb> partBounds_;
+  std::optional<ObstacleSet> world_; // built once parts_ is final (it points into it)
 };
 
 // One candidate insertion direction and where it comes from ("lid 0", "cone of lid 0", "+x", ...).

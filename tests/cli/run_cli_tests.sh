@@ -101,6 +101,31 @@ expect "import needs -o" 2 "needs -o" -- "$MOUNTWISE" import "$MESHES/box.stl"
 expect "import needs a mesh" 2 "needs one MESH" -- "$MOUNTWISE" import -o "$T/x.json"
 [ ! -e "$T/x.json" ] && pass=$((pass + 1)) || { echo "FAIL import: bad input wrote a device"; fails=$((fails + 1)); }
 
+# Access (spec rule 6) and keep-outs: the spec's examples are valid; broken copies say why, in a maker's words.
+expect "check access example" 0 "^VALID" -- "$MOUNTWISE" check "$A/access-port.device.json" "$A/access-port.design.json"
+expect "check keep-out example" 0 "^VALID" -- "$MOUNTWISE" check "$A/keepout-l.device.json" "$A/keepout-l.design.json"
+"${MW_PYTHON:-python3}" - "$A" "$T" <<'PY'
+import json, sys
+a, t = sys.argv[1], sys.argv[2]
+d = json.load(open(a + "/access-port.design.json"))
+b = next(p for p in d["placements"] if p["id"] == "b")
+b["rotation"] = [[-1, 0, 0], [0, -1, 0], [0, 0, 1]]   # the port turned to face the other part
+json.dump(d, open(t + "/buried.json", "w"))
+d = json.load(open(a + "/keepout-l.design.json"))
+b = next(p for p in d["placements"] if p["id"] == "b")
+b["position"][1] += 20
+b["path"] = [[q[0], q[1] + 20, q[2]] for q in b["path"]]
+json.dump(d, open(t + "/inwall.json", "w"))
+PY
+expect "check buried port" 1 "access: b: port box 1 is 64.0 mm inside the wall \(it may be 4\)" -- \
+  "$MOUNTWISE" check "$A/access-port.device.json" "$T/buried.json"
+expect "check blocked port" 1 "access: b: port box 1's access path is blocked by a" -- \
+  "$MOUNTWISE" check "$A/access-port.device.json" "$T/buried.json"
+expect "check --json access" 1 '"kind": "access", "component": "b", "other": null' -- \
+  "$MOUNTWISE" check "$A/access-port.device.json" "$T/buried.json" --json
+expect "check part in keep-out wall" 1 "keep-out: b \(box 0\) enters keep-out 0's wall" -- \
+  "$MOUNTWISE" check "$A/keepout-l.device.json" "$T/inwall.json"
+
 # Agreement with the shared checker where it exists.
 V="${MW_SHARED_DIR:-}/tools/verify_design.py"
 PY="${MW_PYTHON:-}"
@@ -111,6 +136,11 @@ if [ -f "$V" ] && [ -n "$PY" ]; then
   done
   "$PY" "$V" "$A/example-n8.device.json" "$T/nudged.json" >/dev/null 2>&1; want=$?
   expect "shared agrees on nudged" "$want" "" -- "$MOUNTWISE" check "$A/example-n8.device.json" "$T/nudged.json"
+  for f in buried inwall; do
+    dev=$([ $f = buried ] && echo access-port || echo keepout-l)
+    "$PY" "$V" "$A/$dev.device.json" "$T/$f.json" >/dev/null 2>&1; want=$?
+    expect "shared agrees on $f" "$want" "" -- "$MOUNTWISE" check "$A/$dev.device.json" "$T/$f.json"
+  done
   expect "shared accepts the designed example" 0 "VALID" -- "$PY" "$V" "$A/example-n8.device.json" "$T/d1.json"
   expect "shared accepts the 2-thread chirpy" 0 "VALID" -- "$PY" "$V" "$A/chirpy.json" "$T/t1.json"
 else

@@ -196,3 +196,24 @@ TEST_CASE("one screw without clamping leaves the rotation about its axis", "[ana
   CHECK(loose.parts[0].translation.norm() < 1e-6);
   CHECK_FALSE(analyzeImmobilization(d, g).parts[0].movable);
 }
+
+TEST_CASE("a keep-out wall K+ is a contact surface like the walls", "[analysis][keepout]") {
+  // keepout-l's b moved against K+ (its side at y = 8): the contacts there push it away in -y.
+  Device d = assetDevice("keepout-l.device.json");
+  Design g = assetDesign("keepout-l.design.json", d);
+  for (auto& p : g.placements)
+    if (p.component == d.indexOf("b")) {
+      p.position.y() = -2; // body y -12..8
+      for (auto& q : p.path) q.y() = -2;
+    }
+  int onKeepout = 0;
+  for (const auto& k : sampleContacts(d, g))
+    if (k.what.rfind("keep-out 0's wall", 0) == 0) {
+      ++onKeepout;
+      CHECK(k.a == -1);
+      CHECK(k.b == d.indexOf("b"));
+      CHECK((k.normal - Vec3(0, -1, 0)).norm() < 1e-9);
+      CHECK(k.point.y() == Approx(8.0));
+    }
+  CHECK(onKeepout >= 4);
+}

@@ -2,7 +2,10 @@
 
 #include "../model_fixtures.h"
 #include "core/io/file_io.h"
+#include "core/model/mount_builder.h"
 #include "core/optim/optimizer.h"
+
+#include <cstdio>
 
 #include <cstdlib>
 #include <unistd.h>
@@ -30,11 +33,44 @@ bool hasKind(const CheckReport& r, IssueKind k) {
 void expectAgreement(const Device& d, const Design& g, bool valid) {
   int v = sharedVerdict(d, g, "check");
   if (v != -1 && v != 0 && v != 1) FAIL("the shared checker did not run (exit " << v << ")");
-  if (v == -1) {
-    WARN("../shared/tools/verify_design.py not found: skipping the comparison with the shared checker");
+  if (v == -1) { // our verdict is still asserted; the [agreement] cases (check_agreement) skip with 77
+    WARN("../shared/tools/verify_design.py not found: not compared with the shared checker");
     return;
   }
   REQUIRE((v == 0) == valid);
+}
+
+// The [agreement] cases run as their own ctest entry (check_agreement, SKIP_RETURN_CODE 77): without
+// the shared checker they exit 77 so that ctest reports them skipped, never passed.
+void requireSharedOrSkip() {
+  if (haveShared()) return;
+  std::printf("SKIP: ../shared/tools/verify_design.py or a Python with numpy not found\n");
+  std::fflush(stdout);
+  std::_Exit(77);
+}
+
+bool hasMessage(const CheckReport& r, const std::string& part) {
+  for (const auto& i : r.issues)
+    if (i.message.find(part) != std::string::npos) return true;
+  return false;
+}
+
+void movePart(Placement& p, const Vec3& delta) {
+  p.position += delta;
+  for (auto& q : p.path) q += delta;
+}
+
+Placement& placementOf(Design& g, const Device& d, const std::string& id) {
+  for (auto& p : g.placements)
+    if (p.component == d.indexOf(id)) return p;
+  FAIL("no placement of " << id);
+  return g.placements[0];
+}
+
+std::string messages(const CheckReport& r) {
+  std::string s;
+  for (const auto& i : r.issues) s += i.message + "\n";
+  return s;
 }
 
 } // namespace
@@ -171,10 +207,7 @@ TEST_CASE("the shipped example design is valid", "[check]") {
 
 TEST_CASE("on random perturbations of optimized designs, check agrees with the shared checker",
           "[check][agreement]") {
-  if (!haveShared()) {
-    WARN("../shared/tools/verify_design.py or a Python with numpy not found: skipping");
-    return;
-  }
+  requireSharedOrSkip();
   int valid = 0, invalid = 0;
   for (const char* name : {"crusher.json", "example-n8.device.json"}) {
     Device d = assetDevice(name);
@@ -218,6 +251,192 @@ TEST_CASE("on random perturbations of optimized designs, check agrees with the s
     }
   }
   // The perturbations must exercise both verdicts, or the agreement says little.
+  CHECK(valid > 0);
+  CHECK(invalid > 0);
+}
+
+TEST_CASE("rule 6: the access example is valid; a buried port and a blocked corridor are not",
+          "[check][access]") {
+  Device d = assetDevice("access-port.device.json");
+  const Design good = assetDesign("access-port.design.json", d);
+  CheckReport ok = checkDesign(d, good);
+  INFO(messages(ok));
+  REQUIRE(ok.valid());
+  expectAgreement(d, good, true);
+
+  SECTION("turned round: the port faces the other part, 64 mm from the outside") {
+    Design g = good;
+    Placement& b = placementOf(g, d, "b");
+    b.rotation = axisRotationIndex((Mat3() << -1, 0, 0, 0, -1, 0, 0, 0, 1).finished());
+    b.rotationMatrix = axisRotation(b.rotation).matrix();
+    CheckReport r = checkDesign(d, g);
+    INFO(messages(r));
+    REQUIRE(hasMessage(r, "access: b: port box 1 is 64.0 mm inside the wall (it may be 4)"));
+    REQUIRE(hasMessage(r, "access: b: port box 1's access path is blocked by a"));
+    for (const auto& i : r.issues)
+      if (i.kind == IssueKind::Access) CHECK(i.box == 1);
+    expectAgreement(d, g, false);
+  }
+  SECTION("pulled in 3 mm: within reach (2 + 3 = 5 > 4 fails, 2 + 1.9 passes)") {
+    Design g = good;
+    movePart(placementOf(g, d, "b"), Vec3(-3, 0, 0));
+    g.mounts[size_t(d.indexOf("b"))] = buildMount(d, d.indexOf("b"), placementOf(g, d, "b").position, 0);
+    CheckReport r = checkDesign(d, g);
+    INFO(messages(r));
+    REQUIRE(hasMessage(r, "port box 1 is 5.0 mm inside the wall (it may be 4)"));
+    REQUIRE(r.issues.size() == 1);
+    expectAgreement(d, g, false);
+    movePart(placementOf(g, d, "b"), Vec3(1.1, 0, 0));
+    g.mounts[size_t(d.indexOf("b"))] = buildMount(d, d.indexOf("b"), placementOf(g, d, "b").position, 0);
+    REQUIRE(checkDesign(d, g).valid());
+    expectAgreement(d, g, true);
+  }
+  SECTION("a mount piece in the corridor, in the wall beyond the port") {
+    Design g = good;
+    g.mounts[size_t(d.indexOf("a"))].pieces.push_back(
+        {Polytope::fromAabb(Aabb(Vec3(50.5, -2, 14), Vec3(51.5, 2, 16))), -1, 0, -1, -1});
+    CheckReport r = checkDesign(d, g);
+    INFO(messages(r));
+    REQUIRE(hasMessage(r, "port box 1's access path is blocked by the mount of a"));
+    REQUIRE(r.issues.size() == 1);
+    REQUIRE(r.issues[0].otherMount);
+    expectAgreement(d, g, false);
+  }
+  SECTION("a box name is used in the messages") {
+    d.components[size_t(d.indexOf("b"))].boxes[1].name = "USB-C socket";
+    Design g = good;
+    movePart(placementOf(g, d, "b"), Vec3(-3, 0, 0));
+    g.mounts[size_t(d.indexOf("b"))] = buildMount(d, d.indexOf("b"), placementOf(g, d, "b").position, 0);
+    REQUIRE(hasMessage(checkDesign(d, g), "access: b: USB-C socket is 5.0 mm inside the wall (it may be 4)"));
+  }
+}
+
+TEST_CASE("keep-outs: the L example is valid; parts in K+, mounts in K and sweeps through K+ are not",
+          "[check][keepout]") {
+  Device d = assetDevice("keepout-l.device.json");
+  const Design good = assetDesign("keepout-l.design.json", d);
+  CheckReport ok = checkDesign(d, good);
+  INFO(messages(ok));
+  REQUIRE(ok.valid());
+  expectAgreement(d, good, true);
+  const int b = d.indexOf("b");
+
+  SECTION("b pushed into the keep-out wall") {
+    Design g = good;
+    movePart(placementOf(g, d, "b"), Vec3(0, 20, 0)); // body y -10..10: K+ starts at y = 8
+    CheckReport r = checkDesign(d, g);
+    INFO(messages(r));
+    REQUIRE(hasMessage(r, "keep-out: b (box 0) enters keep-out 0's wall by 2.000 mm"));
+    expectAgreement(d, g, false);
+  }
+  SECTION("a mount piece of b into K") {
+    Design g = good;
+    g.mounts[size_t(b)].pieces.push_back(
+        {Polytope::fromAabb(Aabb(Vec3(25, -9, 2), Vec3(35, 15, 11))), -1, 0, -1, -1});
+    CheckReport r = checkDesign(d, g);
+    INFO(messages(r));
+    REQUIRE(hasMessage(r, "keep-out: mount of b sticks into keep-out 0 by 5.000 mm"));
+    expectAgreement(d, g, false);
+  }
+  SECTION("a mount piece attached only to the keep-out wall K+ holds") {
+    Design g = good;
+    // x 10..40, y -9..9: touches K+ (y >= 8) and nothing else of the walls (the floor is z <= 2).
+    g.mounts[size_t(b)].pieces.push_back(
+        {Polytope::fromAabb(Aabb(Vec3(30, -9, 13), Vec3(34, 9, 30))), -1, 0, -1, 0});
+    CheckReport r = checkDesign(d, g);
+    INFO(messages(r));
+    REQUIRE(r.valid());
+    expectAgreement(d, g, true);
+  }
+  SECTION("b's sweep comes down through the keep-out wall") {
+    Design g = good;
+    placementOf(g, d, "b").path.front() = Vec3(25, 30, 80);
+    CheckReport r = checkDesign(d, g);
+    INFO(messages(r));
+    REQUIRE(hasMessage(r, "assembly: b box 0 (segment 1) hits keep-out 0's wall by"));
+    for (const auto& i : r.issues)
+      if (i.kind == IssueKind::Insertion) CHECK(i.reason == "blocked during insertion by keep-out 0's wall");
+    expectAgreement(d, g, false);
+  }
+}
+
+namespace {
+
+// Random perturbations of a valid design, as the shared checker sees them.
+Design perturb(const Device& d, const Design& base, Rng& rng, int kind) {
+  Design g = base;
+  auto& p = g.placements[size_t(rng.below(int(g.placements.size())))];
+  const Component& comp = d.components[size_t(p.component)];
+  switch (kind) {
+  case 0: // nudge a part (and its path) by up to 4 mm
+    movePart(p, Vec3(rng.uniform(-4, 4), rng.uniform(-4, 4), rng.uniform(-4, 4)));
+    break;
+  case 1: // swap two parts in the order
+    std::swap(g.placements[size_t(rng.below(int(g.placements.size())))], p);
+    break;
+  case 2: // move one mount piece by up to 3 mm
+    for (auto& m : g.mounts)
+      if (!m.pieces.empty() && rng.chance(0.5)) {
+        Vec3 delta(rng.uniform(-3, 3), rng.uniform(-3, 3), rng.uniform(-3, 3));
+        auto pts = m.pieces[0].solid.vertices;
+        for (auto& v : pts) v += delta;
+        m.pieces[0].solid = Polytope::fromPoints(pts).value();
+        break;
+      }
+    break;
+  case 3: { // turn a part about its centre to another allowed rotation (its mount rebuilt)
+    const auto& rots = comp.rotationChoices();
+    p.rotation = rots[size_t(rng.below(int(rots.size())))];
+    p.rotationMatrix = axisRotation(p.rotation).matrix();
+    ComponentState cs;
+    cs.position = p.position;
+    cs.rotation = p.rotation;
+    p.path = buildPath(d, p.component, cs);
+    g.mounts[size_t(p.component)] = buildMount(d, p.component, p.position, p.rotation);
+    break;
+  }
+  case 4: { // slide a part along one of its access directions (or toward a keep-out), mount rebuilt
+    Vec3 dir = Vec3::UnitX();
+    for (const auto& b : comp.boxes)
+      if (b.access) dir = axisRotation(p.rotation).apply(b.access->dir);
+    if (!d.enclosure.keepouts().empty() && rng.chance(0.5))
+      dir = (d.enclosure.keepouts()[0].solid.bounds.center() - p.position).normalized();
+    movePart(p, dir * rng.uniform(-6, 6));
+    g.mounts[size_t(p.component)] = buildMount(d, p.component, p.position, p.rotation);
+    break;
+  }
+  default: // tilt the approach: shift the path start sideways by up to 30 mm
+    if (p.path.size() >= 2) p.path.front() += Vec3(rng.uniform(-30, 30), rng.uniform(-30, 30), 0);
+  }
+  return g;
+}
+
+} // namespace
+
+TEST_CASE(
+    "on random perturbations of valid access and keep-out designs, check agrees with the shared checker",
+    "[check][agreement][access][keepout]") {
+  requireSharedOrSkip();
+  int valid = 0, invalid = 0;
+  std::vector<std::pair<std::string, std::string>> cases = {
+      {"access-port.device.json", "access-port.design.json"},
+      {"keepout-l.device.json", "keepout-l.design.json"}};
+  for (const auto& [dev, des] : cases) {
+    Device d = assetDevice(dev);
+    const Design base = assetDesign(des, d);
+    REQUIRE(checkDesign(d, base).valid());
+    Rng rng(11);
+    for (int trial = 0; trial < 36; ++trial) {
+      const int kind = trial % 6;
+      Design g = perturb(d, base, rng, kind);
+      const CheckReport r = checkDesign(d, g);
+      r.valid() ? ++valid : ++invalid;
+      INFO(dev << " trial " << trial << " kind " << kind << "\n" << messages(r));
+      expectAgreement(d, g, r.valid());
+    }
+  }
+  std::printf("access/keep-out agreement: %d valid and %d invalid perturbations, all agreed\n", valid,
+              invalid);
   CHECK(valid > 0);
   CHECK(invalid > 0);
 }

@@ -129,3 +129,81 @@ TEST_CASE("the benchmark devices in assets are read", "[device_io]") {
   REQUIRE(!missing.isOk());
   REQUIRE_THAT(missing.message(), Catch::Contains("does-not-exist.json"));
 }
+
+TEST_CASE("access, box names and keep-outs are read and round-trip", "[device_io][access][keepout]") {
+  Device d = assetDevice("crusher-access.json");
+  const Component& ctl = d.components[size_t(d.indexOf("controller"))];
+  int withAccess = 0;
+  for (const auto& b : ctl.boxes)
+    if (b.access) {
+      ++withAccess;
+      REQUIRE(b.role == BoxRole::Port);
+      REQUIRE(b.access->dir == Vec3(-1, 0, 0));
+      REQUIRE(b.access->clearance == 1.0);
+    }
+  REQUIRE(withAccess == 2);
+  // The USB socket has no reach: the default is wall_thickness + 2; the barrel jack's is 8.
+  REQUIRE(ctl.boxes[ctl.boxes.size() - 2].access->reachFor(d.enclosure.wallThickness()) ==
+          d.enclosure.wallThickness() + 2);
+  REQUIRE(ctl.boxes.back().access->reachFor(2.0) == 8.0);
+
+  Device named =
+      deviceFromJson(variant("\"max\": [20,15,10]}", "\"max\": [20,15,10]}, {\"min\": [20,-4,2], \"max\": "
+                                                     "[23,4,6], \"role\": \"port\", \"name\": \"USB-B "
+                                                     "socket\", \"access\": {\"dir\": [1,0,0]}}"));
+  REQUIRE(named.components[0].boxes[1].name == "USB-B socket");
+  REQUIRE(named.components[0].boxLabel(1) == "USB-B socket");
+  REQUIRE(named.components[0].boxLabel(0) == "box 0");
+  REQUIRE(!named.components[0].boxes[1].access->reach);
+
+  for (const char* name : {"crusher-access.json", "keepout-l.device.json", "ushape-n8.json"}) {
+    INFO(name);
+    Device a = assetDevice(name);
+    std::string once = json::write(deviceToJson(a));
+    Device again = deviceFromJson(once);
+    REQUIRE(json::write(deviceToJson(again)) == once);
+    REQUIRE(again.enclosure.keepouts().size() == a.enclosure.keepouts().size());
+  }
+  std::string once = json::write(deviceToJson(named));
+  REQUIRE(deviceFromJson(once).components[0].boxes[1].name == "USB-B socket");
+  REQUIRE(!deviceFromJson(once).components[0].boxes[1].access->reach);
+}
+
+TEST_CASE("bad access and keep-out input names the field", "[device_io][access][keepout]") {
+  auto port = [](const std::string& access) {
+    return variant("\"max\": [20,15,10]}", "\"max\": [20,15,10]}, {\"min\": [20,-4,2], \"max\": [23,4,6], "
+                                           "\"role\": \"port\", \"access\": " +
+                                               access + "}");
+  };
+  expectError(port("{\"dir\": [1,1,0]}"),
+              "'board': boxes[1].access.dir: must be one of the component's six axis");
+  expectError(port("{\"dir\": [0,0,0]}"), "boxes[1].access.dir: must be one of");
+  expectError(port("{\"dir\": [0.5,0,0]}"), "boxes[1].access.dir: must be one of");
+  expectError(port("{}"), "boxes[1].access: missing required key 'dir'");
+  expectError(port("[1,0,0]"), "boxes[1].access: expected an object");
+  expectError(port("{\"dir\": [1,0,0], \"clearance\": -1}"),
+              "boxes[1].access.clearance: must not be negative");
+  expectError(port("{\"dir\": [1,0,0], \"reach\": -1}"), "boxes[1].access.reach: must not be negative");
+  expectError(port("{\"dir\": [1,0,0], \"reach\": NaN}"), "boxes[1].access.reach: must be a finite number");
+  expectError(port("{\"dir\": [1,0,0], \"clearance\": Infinity}"),
+              "boxes[1].access.clearance: must be a finite");
+  expectError(variant("\"max\": [20,15,10]}", "\"max\": [20,15,10], \"access\": {\"dir\": [0,0,1]}}"),
+              "boxes[0].access: only a box with role \"port\" may have access");
+  auto keepouts = [](const std::string& k) {
+    return variant("\"lids\": [[0,0,1]]", "\"lids\": [[0,0,1]], \"keepouts\": " + k);
+  };
+  expectError(keepouts("{}"), "enclosure.keepouts: expected an array");
+  expectError(keepouts("[3]"), "enclosure.keepouts[0]: expected an object");
+  expectError(keepouts("[{}]"), "enclosure.keepouts[0]: missing required key 'hull'");
+  expectError(keepouts("[{\"hull\": [[0,0,0],[1,0,0],[0,1,0]]}]"),
+              "enclosure.keepouts[0].hull: needs at least 4");
+  expectError(keepouts("[{\"hull\": [[0,0,5],[10,0,5],[0,10,5],[10,10,5]]}]"),
+              "enclosure.keepouts[0].hull: ");
+  expectError(keepouts("[{\"hull\": [[0,0,5],[10,0,5],[0,10,5],[10,10,NaN]]}]"),
+              "enclosure.keepouts[0].hull[3][2]: must be a finite number");
+  expectError(keepouts("[{\"hull\": [[200,0,0],[210,0,0],[200,10,0],[200,0,10]]}]"),
+              "enclosure.keepouts[0]: does not cut into the enclosure");
+  // Touching the hull from outside is not cutting into it either.
+  expectError(keepouts("[{\"hull\": [[100,0,0],[110,0,0],[100,10,0],[100,0,10]]}]"),
+              "enclosure.keepouts[0]: does not cut into the enclosure");
+}

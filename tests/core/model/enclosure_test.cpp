@@ -128,3 +128,33 @@ TEST_CASE("fit check refuses parts that cannot fit and accepts tight fits", "[en
   REQUIRE(!l.isOk());
   REQUIRE_THAT(l.message(), Catch::Contains("lock") && Catch::Contains("x=150"));
 }
+
+TEST_CASE("a keep-out: K, its wall K+ as a solid wall, the usable volume and the exit distance",
+          "[enclosure][keepout]") {
+  // keepout-l: a 104 x 84 x 44 box with the corner x in [20, 60], y in [10, 50] cut out (an L).
+  Device d = assetDevice("keepout-l.device.json");
+  const Enclosure& e = d.enclosure;
+  REQUIRE(e.keepouts().size() == 1);
+  const Keepout& k = e.keepouts()[0];
+  REQUIRE(k.solid.isAabb);
+  REQUIRE(k.wall.isAabb);
+  REQUIRE((k.wall.bounds.lo - (k.solid.bounds.lo - Vec3::Constant(2))).norm() < 1e-9);
+  REQUIRE((k.wall.bounds.hi - (k.solid.bounds.hi + Vec3::Constant(2))).norm() < 1e-9);
+  // Five solid hull walls (the top is the lid), then K+.
+  REQUIRE(e.walls().size() == 6);
+  REQUIRE(e.walls().back().face == -1);
+  REQUIRE(e.walls().back().keepout == 0);
+  for (size_t w = 0; w + 1 < e.walls().size(); ++w) REQUIRE(e.walls()[w].keepout == -1);
+  // K+ covers x in [18, 50], y in [8, 40] of the inner volume (x <= 50, y <= 40, z in [2, 42]).
+  REQUIRE(k.innerShare == Approx(32.0 * 32 * 40).epsilon(1e-9));
+  REQUIRE(e.usableVolume() == Approx(100.0 * 80 * 40 - 32.0 * 32 * 40).epsilon(1e-9));
+  // The exit distance: to the hull, or into K, whichever comes first; 0 outside the hull.
+  REQUIRE(e.exitDistance(Vec3(0, 0, 20), Vec3(1, 0, 0)) == Approx(52.0));
+  REQUIRE(e.exitDistance(Vec3(0, 20, 20), Vec3(1, 0, 0)) == Approx(20.0));
+  REQUIRE(e.exitDistance(Vec3(30, 0, 20), Vec3(0, 1, 0)) == Approx(10.0));
+  REQUIRE(e.exitDistance(Vec3(30, 20, 20), Vec3(0, 1, 0)) == 0.0); // inside K
+  REQUIRE(e.exitDistance(Vec3(0, 0, 50), Vec3(1, 0, 0)) == 0.0);   // above the hull
+  REQUIRE(e.exitDistance(Vec3(0, 0, 20), Vec3(0, 0, 1)) == Approx(24.0));
+  REQUIRE(e.exitDistance(Vec3(-30, 0, 20), Vec3(1, 1, 0).normalized()) ==
+          Approx(std::sqrt(2.0) * 42.0)); // leaves through y = 42 before it reaches K at x = 20
+}

@@ -74,3 +74,41 @@ TEST_CASE("benchmark parts get sound mounts at their locked poses", "[mount]") {
     }
   }
 }
+
+TEST_CASE("a pillar may attach to a keep-out wall K+ and never enters the keep-out K", "[mount][keepout]") {
+  // The small box with a step: the keep-out K fills x >= 50, z <= 20, so its wall K+ is a shelf
+  // at z = 22 over the right half.
+  std::string dev = kSmallBox;
+  const std::string lids = "\"lids\": [[0,0,1]]";
+  dev.replace(dev.find(lids), lids.size(),
+              lids + ", \"keepouts\": [{\"hull\": [[50,-10,-10],[110,-10,-10],[50,90,-10],[110,90,-10],"
+                     "[50,-10,20],[110,-10,20],[50,90,20],[110,90,20]]}]");
+  Device d = deviceFromJson(dev);
+  REQUIRE(d.enclosure.walls().back().keepout == 0);
+  // The board above the shelf: both coaxial pillars stand on K+ (its top at z = 22), 1 mm into it.
+  ComponentMount m = buildMount(d, 0, Vec3(75, 40, 30), 0);
+  REQUIRE(m.ok());
+  REQUIRE(m.pieces.size() == 2);
+  for (const auto& p : m.pieces) {
+    CHECK(p.direction == 0);
+    CHECK(p.wallKeepout == 0);
+    CHECK(p.wallFace == -1);
+    CHECK(p.solid.bounds.lo.z() == Approx(21.0));
+    CHECK(p.solid.bounds.lo.z() > 20.0); // out of K
+  }
+  // Over the left half the hull's walls carry them (the floor, or the x = 0 wall beside a screw).
+  ComponentMount left = buildMount(d, 0, Vec3(25, 40, 30), 0);
+  REQUIRE(left.ok());
+  for (const auto& p : left.pieces) {
+    CHECK(p.wallKeepout == -1);
+    CHECK(p.wallFace >= 0);
+  }
+  // A sideways arm toward the step ends 1 mm inside K+'s side face (x = 48), not in K (x >= 50).
+  ComponentMount arm = buildMount(d, 0, Vec3(25, 40, 14), 0, {1, 1});
+  REQUIRE(arm.ok());
+  for (const auto& p : arm.pieces) {
+    CHECK(p.direction == 1);
+    CHECK(p.wallKeepout == 0);
+    CHECK(p.solid.bounds.hi.x() == Approx(49.0));
+  }
+}

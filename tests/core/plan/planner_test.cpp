@@ -302,3 +302,28 @@ TEST_CASE("candidate directions are unit, distinct and start with the lids", "[p
       }
   CHECK(sphereGrid(3.0).size() == 60u * 120u);
 }
+
+TEST_CASE("the insertion world and the planner treat a keep-out wall as a wall", "[plan][keepout]") {
+  Device d = assetDevice("keepout-l.device.json");
+  const Design g = assetDesign("keepout-l.design.json", d);
+  InsertionWorld w(d, g);
+  const int b = d.indexOf("b");
+  CHECK(!w.approach(b, Vec3(0, 0, -1), true).wall);
+  // Coming down at 45 degrees from +y, b's sweep crosses the keep-out's wall (K+ is x >= 18, y >= 8).
+  SweepHits slanted = w.approach(b, Vec3(0, -1, -1).normalized(), true);
+  CHECK(slanted.wall);
+  CHECK(slanted.wallFace == -1);
+  CHECK(slanted.wallIndex == int(d.enclosure.walls().size()) - 1);
+  // A path through the keep-out wall is invalid; the plan replaces it with one the checker accepts.
+  Design bad = g;
+  for (auto& p : bad.placements)
+    if (p.component == b) p.path.front() = Vec3(25, 30, 80);
+  INFO(issues(checkDesign(d, bad)));
+  REQUIRE(!checkDesign(d, bad).valid());
+  auto plan = planAssembly(d, bad);
+  REQUIRE(plan.isOk());
+  REQUIRE(plan->found);
+  INFO(issues(plan->check));
+  CHECK(plan->check.valid());
+  CHECK(checkDesign(d, plan->design).valid());
+}
