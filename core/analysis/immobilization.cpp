@@ -233,37 +233,18 @@ std::string fmt(const Vec3& v) {
   return buf;
 }
 
-} // namespace
+using LpTerms = std::vector<std::pair<int, double>>;
 
-std::vector<ContactSample> sampleContacts(const Device& device, const Design& design, double tolerance) {
-  return contactsOf(device, place(device, design), tolerance);
-}
-
-ImmobilizationReport analyzeImmobilization(const Device& device, const Design& design,
-                                           const ImmobilizationOptions& opt) {
-  const auto t0 = std::chrono::steady_clock::now();
-  ImmobilizationReport rep;
-  rep.backend = lpBackendName();
-  const Layout L = place(device, design);
-  const size_t n = device.components.size();
-  rep.contacts = contactsOf(device, L, opt.contactTolerance);
-
-  // Variables: 6 per placed part, (t, w') with w = w' / len so that both are of unit scale.
-  const double len = std::max(1.0, device.enclosure.diameter());
-  std::vector<int> slot(n, -1);
+// ---- The twist program: 6 variables per placed part, (t, w') with w = w' / len so that both are
+// of unit scale; rows for the contacts and the fasteners.
+struct TwistProgram {
   LinearProgram lp;
-  for (size_t c = 0; c < n; ++c)
-    if (L.placed[c]) {
-      slot[c] = lp.variableCount();
-      for (int k = 0; k < 6; ++k) lp.addVariable(-1.0, 1.0);
-    }
-  std::vector<Vec3> centre(n, Vec3::Zero());
-  for (size_t c = 0; c < n; ++c)
-    if (L.placed[c]) centre[c] = L.parts[c].boxBounds.center();
+  std::vector<int> slot;    // by component: its first variable, -1 when not placed
+  std::vector<Vec3> centre; // by component: the point o its twist turns about
+  double len = 1.0;
 
   // Velocity of point p on body c along direction e: e . t + w' . ((p - o) x e) / len.
-  auto addTerms = [&](std::vector<std::pair<int, double>>& terms, int c, const Vec3& p, const Vec3& e,
-                      double sign) {
+  void addVelocity(LpTerms& terms, int c, const Vec3& p, const Vec3& e, double sign) const {
     if (c < 0) return;
     const int s = slot[size_t(c)];
     Vec3 m = (p - centre[size_t(c)]).cross(e) / len;
@@ -271,40 +252,78 @@ ImmobilizationReport analyzeImmobilization(const Device& device, const Design& d
       terms.push_back({s + k, sign * e[k]});
       terms.push_back({s + 3 + k, sign * m[k]});
     }
-  };
-  std::vector<PartMobility> parts(n);
-  for (const auto& ct : rep.contacts) {
-    std::vector<std::pair<int, double>> terms;
-    addTerms(terms, ct.b, ct.point, ct.normal, 1.0);
-    addTerms(terms, ct.a, ct.point, ct.normal, -1.0);
+  }
+  // Part c's motion in the solution x (translation of its centre, angular velocity).
+  void setMotion(PartMobility& pm, int c, const std::vector<double>& x) const {
+    const int s = slot[size_t(c)];
+    pm.translation = Vec3(x[size_t(s)], x[size_t(s + 1)], x[size_t(s + 2)]);
+    pm.rotation = Vec3(x[size_t(s + 3)], x[size_t(s + 4)], x[size_t(s + 5)]) / len;
+  }
+  // The largest component of part c's twist in the solution x.
+  double magnitude(int c, const std::vector<double>& x) const {
+    double m = 0;
+    for (int k = 0; k < 6; ++k) m = std::max(m, std::abs(x[size_t(slot[size_t(c)] + k)]));
+    return m;
+  }
+};
+
+TwistProgram twistVariables(const Device& device, const Layout& L) {
+  const size_t n = device.components.size();
+  TwistProgram P;
+  P.len = std::max(1.0, device.enclosure.diameter());
+  P.slot.assign(n, -1);
+  P.centre.assign(n, Vec3::Zero());
+  for (size_t c = 0; c < n; ++c)
+    if (L.placed[c]) {
+      P.slot[c] = P.lp.variableCount();
+      for (int k = 0; k < 6; ++k) P.lp.addVariable(-1.0, 1.0);
+      P.centre[c] = L.parts[c].boxBounds.center();
+    }
+  return P;
+}
+
+// Non-penetration at every contact sample: n . (v_b(p) - v_a(p)) >= 0.
+void addContactRows(TwistProgram& P, const std::vector<ContactSample>& contacts,
+                    std::vector<PartMobility>& parts) {
+  for (const auto& ct : contacts) {
+    LpTerms terms;
+    P.addVelocity(terms, ct.b, ct.point, ct.normal, 1.0);
+    P.addVelocity(terms, ct.a, ct.point, ct.normal, -1.0);
     if (terms.empty()) continue;
-    lp.addRow(std::move(terms), 0.0, kLpInf);
+    P.lp.addRow(std::move(terms), 0.0, kLpInf);
     if (ct.a >= 0) parts[size_t(ct.a)].contacts++;
     if (ct.b >= 0) parts[size_t(ct.b)].contacts++;
   }
-  // Fasteners bind their part to its mount.
-  std::vector<char> screwedFast(n, 0); // fixed by its screws alone: no LP needed for it
+}
+
+// Fasteners bind their part to its mount: head and tip do not move (bilateral), and a clamped
+// screw stops the rotation about its axis. Returns, by component, whether its screws alone fix
+// it (its variables are then pinned to zero and it needs no program of its own).
+std::vector<char> addFastenerRows(TwistProgram& P, const Layout& L, const ImmobilizationOptions& opt,
+                                  std::vector<PartMobility>& parts) {
+  const size_t n = L.parts.size();
+  std::vector<char> screwedFast(n, 0);
   for (size_t c = 0; c < n && opt.fastenersBind; ++c) {
     if (!L.placed[c]) continue;
     std::vector<std::pair<Vec3, Vec3>> axes;
-    const PlacedComponent& P = L.parts[c];
-    for (const auto& f : P.fasteners) {
+    const PlacedComponent& part = L.parts[c];
+    for (const auto& f : part.fasteners) {
       bool held = false;
-      for (size_t q = 0; q < P.mount.pieces.size() && !held; ++q)
-        held = signedDistance(f.tip, P.mountShape(q)) <= opt.tipTolerance;
+      for (size_t q = 0; q < part.mount.pieces.size() && !held; ++q)
+        held = signedDistance(f.tip, part.mountShape(q)) <= opt.tipTolerance;
       if (!held) continue;
       parts[c].bindingFasteners++;
       axes.push_back({f.head, f.dir});
       for (const Vec3& p : {f.head, f.tip})
         for (int k = 0; k < 3; ++k) {
-          std::vector<std::pair<int, double>> terms;
-          addTerms(terms, int(c), p, Vec3::Unit(k), 1.0);
-          lp.addRow(std::move(terms), 0.0, 0.0);
+          LpTerms terms;
+          P.addVelocity(terms, int(c), p, Vec3::Unit(k), 1.0);
+          P.lp.addRow(std::move(terms), 0.0, 0.0);
         }
       if (opt.screwClampsRotation) {
-        std::vector<std::pair<int, double>> terms;
-        for (int k = 0; k < 3; ++k) terms.push_back({slot[c] + 3 + k, f.dir[k]});
-        lp.addRow(std::move(terms), 0.0, 0.0);
+        LpTerms terms;
+        for (int k = 0; k < 3; ++k) terms.push_back({P.slot[c] + 3 + k, f.dir[k]});
+        P.lp.addRow(std::move(terms), 0.0, 0.0);
       }
     }
     // One clamped screw, or two on different lines, leave the part no motion at all.
@@ -317,109 +336,109 @@ ImmobilizationReport analyzeImmobilization(const Device& device, const Design& d
       }
     if (fixedNow) {
       screwedFast[c] = 1;
-      for (int k = 0; k < 6; ++k) lp.colLower[size_t(slot[c] + k)] = lp.colUpper[size_t(slot[c] + k)] = 0.0;
+      for (int k = 0; k < 6; ++k)
+        P.lp.colLower[size_t(P.slot[c] + k)] = P.lp.colUpper[size_t(P.slot[c] + k)] = 0.0;
     }
   }
-  rep.variables = lp.variableCount();
-  rep.constraints = lp.rowCount();
+  return screwedFast;
+}
 
-  auto solver = createLpSolver(lp);
-  if (!solver) {
-    rep.available = false;
-    rep.message = "no LP solver in this build (install coinor-libclp-dev and rebuild)";
-    return rep;
-  }
-  rep.available = true;
-  const double eps = opt.motionEpsilon;
-  auto setMotion = [&](PartMobility& pm, int c, const std::vector<double>& x) {
-    const int s = slot[size_t(c)];
-    pm.translation = Vec3(x[size_t(s)], x[size_t(s + 1)], x[size_t(s + 2)]);
-    pm.rotation = Vec3(x[size_t(s + 3)], x[size_t(s + 4)], x[size_t(s + 5)]) / len;
-  };
-  auto magnitude = [&](int c, const std::vector<double>& x) {
-    double m = 0;
-    for (int k = 0; k < 6; ++k) m = std::max(m, std::abs(x[size_t(slot[size_t(c)] + k)]));
-    return m;
-  };
-  // Global test first (thesis eq. 3.19 and its rank test): maximize the total separation
-  // sum t_k, 0 <= t_k <= 1, B v >= t. Zero separation and a full-rank [B; E] on the free
-  // variables mean no motion at all: every part is held, and no per-part program is needed.
-  bool allHeld = false;
-  {
-    LinearProgram sep = lp;
-    std::vector<double> sobj(size_t(lp.variableCount()), 0.0);
-    for (auto& row : sep.rows)
-      if (row.upper >= kLpInf && row.lower == 0.0) {
-        int t = sep.addVariable(0.0, 1.0);
-        row.terms.push_back({t, -1.0});
-        sobj.push_back(1.0);
-      }
-    sobj.resize(size_t(sep.variableCount()), 0.0);
-    auto ss = createLpSolver(sep);
-    LpSolution r = ss->maximize(sobj);
-    rep.lpSolves++;
-    if (r.status == LpStatus::Optimal && r.objective <= 100 * eps) {
-      std::vector<int> freeCols;
-      for (int j = 0; j < lp.variableCount(); ++j)
-        if (lp.colUpper[size_t(j)] > lp.colLower[size_t(j)]) freeCols.push_back(j);
-      std::vector<int> colOf(size_t(lp.variableCount()), -1);
-      for (size_t j = 0; j < freeCols.size(); ++j) colOf[size_t(freeCols[j])] = int(j);
-      if (freeCols.empty()) {
-        allHeld = true;
-      } else if (size_t(lp.rowCount()) >= freeCols.size()) {
-        Eigen::MatrixXd M = Eigen::MatrixXd::Zero(Eigen::Index(lp.rowCount()), Eigen::Index(freeCols.size()));
-        for (size_t i = 0; i < lp.rows.size(); ++i)
-          for (const auto& [j, a] : lp.rows[i].terms)
-            if (colOf[size_t(j)] >= 0) M(Eigen::Index(i), colOf[size_t(j)]) += a;
-        Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(M.rows(), M.cols());
-        qr.setThreshold(1e-9);
-        qr.compute(M);
-        allHeld = qr.rank() == Eigen::Index(freeCols.size());
-      }
-    } else if (r.status == LpStatus::Optimal) {
-      // A separating motion: every part it moves is movable.
-      std::vector<double> x(r.x.begin(), r.x.begin() + lp.variableCount());
-      for (size_t d = 0; d < n; ++d)
-        if (L.placed[d] && !screwedFast[d] && magnitude(int(d), x) > 100 * eps) {
-          parts[d].movable = true;
-          setMotion(parts[d], int(d), x);
-        }
+// [B; E] restricted to the free variables has full column rank: no motion keeps every contact
+// and every bond exactly (thesis §3.5, the rank test after a zero separation).
+bool fullColumnRank(const LinearProgram& lp) {
+  std::vector<int> freeCols;
+  for (int j = 0; j < lp.variableCount(); ++j)
+    if (lp.colUpper[size_t(j)] > lp.colLower[size_t(j)]) freeCols.push_back(j);
+  if (freeCols.empty()) return true;
+  if (size_t(lp.rowCount()) < freeCols.size()) return false;
+  std::vector<int> colOf(size_t(lp.variableCount()), -1);
+  for (size_t j = 0; j < freeCols.size(); ++j) colOf[size_t(freeCols[j])] = int(j);
+  Eigen::MatrixXd M = Eigen::MatrixXd::Zero(Eigen::Index(lp.rowCount()), Eigen::Index(freeCols.size()));
+  for (size_t i = 0; i < lp.rows.size(); ++i)
+    for (const auto& [j, a] : lp.rows[i].terms)
+      if (colOf[size_t(j)] >= 0) M(Eigen::Index(i), colOf[size_t(j)]) += a;
+  Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(M.rows(), M.cols());
+  qr.setThreshold(1e-9);
+  qr.compute(M);
+  return qr.rank() == Eigen::Index(freeCols.size());
+}
+
+// ---- Global test first (thesis eq. 3.19 and its rank test): maximize the total separation
+// sum t_k, 0 <= t_k <= 1, B v >= t. Zero separation and a full-rank [B; E] on the free variables
+// mean no motion at all: returns true, every part is held and no per-part program is needed. A
+// separating motion marks every part it moves as movable.
+bool globalTestHoldsAll(const TwistProgram& P, const Layout& L, const std::vector<char>& screwedFast,
+                        double eps, std::vector<PartMobility>& parts, ImmobilizationReport& rep) {
+  const LinearProgram& lp = P.lp;
+  LinearProgram sep = lp;
+  std::vector<double> sobj(size_t(lp.variableCount()), 0.0);
+  for (auto& row : sep.rows)
+    if (row.upper >= kLpInf && row.lower == 0.0) {
+      int t = sep.addVariable(0.0, 1.0);
+      row.terms.push_back({t, -1.0});
+      sobj.push_back(1.0);
     }
+  sobj.resize(size_t(sep.variableCount()), 0.0);
+  auto ss = createLpSolver(sep);
+  LpSolution r = ss->maximize(sobj);
+  rep.lpSolves++;
+  if (r.status == LpStatus::Optimal && r.objective <= 100 * eps) return fullColumnRank(lp);
+  if (r.status == LpStatus::Optimal) {
+    std::vector<double> x(r.x.begin(), r.x.begin() + lp.variableCount());
+    for (size_t d = 0; d < L.parts.size(); ++d)
+      if (L.placed[d] && !screwedFast[d] && P.magnitude(int(d), x) > 100 * eps) {
+        parts[d].movable = true;
+        P.setMotion(parts[d], int(d), x);
+      }
   }
-  std::vector<double> obj(size_t(lp.variableCount()), 0.0);
+  return false;
+}
+
+// ---- Per part not yet known to move: maximize each of the 12 signed components of its twist;
+// a positive optimum is a motion, and every other part it clearly moves is movable too.
+void findPartMotions(const Device& device, const TwistProgram& P, LpSolver& solver, const Layout& L,
+                     const std::vector<char>& screwedFast, double eps, std::vector<PartMobility>& parts,
+                     ImmobilizationReport& rep) {
+  const size_t n = L.parts.size();
+  std::vector<double> obj(size_t(P.lp.variableCount()), 0.0);
   for (size_t c = 0; c < n; ++c) {
-    parts[c].component = int(c);
-    if (!L.placed[c] || parts[c].movable || screwedFast[c] || allHeld) continue;
+    if (!L.placed[c] || parts[c].movable || screwedFast[c]) continue;
     for (int k = 0; k < 12 && !parts[c].movable; ++k) {
       std::fill(obj.begin(), obj.end(), 0.0);
-      obj[size_t(slot[c] + k / 2)] = k % 2 ? -1.0 : 1.0;
-      LpSolution s = solver->maximize(obj);
+      obj[size_t(P.slot[c] + k / 2)] = k % 2 ? -1.0 : 1.0;
+      LpSolution s = solver.maximize(obj);
       rep.lpSolves++;
       if (s.status != LpStatus::Optimal) {
         rep.message = "the LP solver failed on " + device.components[c].id;
         continue;
       }
       if (s.objective <= eps) continue;
-      // This motion moves c, and every other part it clearly moves (the others get their own LPs).
       parts[c].movable = true;
-      setMotion(parts[c], int(c), s.x);
+      P.setMotion(parts[c], int(c), s.x);
       for (size_t d = 0; d < n; ++d)
-        if (L.placed[d] && !parts[d].movable && magnitude(int(d), s.x) > 100 * eps) {
+        if (L.placed[d] && !parts[d].movable && P.magnitude(int(d), s.x) > 100 * eps) {
           parts[d].movable = true;
-          setMotion(parts[d], int(d), s.x);
+          P.setMotion(parts[d], int(d), s.x);
         }
     }
   }
-  for (size_t c = 0; c < n; ++c) {
+}
+
+// ---- What each placed part does: held, or its free motion in words and whether it can drop
+// (a downward translation is feasible).
+void describeParts(const TwistProgram& P, LpSolver& solver, const Layout& L, double eps,
+                   std::vector<PartMobility>& parts, ImmobilizationReport& rep) {
+  std::vector<double> obj(size_t(P.lp.variableCount()), 0.0);
+  for (size_t c = 0; c < L.parts.size(); ++c) {
     if (!L.placed[c]) continue;
     PartMobility& pm = parts[c];
     if (pm.movable) {
       std::fill(obj.begin(), obj.end(), 0.0);
-      obj[size_t(slot[c] + 2)] = -1.0;
-      LpSolution s = solver->maximize(obj);
+      obj[size_t(P.slot[c] + 2)] = -1.0;
+      LpSolution s = solver.maximize(obj);
       rep.lpSolves++;
       pm.canDrop = s.status == LpStatus::Optimal && s.objective > eps;
-      const bool rotates = pm.rotation.norm() * len > eps * 10;
+      const bool rotates = pm.rotation.norm() * P.len > eps * 10;
       if (!rotates)
         pm.description = "free to translate along " + fmt(pm.translation.normalized());
       else
@@ -433,6 +452,40 @@ ImmobilizationReport analyzeImmobilization(const Device& device, const Design& d
     }
     rep.parts.push_back(pm);
   }
+}
+
+} // namespace
+
+std::vector<ContactSample> sampleContacts(const Device& device, const Design& design, double tolerance) {
+  return contactsOf(device, place(device, design), tolerance);
+}
+
+ImmobilizationReport analyzeImmobilization(const Device& device, const Design& design,
+                                           const ImmobilizationOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  ImmobilizationReport rep;
+  rep.backend = lpBackendName();
+  const Layout L = place(device, design);
+  rep.contacts = contactsOf(device, L, opt.contactTolerance);
+
+  std::vector<PartMobility> parts(device.components.size());
+  for (size_t c = 0; c < parts.size(); ++c) parts[c].component = int(c);
+  TwistProgram P = twistVariables(device, L);
+  addContactRows(P, rep.contacts, parts);
+  const std::vector<char> screwedFast = addFastenerRows(P, L, opt, parts);
+  rep.variables = P.lp.variableCount();
+  rep.constraints = P.lp.rowCount();
+
+  auto solver = createLpSolver(P.lp);
+  if (!solver) {
+    rep.available = false;
+    rep.message = "no LP solver in this build (install coinor-libclp-dev and rebuild)";
+    return rep;
+  }
+  rep.available = true;
+  if (!globalTestHoldsAll(P, L, screwedFast, opt.motionEpsilon, parts, rep))
+    findPartMotions(device, P, *solver, L, screwedFast, opt.motionEpsilon, parts, rep);
+  describeParts(P, *solver, L, opt.motionEpsilon, parts, rep);
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;
 }

@@ -201,16 +201,24 @@ bool meet(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& r, Vec3& x) {
   return true;
 }
 
-} // namespace
+// What every stage of the export reads: the device, its enclosure's faces and wall thickness, and
+// the parts where the design puts them (the bosses must stay clear of them).
+struct ExportContext {
+  const Device& device;
+  const ExportOptions& opt;
+  const Enclosure& enc;
+  const std::vector<EnclosureFace>& faces;
+  double t;                           // wall thickness
+  Aabb hb;                            // the hull's bounds
+  Halfspaces hullH;                   // the hull, as halfspaces
+  std::vector<PlacedComponent> parts; // per component
+};
 
-Result<ExportResult> buildPrintable(const Device& device, const Design& design, const ExportOptions& opt) {
-  auto t0 = std::chrono::steady_clock::now();
-  const Enclosure& enc = device.enclosure;
-  const auto& faces = enc.faces();
-  const double t = enc.wallThickness();
+// ---- The design must place every component once, with an axis rotation; the options must make
+// sense. Returns the placement of each component.
+Result<std::vector<const Placement*>> checkedPlacements(const Device& device, const Design& design,
+                                                        const ExportOptions& opt) {
   const size_t nc = device.components.size();
-
-  // ---- The design must place every component once, with an axis rotation.
   std::vector<const Placement*> placed(nc, nullptr);
   for (const auto& p : design.placements) {
     if (p.component < 0 || size_t(p.component) >= nc)
@@ -235,11 +243,13 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
     return Status::badInput("export: the pilot factor must be in (0, 1)");
   if (!(opt.portClearance >= 0)) return Status::badInput("export: the port clearance must not be negative");
   if (opt.holeSegments < 6) return Status::badInput("export: holes need at least 6 segments");
+  return placed;
+}
 
-  ExportResult res;
-  const Aabb hb = enc.bounds();
-
-  // ---- Lids: the face each of the device's lids names (in the device's order).
+// ---- Lids: the face each of the device's lids names (in the device's order), -1 for none or for
+// a face an earlier lid already names.
+std::vector<int> lidFaces(const Enclosure& enc, std::vector<std::string>& warnings) {
+  const auto& faces = enc.faces();
   std::vector<int> lidFace(enc.lidNormals().size(), -1);
   for (size_t i = 0; i < lidFace.size(); ++i) {
     Vec3 u = enc.lidNormals()[i].normalized();
@@ -251,243 +261,291 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
       }
     for (size_t j = 0; j < i; ++j)
       if (lidFace[j] == lidFace[i]) {
-        res.warnings.push_back("lids[" + std::to_string(i) + "] names the same face as lids[" +
-                               std::to_string(j) + "]; one plate is exported for both");
+        warnings.push_back("lids[" + std::to_string(i) + "] names the same face as lids[" +
+                           std::to_string(j) + "]; one plate is exported for both");
         lidFace[i] = -1;
       }
   }
+  return lidFace;
+}
 
-  Halfspaces hullH;
-  for (const auto& f : faces) hullH.add(f.normal, f.offset);
-  // The hollow: the inner volume, open through every lid face.
+// The enclosure starts as the whole hull (its given points, exactly) less the hollow: the inner
+// volume, open through every lid face. The lid plates are cut off last, so that the rim is made by
+// one plane only (no nearly coincident faces, see docs/export.md).
+Result<BodyPlan> enclosureBody(const ExportContext& x) {
   Halfspaces hollowH;
-  for (const auto& f : faces) hollowH.add(f.normal, f.isLid ? f.offset + 1.0 : f.offset - t);
+  for (const auto& f : x.faces) hollowH.add(f.normal, f.isLid ? f.offset + 1.0 : f.offset - x.t);
   auto hollow = solidOf(hollowH);
   if (!hollow) return Status::badInput("enclosure: no inner volume");
-
-  // The enclosure starts as the whole hull (its given points, exactly); the lid plates are cut
-  // off last, so that the rim is made by one plane only (no nearly coincident faces, see
-  // docs/export.md).
   BodyPlan encl;
   encl.body.name = "enclosure";
-  encl.body.start = ExportOperand{"the hull", enc.hull(), -1};
+  encl.body.start = ExportOperand{"the hull", x.enc.hull(), -1};
   encl.body.hollow.push_back(ExportOperand{"the inner volume, open at the lids", *hollow, -1});
-  std::vector<ExportOperand> lidCutters;
-  if (enc.mainLid() >= 0)
-    encl.body.printRotation = rotationTaking(faces[size_t(enc.mainLid())].normal, Vec3(0, 0, 1));
+  if (x.enc.mainLid() >= 0)
+    encl.body.printRotation = rotationTaking(x.faces[size_t(x.enc.mainLid())].normal, Vec3(0, 0, 1));
+  return encl;
+}
 
-  std::vector<BodyPlan> lids;
-  std::vector<int> lidOfPlan;
+// One plate per lid face: the hull's slab within a wall thickness of that face.
+struct LidPlates {
+  std::vector<BodyPlan> plans;
+  std::vector<int> lidOfPlan;         // the device lid of plans[i]
+  std::vector<ExportOperand> cutters; // the room of each plate, cut off the enclosure at the end
+};
+
+LidPlates lidPlates(const ExportContext& x, const std::vector<int>& lidFace,
+                    std::vector<std::string>& warnings) {
+  LidPlates out;
   for (size_t i = 0; i < lidFace.size(); ++i) {
     int f = lidFace[i];
     if (f < 0) continue;
-    Halfspaces h = hullH;
-    h.add(-faces[size_t(f)].normal, -(faces[size_t(f)].offset - t));
+    const EnclosureFace& face = x.faces[size_t(f)];
+    Halfspaces h = x.hullH;
+    h.add(-face.normal, -(face.offset - x.t));
     for (size_t j = 0; j < i; ++j) // an edge shared with an earlier lid belongs to that lid
-      if (lidFace[j] >= 0) h.add(faces[size_t(lidFace[j])].normal, faces[size_t(lidFace[j])].offset - t);
+      if (lidFace[j] >= 0)
+        h.add(x.faces[size_t(lidFace[j])].normal, x.faces[size_t(lidFace[j])].offset - x.t);
     auto slab = solidOf(h);
     if (!slab) {
-      res.warnings.push_back("lids[" + std::to_string(i) + "] leaves no plate (covered by an earlier lid)");
+      warnings.push_back("lids[" + std::to_string(i) + "] leaves no plate (covered by an earlier lid)");
       continue;
     }
-    Halfspaces cut = boxPlanes(hb.inflated(5.0));
-    cut.add(-faces[size_t(f)].normal, -(faces[size_t(f)].offset - t));
+    Halfspaces cut = boxPlanes(x.hb.inflated(5.0));
+    cut.add(-face.normal, -(face.offset - x.t));
     if (auto c = solidOf(cut))
-      lidCutters.push_back(ExportOperand{"the room of lids[" + std::to_string(i) + "]", *c, -1});
+      out.cutters.push_back(ExportOperand{"the room of lids[" + std::to_string(i) + "]", *c, -1});
     BodyPlan lp;
     lp.body.name = "lid_" + std::to_string(i);
     lp.body.start = ExportOperand{"the plate of lids[" + std::to_string(i) + "]", *slab, -1};
-    lp.body.printRotation = rotationTaking(faces[size_t(f)].normal, Vec3(0, 0, -1));
-    lids.push_back(std::move(lp));
-    lidOfPlan.push_back(int(i));
+    lp.body.printRotation = rotationTaking(face.normal, Vec3(0, 0, -1));
+    out.plans.push_back(std::move(lp));
+    out.lidOfPlan.push_back(int(i));
   }
+  return out;
+}
 
-  // ---- The placed parts (for the bosses' collision tests).
-  std::vector<PlacedComponent> parts(nc);
-  for (size_t c = 0; c < nc; ++c) {
+// ---- The placed parts (for the bosses' collision tests).
+std::vector<PlacedComponent> placedParts(const Device& device, const std::vector<const Placement*>& placed) {
+  std::vector<PlacedComponent> parts(placed.size());
+  for (size_t c = 0; c < placed.size(); ++c) {
     const Placement& p = *placed[c];
     std::vector<Vec3> path = p.path;
     if (path.empty() || (path.back() - p.position).norm() > 1e-9) path.push_back(p.position);
     placeComponent(device, int(c), p.position, p.rotation, path, ComponentMount{}, parts[c]);
   }
+  return parts;
+}
 
-  // ---- Mount pieces, grown by fuseOverlap (so that touching pieces overlap and fuse, rather than
-  // meet along an edge) and clipped to the hull.
-  for (size_t c = 0; c < nc; ++c) {
-    const Component& comp = device.components[c];
+// ---- Mount pieces, grown by fuseOverlap (so that touching pieces overlap and fuse, rather than
+// meet along an edge) and clipped to the hull.
+void addMountPieces(const ExportContext& x, const Design& design, BodyPlan& encl,
+                    std::vector<std::string>& warnings) {
+  for (size_t c = 0; c < x.device.components.size(); ++c) {
+    const Component& comp = x.device.components[c];
     const auto& pieces = c < design.mounts.size() ? design.mounts[c].pieces : std::vector<MountPiece>{};
     if (comp.mount && pieces.empty())
-      res.warnings.push_back("component " + quoted(device, int(c)) +
-                             " needs a mount but the design has none");
+      warnings.push_back("component " + quoted(x.device, int(c)) + " needs a mount but the design has none");
     for (size_t k = 0; k < pieces.size(); ++k) {
       Halfspaces h = planesOf(pieces[k].solid);
       for (auto& d : h.d) d += kFuseOverlap;
-      h.add(hullH);
-      std::string what = "mount of " + quoted(device, int(c)) + " piece " + std::to_string(k + 1);
+      h.add(x.hullH);
+      std::string what = "mount of " + quoted(x.device, int(c)) + " piece " + std::to_string(k + 1);
       auto s = solidOf(h);
       if (!s) {
-        res.warnings.push_back(what + " lies outside the enclosure; left out");
+        warnings.push_back(what + " lies outside the enclosure; left out");
         continue;
       }
       if (s->volume < 0.999 * pieces[k].solid.volume())
-        res.warnings.push_back(what + " leaves the enclosure; clipped");
+        warnings.push_back(what + " leaves the enclosure; clipped");
       encl.body.added.push_back(ExportOperand{what, std::move(*s), int(c)});
     }
   }
+}
 
-  // ---- Pilot holes for the part screws: from the head down to the tip.
-  for (size_t c = 0; c < nc; ++c) {
-    const PlacedComponent& pc = parts[c];
+// ---- Pilot holes for the part screws: from the head down to the tip (and pilotExtraDepth
+// further, as far as the inner volume allows).
+void addPilotHoles(const ExportContext& x, BodyPlan& encl) {
+  for (size_t c = 0; c < x.parts.size(); ++c) {
+    const PlacedComponent& pc = x.parts[c];
     for (size_t k = 0; k < pc.fasteners.size(); ++k) {
       const PlacedFastener& f = pc.fasteners[k];
-      double extra = opt.pilotExtraDepth;
-      for (size_t g = 0; g < faces.size() && extra > 0; ++g) { // keep the bottom in the inner volume
-        double nu = faces[g].normal.dot(f.dir);
+      double extra = x.opt.pilotExtraDepth;
+      for (size_t g = 0; g < x.faces.size() && extra > 0; ++g) { // keep the bottom in the inner volume
+        double nu = x.faces[g].normal.dot(f.dir);
         if (nu > 1e-12)
-          extra = std::min(extra, (enc.innerOffset(g) - f.radius - faces[g].normal.dot(f.tip)) / nu);
+          extra = std::min(extra, (x.enc.innerOffset(g) - f.radius - x.faces[g].normal.dot(f.tip)) / nu);
       }
       extra = std::max(0.0, extra);
-      auto hole = roundPrism(f.head, f.tip + extra * f.dir, opt.pilotFactor * f.radius, opt.holeSegments);
+      auto hole = roundPrism(f.head, f.tip + extra * f.dir, x.opt.pilotFactor * f.radius, x.opt.holeSegments);
       if (!hole) continue;
       encl.body.removed.push_back(
-          ExportOperand{"pilot hole of " + quoted(device, int(c)) + " screw " + std::to_string(k + 1),
+          ExportOperand{"pilot hole of " + quoted(x.device, int(c)) + " screw " + std::to_string(k + 1),
                         std::move(*hole), int(c)});
     }
   }
+}
 
-  // ---- Port openings: every port box crossing a wall (solid or lid) gets a clearance hole
-  // through that wall, along the world axis closest to the wall's normal.
+// ---- Port openings: every port box crossing a wall (solid or lid) gets a clearance hole
+// through that wall, along the world axis closest to the wall's normal.
+std::vector<ExportOperand> portOpenings(const ExportContext& x) {
   std::vector<ExportOperand> openings;
-  for (size_t c = 0; c < nc; ++c) {
-    const PlacedComponent& pc = parts[c];
+  for (size_t c = 0; c < x.parts.size(); ++c) {
+    const PlacedComponent& pc = x.parts[c];
     for (size_t b = 0; b < pc.boxes.size(); ++b) {
       if (!pc.isPort[b]) continue;
       const Aabb& box = pc.boxes[b];
-      for (size_t g = 0; g < faces.size(); ++g) {
-        const Vec3& n = faces[g].normal;
+      for (size_t g = 0; g < x.faces.size(); ++g) {
+        const Vec3& n = x.faces[g].normal;
         // Crossing: the box (less the checker's 0.05 mm of touching) enters the wall's slab.
         Halfspaces cross = boxPlanes(box.inflated(-0.05));
-        cross.add(hullH);
-        cross.add(-n, -(faces[g].offset - t));
+        cross.add(x.hullH);
+        cross.add(-n, -(x.faces[g].offset - x.t));
         if (!solidOf(cross)) continue;
         int axis = 0;
         for (int a = 1; a < 3; ++a)
           if (std::abs(n[a]) > std::abs(n[axis])) axis = a;
-        Aabb hole = box.inflated(opt.portClearance);
+        Aabb hole = box.inflated(x.opt.portClearance);
         if (n[axis] > 0)
-          hole.hi[axis] = std::max(hole.hi[axis], hb.hi[axis] + 2.0);
+          hole.hi[axis] = std::max(hole.hi[axis], x.hb.hi[axis] + 2.0);
         else
-          hole.lo[axis] = std::min(hole.lo[axis], hb.lo[axis] - 2.0);
+          hole.lo[axis] = std::min(hole.lo[axis], x.hb.lo[axis] - 2.0);
         Halfspaces h = boxPlanes(hole);
-        h.add(-n, -(faces[g].offset - t - opt.portClearance)); // the wall only: mounts inside stay
+        h.add(-n, -(x.faces[g].offset - x.t - x.opt.portClearance)); // the wall only: mounts inside stay
         auto s = solidOf(h);
         if (!s) continue;
-        std::string what = "opening for " + quoted(device, int(c)) + " port box " + std::to_string(b + 1) +
-                           (faces[g].isLid ? " (in a lid)" : "");
+        std::string what = "opening for " + quoted(x.device, int(c)) + " port box " + std::to_string(b + 1) +
+                           (x.faces[g].isLid ? " (in a lid)" : "");
         openings.push_back(ExportOperand{what, std::move(*s), int(c)});
       }
     }
   }
+  return openings;
+}
 
-  // ---- Lid bosses: in each corner of a lid opening between two solid walls, a column hanging
-  // from the rim, as long as the parts, their paths and their screws leave room for.
-  const double bite = std::min(1.0, 0.5 * t);
-  for (size_t li = 0; li < lids.size(); ++li) {
-    const int lidIdx = lidOfPlan[li];
+// ---- Lid bosses: in each corner of a lid opening between two solid walls, a column hanging
+// from the rim, as long as the parts, their paths and their screws leave room for.
+
+// A corner of a lid's opening, in the lid plane: the two walls' inward directions m and their
+// lines m . x = q at the rim, and the boss axis where it meets the rim.
+struct RimCorner {
+  Vec3 m[2];
+  double q[2];
+  Vec3 axisTop;
+};
+
+// The corners of lid face f's opening between two solid (not lid) walls, rim at n . x = top.
+std::vector<RimCorner> rimCorners(const ExportContext& x, int f, double top) {
+  const Vec3 n = x.faces[size_t(f)].normal;
+  // The opening's outline: a thin slice of the hollow just below the rim.
+  Halfspaces slice;
+  for (size_t g = 0; g < x.faces.size(); ++g)
+    if (int(g) != f) slice.add(x.faces[g].normal, x.faces[g].offset - x.t);
+  slice.add(n, top);
+  slice.add(-n, -(top - 1.0));
+  auto sl = solidOf(slice);
+  if (!sl) return {};
+  std::vector<RimCorner> corners;
+  const double eps = 1e-6 * (1.0 + x.enc.diameter());
+  for (const Vec3& v : sl->vertices) {
+    if (std::abs(n.dot(v) - top) > eps) continue;
+    std::vector<int> active;
+    for (size_t g = 0; g < x.faces.size(); ++g)
+      if (int(g) != f && std::abs(x.faces[g].normal.dot(v) - (x.faces[g].offset - x.t)) < eps)
+        active.push_back(int(g));
+    if (active.size() != 2 || x.faces[size_t(active[0])].isLid || x.faces[size_t(active[1])].isLid) continue;
+    // The walls' directions within the lid plane, and their lines at the rim.
+    RimCorner k;
+    bool okm = true;
+    for (int s = 0; s < 2; ++s) {
+      const EnclosureFace& w = x.faces[size_t(active[size_t(s)])];
+      Vec3 p = w.normal - w.normal.dot(n) * n;
+      double len = p.norm();
+      if (len < 1e-6) okm = false;
+      k.m[s] = p / len;
+      k.q[s] = (w.offset - x.t - w.normal.dot(n) * top) / len;
+    }
+    if (!okm) continue;
+    const double w = x.opt.bossWidth;
+    if (!meet(k.m[0], k.m[1], n, Vec3(k.q[0] - 0.5 * w, k.q[1] - 0.5 * w, top), k.axisTop)) continue;
+    corners.push_back(k);
+  }
+  return corners;
+}
+
+// Nothing placed (a part's boxes, its path's sweeps, its screws' sweeps) overlaps the boss.
+bool bossIsClear(const ExportContext& x, const Shape& boss) {
+  for (const PlacedComponent& pc : x.parts) {
+    for (size_t b = 0; b < pc.boxes.size(); ++b)
+      if (overlapsBeyond(boss, pc.boxShape(b), 0.05)) return false;
+    for (const auto& sw : pc.sweeps)
+      if (overlapsBeyond(boss, sw, 0.05)) return false;
+    for (const auto& pf : pc.fasteners)
+      if (overlapsBeyond(boss, pf.sweep, 0.05)) return false;
+  }
+  return true;
+}
+
+// A boss at one corner with its screw holes: the longest of bossLengths that is clear.
+struct CornerBoss {
+  ConvexHull boss, pilot, through; // the column, its pilot hole, the lid's through hole
+  double length = 0.0, pilotDepth = 0.0;
+};
+
+std::optional<CornerBoss> fitCornerBoss(const ExportContext& x, const RimCorner& k, const Vec3& n,
+                                        double top) {
+  const double bite = std::min(1.0, 0.5 * x.t);
+  const double w = x.opt.bossWidth;
+  for (double L : x.opt.bossLengths) {
+    Halfspaces h = x.hullH; // the top reaches into the lid's room, which is cut off at the end
+    for (int s = 0; s < 2; ++s) {
+      h.add(k.m[s], k.q[s] + bite);
+      h.add(-k.m[s], -(k.q[s] - w));
+    }
+    h.add(n, top + 0.5);
+    h.add(-n, -(top - L));
+    Vec3 hint = k.axisTop - 0.5 * L * n;
+    auto boss = solidOf(h, &hint);
+    if (!boss) continue;
+    auto poly = Polytope::fromPoints(boss->vertices);
+    if (!poly || !bossIsClear(x, Shape::makePolytope(*poly))) continue;
+    const double pilotDepth = L - 1.0;
+    auto pilot = roundPrism(k.axisTop + 1.0 * n, k.axisTop - pilotDepth * n,
+                            x.opt.pilotFactor * x.opt.lidScrewRadius, x.opt.holeSegments);
+    auto through = roundPrism(k.axisTop + (x.t + 1.0) * n, k.axisTop - 1.0 * n,
+                              x.opt.lidScrewRadius + x.opt.lidHoleClearance, x.opt.holeSegments);
+    if (!pilot || !through) continue;
+    return CornerBoss{std::move(*boss), std::move(*pilot), std::move(*through), L, pilotDepth};
+  }
+  return std::nullopt;
+}
+
+void addLidBosses(const ExportContext& x, const std::vector<int>& lidFace, LidPlates& lids, BodyPlan& encl,
+                  ExportResult& res) {
+  for (size_t li = 0; li < lids.plans.size(); ++li) {
+    const int lidIdx = lids.lidOfPlan[li];
     const int f = lidFace[size_t(lidIdx)];
-    const Vec3 n = faces[size_t(f)].normal;
-    const double top = faces[size_t(f)].offset - t; // the rim: where the lid rests
-    // The opening's outline: a thin slice of the hollow just below the rim.
-    Halfspaces slice;
-    for (size_t g = 0; g < faces.size(); ++g)
-      if (int(g) != f) slice.add(faces[g].normal, faces[g].offset - t);
-    slice.add(n, top);
-    slice.add(-n, -(top - 1.0));
-    auto sl = solidOf(slice);
-    if (!sl) continue;
-    const double eps = 1e-6 * (1.0 + enc.diameter());
+    const Vec3 n = x.faces[size_t(f)].normal;
+    const double top = x.faces[size_t(f)].offset - x.t; // the rim: where the lid rests
     int made = 0;
-    for (const Vec3& v : sl->vertices) {
-      if (std::abs(n.dot(v) - top) > eps) continue;
-      std::vector<int> active;
-      for (size_t g = 0; g < faces.size(); ++g)
-        if (int(g) != f && std::abs(faces[g].normal.dot(v) - (faces[g].offset - t)) < eps)
-          active.push_back(int(g));
-      if (active.size() != 2 || faces[size_t(active[0])].isLid || faces[size_t(active[1])].isLid) continue;
-      // The walls' directions within the lid plane, and their lines at the rim.
-      Vec3 m[2];
-      double q[2];
-      bool okm = true;
-      for (int s = 0; s < 2; ++s) {
-        const EnclosureFace& w = faces[size_t(active[size_t(s)])];
-        Vec3 p = w.normal - w.normal.dot(n) * n;
-        double len = p.norm();
-        if (len < 1e-6) okm = false;
-        m[s] = p / len;
-        q[s] = (w.offset - t - w.normal.dot(n) * top) / len;
-      }
-      if (!okm) continue;
-      const double w = opt.bossWidth;
-      Vec3 axisTop;
-      if (!meet(m[0], m[1], n, Vec3(q[0] - 0.5 * w, q[1] - 0.5 * w, top), axisTop)) continue;
-      for (double L : opt.bossLengths) {
-        Halfspaces h = hullH; // the top reaches into the lid's room, which is cut off at the end
-        for (int s = 0; s < 2; ++s) {
-          h.add(m[s], q[s] + bite);
-          h.add(-m[s], -(q[s] - w));
-        }
-        h.add(n, top + 0.5);
-        h.add(-n, -(top - L));
-        Vec3 hint = axisTop - 0.5 * L * n;
-        auto boss = solidOf(h, &hint);
-        if (!boss) continue;
-        auto poly = Polytope::fromPoints(boss->vertices);
-        if (!poly) continue;
-        Shape bs = Shape::makePolytope(*poly);
-        bool clear = true;
-        for (size_t c = 0; c < nc && clear; ++c) {
-          const PlacedComponent& pc = parts[c];
-          for (size_t b = 0; b < pc.boxes.size() && clear; ++b)
-            clear = !overlapsBeyond(bs, pc.boxShape(b), 0.05);
-          for (const auto& sw : pc.sweeps)
-            if (clear) clear = !overlapsBeyond(bs, sw, 0.05);
-          for (const auto& pf : pc.fasteners)
-            if (clear) clear = !overlapsBeyond(bs, pf.sweep, 0.05);
-        }
-        if (!clear) continue;
-        double pilotDepth = L - 1.0;
-        auto pilot = roundPrism(axisTop + 1.0 * n, axisTop - pilotDepth * n,
-                                opt.pilotFactor * opt.lidScrewRadius, opt.holeSegments);
-        auto through = roundPrism(axisTop + (t + 1.0) * n, axisTop - 1.0 * n,
-                                  opt.lidScrewRadius + opt.lidHoleClearance, opt.holeSegments);
-        if (!pilot || !through) continue;
-        std::string tag = "lid_" + std::to_string(lidIdx) + " screw " + std::to_string(made + 1);
-        encl.body.added.push_back(ExportOperand{"boss for " + tag, std::move(*boss), -1});
-        encl.body.removed.push_back(ExportOperand{"pilot hole for " + tag, std::move(*pilot), -1});
-        lids[li].body.removed.push_back(ExportOperand{"hole for " + tag, std::move(*through), -1});
-        res.lidScrews.push_back(LidScrew{lidIdx, axisTop, -n, L, pilotDepth});
-        ++made;
-        break;
-      }
+    for (const RimCorner& k : rimCorners(x, f, top)) {
+      auto b = fitCornerBoss(x, k, n, top);
+      if (!b) continue;
+      std::string tag = "lid_" + std::to_string(lidIdx) + " screw " + std::to_string(made + 1);
+      encl.body.added.push_back(ExportOperand{"boss for " + tag, std::move(b->boss), -1});
+      encl.body.removed.push_back(ExportOperand{"pilot hole for " + tag, std::move(b->pilot), -1});
+      lids.plans[li].body.removed.push_back(ExportOperand{"hole for " + tag, std::move(b->through), -1});
+      res.lidScrews.push_back(LidScrew{lidIdx, k.axisTop, -n, b->length, b->pilotDepth});
+      ++made;
     }
     if (made == 0)
       res.warnings.push_back("lid_" + std::to_string(lidIdx) +
                              ": no corner has room for a screw boss; hold the lid with tape or glue");
   }
+}
 
-  // Openings go into every body they cut (a port by a lid edge cuts the lid and the wall).
-  for (auto& o : openings) {
-    if (overlapVolume(o.solid, enc.hull()) > 1e-6) encl.body.removed.push_back(o);
-    for (auto& lp : lids)
-      if (overlapVolume(o.solid, lp.body.start.solid) > 1e-6) lp.body.removed.push_back(o);
-  }
-
-  for (auto& c : lidCutters) encl.body.removed.push_back(std::move(c));
-
-  // ---- The booleans.
-  std::vector<BodyPlan> plans;
-  plans.push_back(std::move(encl));
-  for (auto& lp : lids) plans.push_back(std::move(lp));
+// ---- The booleans: each body's steps in order, cancellable between steps, then rounded to the
+// STL's floats.
+Status evaluateBodies(std::vector<BodyPlan>& plans, const ExportOptions& opt, ExportResult& res) {
   size_t total = 0;
   for (auto& p : plans) {
     planSteps(p, opt.batchDisjoint);
@@ -520,6 +578,43 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
     res.bodies.push_back(std::move(p.body));
   }
   report("done");
+  return Status::ok();
+}
+
+} // namespace
+
+Result<ExportResult> buildPrintable(const Device& device, const Design& design, const ExportOptions& opt) {
+  auto t0 = std::chrono::steady_clock::now();
+  auto placed = checkedPlacements(device, design, opt);
+  if (!placed) return placed.status();
+
+  ExportResult res;
+  const Enclosure& enc = device.enclosure;
+  ExportContext x{device, opt, enc, enc.faces(), enc.wallThickness(), enc.bounds(), {}, {}};
+  for (const auto& f : x.faces) x.hullH.add(f.normal, f.offset);
+  const std::vector<int> lidFace = lidFaces(enc, res.warnings);
+  auto enclosure = enclosureBody(x);
+  if (!enclosure) return enclosure.status();
+  BodyPlan& encl = enclosure.value();
+  LidPlates lids = lidPlates(x, lidFace, res.warnings);
+  x.parts = placedParts(device, placed.value());
+
+  addMountPieces(x, design, encl, res.warnings);
+  addPilotHoles(x, encl);
+  std::vector<ExportOperand> openings = portOpenings(x);
+  addLidBosses(x, lidFace, lids, encl, res);
+  // Openings go into every body they cut (a port by a lid edge cuts the lid and the wall).
+  for (auto& o : openings) {
+    if (overlapVolume(o.solid, enc.hull()) > 1e-6) encl.body.removed.push_back(o);
+    for (auto& lp : lids.plans)
+      if (overlapVolume(o.solid, lp.body.start.solid) > 1e-6) lp.body.removed.push_back(o);
+  }
+  for (auto& c : lids.cutters) encl.body.removed.push_back(std::move(c));
+
+  std::vector<BodyPlan> plans;
+  plans.push_back(std::move(encl));
+  for (auto& lp : lids.plans) plans.push_back(std::move(lp));
+  if (Status s = evaluateBodies(plans, opt, res); !s) return s;
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }

@@ -194,34 +194,43 @@ void writeTrace(const std::string& path, const AppState& st, const PanelContext&
   }
 }
 
-} // namespace
+// A file dropped on the window as the enclosure (an STL/glTF mesh, or an enclosure JSON file).
+PartInfo enclosureFromFile(const std::string& path) {
+  PartInfo part;
+  part.kind = PartKind::Enclosure;
+  part.path = path;
+  part.name = fs::path(path).stem().string();
+  return part;
+}
 
-int runGui(const GuiOptions& opt) {
-  const bool shot = !opt.screenshotPath.empty();
-  WindowOptions wo;
-  wo.width = opt.width;
-  wo.height = opt.height;
-  wo.vsync = !shot;
-  auto win = Window::create(wo);
-  if (!win) {
-    std::fprintf(stderr, "mountwise gui: %s\n", win.message().c_str());
-    return 1;
+// Files dropped onto the window: a mesh becomes the enclosure, a device or design file is opened,
+// an enclosure file replaces the enclosure.
+void openDroppedFiles(AppState& state, const DocumentServices& services,
+                      const std::vector<std::string>& paths, bool recover) {
+  for (const std::string& p : paths) {
+    if (isMeshPath(p)) {
+      dropPart(state, services, enclosureFromFile(p), glm::vec3(0.0f));
+    } else if (auto doc = openDocument(p)) {
+      state.document = std::move(doc).value();
+      state.history.clear();
+      state.selection.clear();
+      state.planNotice = PlanNotice{};
+      refreshScene(state, services);
+      frameScene(state);
+      state.setStatus("Opened " + p);
+      offerRecovery(state, recover);
+    } else if (loadEnclosure(p)) {
+      dropPart(state, services, enclosureFromFile(p), glm::vec3(0.0f));
+    } else {
+      state.setStatus("Cannot open " + p + ": " + doc.message(), true);
+    }
   }
-  Window& window = win.value();
-  const float uiScale = window.contentScale();
-  auto layer = ImGuiLayer::create(window.handle(), uiScale);
-  if (!layer) {
-    std::fprintf(stderr, "mountwise gui: %s\n", layer.message().c_str());
-    return 1;
-  }
-  auto viewR = WorkspaceView::create();
-  if (!viewR) {
-    std::fprintf(stderr, "mountwise gui: %s\n", viewR.message().c_str());
-    return 1;
-  }
-  std::unique_ptr<WorkspaceView> view = std::move(viewR).value();
+}
 
-  DocumentServices services = defaultServices();
+// The application state before the first frame: worker options, the parts library, the document
+// (the example, a file, or a recovered autosave) framed in the window's workspace, the script.
+std::unique_ptr<AppState> startState(const GuiOptions& opt, const DocumentServices& services,
+                                     const Window& window, float uiScale) {
   auto st = std::make_unique<AppState>();
   AppState& state = *st;
   state.runner.options.threads =
@@ -236,9 +245,180 @@ int runGui(const GuiOptions& opt) {
   state.camera.setViewport(first.workspace.w, first.workspace.h);
   if (state.document) frameScene(state);
   applyScript(state, opt);
-
   state.autosaveClock.lastWrite =
       std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+  return st;
+}
+
+// ---- Panels: drawn in this order (later ones on top), then what they asked for is applied.
+void drawPanels(PanelContext& ctx) {
+  drawToolPanel(ctx);
+  drawPartsPanel(ctx);
+  drawStatusBar(ctx);
+  drawWorkspaceOverlay(ctx);
+  drawAutomaticPanel(ctx);
+  drawAnimationPanel(ctx);
+  drawExportPanel(ctx);
+  drawInsertionMapPanel(ctx);
+  drawDialogs(ctx);
+  collectShortcuts(ctx);
+}
+
+void applyPanelRequests(AppState& state, const DocumentServices& services, const PanelContext& ctx) {
+  for (Action a : ctx.actions) apply(state, services, a);
+  if (ctx.drop && size_t(ctx.drop->part) < state.library.parts.size()) {
+    const PartInfo part = state.library.parts[size_t(ctx.drop->part)];
+    dropPart(state, services, part, dropPoint(state, ctx.layout.workspace, ctx.drop->pos));
+  }
+  if (ctx.rescanLibrary) {
+    state.library = loadPartLibrary(state.library.assetsDir);
+    addBuiltinEnclosures(state.library);
+    state.setStatus("Parts library: " + std::to_string(state.library.parts.size()) + " parts");
+  }
+}
+
+// ---- Pointer gestures on the workspace, from ImGui's view of the mouse.
+PointerState pointerFromImGui() {
+  const ImGuiIO& io = ImGui::GetIO();
+  PointerState ptr;
+  ptr.pos = glm::vec2(io.MousePos.x, io.MousePos.y);
+  ptr.delta = glm::vec2(io.MouseDelta.x, io.MouseDelta.y);
+  if (!ImGui::IsMousePosValid()) ptr.delta = glm::vec2(0.0f);
+  for (int b = 0; b < 3; ++b) {
+    ptr.down[b] = io.MouseDown[b];
+    ptr.pressed[b] = ImGui::IsMouseClicked(b);
+    ptr.released[b] = ImGui::IsMouseReleased(b);
+  }
+  ptr.wheel = io.MouseWheel;
+  ptr.shift = io.KeyShift;
+  ptr.captured = io.WantCaptureMouse || ImGui::GetDragDropPayload() != nullptr;
+  return ptr;
+}
+
+// ---- Draw: clear the window, the 3-D workspace, then ImGui on top.
+void drawFrame(Window& window, WorkspaceView& view, ImGuiLayer& layer, AppState& state,
+               const Layout& layout) {
+  const glm::ivec2 fb = window.framebufferSize();
+  const glm::vec2 winSize = window.windowSize();
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fb.x, fb.y);
+  glClearColor(0.118f, 0.126f, 0.141f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT);
+  const float pxScale = winSize.x > 0 ? float(fb.x) / winSize.x : 1.0f;
+  if (Status s = view.render(state, layout.workspace, pxScale, fb.y); !s)
+    std::fprintf(stderr, "mountwise gui: %s\n", s.message().c_str());
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, fb.x, fb.y);
+  layer.endFrame();
+}
+
+// --bench-frames with --auto: the bench measures frames with the optimizer at work, so it starts
+// it again from the initial state when it finishes.
+void restartAutomaticForBench(AppState& state, const DocumentServices& services, FrameBench& bench) {
+  stopAutomatic(state, false);
+  if (state.document && state.document->device) state.document->state = initialState(*state.document->device);
+  documentChanged(state);
+  apply(state, services, Action::Automatic);
+  ++bench.restarts;
+}
+
+// ---- --screenshot: the PNG of the whole window, once nothing it should show is still computing
+// (the optimizer with --auto, the export, the insertion map, the rattle check; bounded) and
+// panels that just appeared have settled their size. Returns false to keep going, else sets
+// `exitCode`.
+bool screenshotTaken(Window& window, AppState& state, const GuiOptions& opt, double waitedSeconds,
+                     int& exitCode) {
+  const bool waiting =
+      (opt.automatic && state.runner.active()) || backgroundBusy(state) || state.framesOwed > 0;
+  if (waiting && waitedSeconds < 600.0) return false;
+  if (!opt.exportPreview.empty() && !state.preview.active) {
+    std::fprintf(stderr, "mountwise gui: --export-preview: no preview (%s)\n", state.status.c_str());
+    exitCode = 1;
+  }
+  const glm::ivec2 fb = window.framebufferSize();
+  std::vector<uint8_t> rgba;
+  Status s = render::readWindowPixels(0, 0, fb.x, fb.y, rgba);
+  if (s) s = render::writePng(opt.screenshotPath, fb.x, fb.y, rgba);
+  if (!s) {
+    std::fprintf(stderr, "mountwise gui: %s\n", s.message().c_str());
+    exitCode = 1;
+  } else {
+    std::printf("wrote %s (%dx%d)\n", opt.screenshotPath.c_str(), fb.x, fb.y);
+  }
+  return true;
+}
+
+double msSince(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+// ---- Window, ImGui and the GL resources of the workspace view; members are destroyed in reverse
+// order, the view's GL objects first and the window (with its context) last.
+struct GuiResources {
+  Window window;
+  ImGuiLayer layer;
+  std::unique_ptr<WorkspaceView> view;
+  float uiScale = 1.0f;
+};
+
+Result<GuiResources> createResources(const GuiOptions& opt) {
+  WindowOptions wo;
+  wo.width = opt.width;
+  wo.height = opt.height;
+  wo.vsync = opt.screenshotPath.empty(); // nothing is shown for a screenshot: no reason to wait
+  auto win = Window::create(wo);
+  if (!win) return win.status();
+  GuiResources r;
+  r.window = std::move(win).value();
+  r.uiScale = r.window.contentScale();
+  auto layer = ImGuiLayer::create(r.window.handle(), r.uiScale);
+  if (!layer) return layer.status();
+  r.layer = std::move(layer).value();
+  auto view = WorkspaceView::create();
+  if (!view) return view.status();
+  r.view = std::move(view).value();
+  return r;
+}
+
+// Wall time of one frame: its start, the hand-over from the workers, everything before the draw.
+struct FrameTimes {
+  std::chrono::steady_clock::time_point start;
+  double pollMs = 0.0, logicMs = 0.0;
+};
+
+// ---- --bench-frames: the frame is finished with glFinish (its GL work counts, not the next
+// one's) and recorded after the warm-up frames; true after the last one, when the figures are
+// printed.
+bool benchFrameDone(Window& window, const AppState& state, const GuiOptions& opt, const FrameTimes& t,
+                    int frame, FrameBench& bench) {
+  glFinish();
+  window.swapBuffers();
+  if (frame > opt.frames) {
+    bench.frameMs.push_back(msSince(t.start));
+    bench.pollMs.push_back(t.pollMs);
+    bench.logicMs.push_back(t.logicMs);
+    bench.runningFrames += state.runner.running() ? 1 : 0;
+  }
+  if (frame < opt.frames + opt.benchFrames) return false;
+  bench.print(opt.automatic ? "running" : "idle", state.document ? state.document->componentCount() : 0);
+  return true;
+}
+
+} // namespace
+
+int runGui(const GuiOptions& opt) {
+  auto resources = createResources(opt);
+  if (!resources) {
+    std::fprintf(stderr, "mountwise gui: %s\n", resources.message().c_str());
+    return 1;
+  }
+  Window& window = resources->window;
+  const float uiScale = resources->uiScale;
+  const bool shot = !opt.screenshotPath.empty();
+
+  DocumentServices services = defaultServices();
+  std::unique_ptr<AppState> st = startState(opt, services, window, uiScale);
+  AppState& state = *st;
   const std::string glInfo = render::glDescription();
   const bool bench = opt.benchFrames > 0;
   FrameBench benchStats;
@@ -251,174 +431,60 @@ int runGui(const GuiOptions& opt) {
   int exitCode = 0;
   bool wasRunning = false;
   while (!window.shouldClose() && !state.quitRequested) {
-    const auto frameStart = std::chrono::steady_clock::now();
+    // ---- Events: sleep while nothing moves, otherwise poll.
+    FrameTimes times{std::chrono::steady_clock::now()};
     const bool busy = shot || bench || trace || state.runner.active() || state.anim.playing ||
                       state.framesOwed > 0 || backgroundBusy(state);
     if (busy)
       window.pollEvents();
     else
       window.waitEvents(0.25);
-    for (const std::string& p : window.takeDroppedPaths()) {
-      if (isMeshPath(p)) {
-        PartInfo part;
-        part.kind = PartKind::Enclosure;
-        part.path = p;
-        part.name = fs::path(p).stem().string();
-        dropPart(state, services, part, glm::vec3(0.0f));
-      } else if (auto doc = openDocument(p)) {
-        state.document = std::move(doc).value();
-        state.history.clear();
-        state.selection.clear();
-        state.planNotice = PlanNotice{};
-        refreshScene(state, services);
-        frameScene(state);
-        state.setStatus("Opened " + p);
-        offerRecovery(state, opt.recover);
-      } else {
-        // Maybe an enclosure file.
-        PartInfo part;
-        part.kind = PartKind::Enclosure;
-        part.path = p;
-        part.name = fs::path(p).stem().string();
-        if (loadEnclosure(p))
-          dropPart(state, services, part, glm::vec3(0.0f));
-        else
-          state.setStatus("Cannot open " + p + ": " + doc.message(), true);
-      }
-    }
+    openDroppedFiles(state, services, window.takeDroppedPaths(), opt.recover);
     const auto now = std::chrono::steady_clock::now();
     const double dt = std::min(0.1, std::chrono::duration<double>(now - last).count());
     last = now;
 
-    layer->beginFrame();
+    resources->layer.beginFrame();
     const glm::vec2 winSize = window.windowSize();
     const Layout layout = computeLayout(winSize.x, winSize.y, uiScale);
     if (state.camera.viewport() != glm::vec2(layout.workspace.w, layout.workspace.h)) {
       state.camera.setViewport(layout.workspace.w, layout.workspace.h);
       updateGizmo(state);
     }
-    PanelContext ctx{state, services, layout, layer->fonts(), uiScale, glInfo, {}, std::nullopt,
+    PanelContext ctx{state, services, layout, resources->layer.fonts(), uiScale, glInfo, {}, std::nullopt,
                      false, {},       {}};
     ctx.keyPresses = window.takeKeyPresses();
-    drawToolPanel(ctx);
-    drawPartsPanel(ctx);
-    drawStatusBar(ctx);
-    drawWorkspaceOverlay(ctx);
-    drawAutomaticPanel(ctx);
-    drawAnimationPanel(ctx);
-    drawExportPanel(ctx);
-    drawInsertionMapPanel(ctx);
-    drawDialogs(ctx);
-    collectShortcuts(ctx);
-    for (Action a : ctx.actions) apply(state, services, a);
-    if (ctx.drop && size_t(ctx.drop->part) < state.library.parts.size()) {
-      const PartInfo part = state.library.parts[size_t(ctx.drop->part)];
-      dropPart(state, services, part, dropPoint(state, layout.workspace, ctx.drop->pos));
-    }
-    if (ctx.rescanLibrary) {
-      state.library = loadPartLibrary(state.library.assetsDir);
-      addBuiltinEnclosures(state.library);
-      state.setStatus("Parts library: " + std::to_string(state.library.parts.size()) + " parts");
-    }
-
-    // Pointer gestures on the workspace.
-    const ImGuiIO& io = ImGui::GetIO();
-    PointerState ptr;
-    ptr.pos = glm::vec2(io.MousePos.x, io.MousePos.y);
-    ptr.delta = glm::vec2(io.MouseDelta.x, io.MouseDelta.y);
-    if (!ImGui::IsMousePosValid()) ptr.delta = glm::vec2(0.0f);
-    for (int b = 0; b < 3; ++b) {
-      ptr.down[b] = io.MouseDown[b];
-      ptr.pressed[b] = ImGui::IsMouseClicked(b);
-      ptr.released[b] = ImGui::IsMouseReleased(b);
-    }
-    ptr.wheel = io.MouseWheel;
-    ptr.shift = io.KeyShift;
-    ptr.captured = io.WantCaptureMouse || ImGui::GetDragDropPayload() != nullptr;
-    handlePointer(state, input, ptr, layout.workspace);
-
+    drawPanels(ctx);
+    applyPanelRequests(state, services, ctx);
+    handlePointer(state, input, pointerFromImGui(), layout.workspace);
     if (trace) writeTrace(trace, state, ctx, layout.workspace, frame);
+
+    // ---- The workers' results (the optimizer's snapshot and events, the background jobs), the
+    // animation clock.
     const auto pollStart = std::chrono::steady_clock::now();
     pollAutomatic(state);
     pollBackground(state);
-    const double pollMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - pollStart).count();
+    times.pollMs = msSince(pollStart);
     if (wasRunning && !state.runner.active()) {
       frameScene(state);
-      // The bench measures frames with the optimizer at work: start it again when it finishes.
-      if (bench && opt.automatic && frame < opt.frames + opt.benchFrames) {
-        stopAutomatic(state, false);
-        if (state.document && state.document->device)
-          state.document->state = initialState(*state.document->device);
-        documentChanged(state);
-        apply(state, services, Action::Automatic);
-        ++benchStats.restarts;
-      }
+      if (bench && opt.automatic && frame < opt.frames + opt.benchFrames)
+        restartAutomaticForBench(state, services, benchStats);
     }
     wasRunning = state.runner.active();
     tickAnimation(state, dt);
 
-    // Draw.
-    const double logicMs =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
-    const glm::ivec2 fb = window.framebufferSize();
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, fb.x, fb.y);
-    glClearColor(0.118f, 0.126f, 0.141f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT);
-    const float pxScale = winSize.x > 0 ? float(fb.x) / winSize.x : 1.0f;
-    if (Status s = view->render(state, layout.workspace, pxScale, fb.y); !s) {
-      std::fprintf(stderr, "mountwise gui: %s\n", s.message().c_str());
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, fb.x, fb.y);
-    layer->endFrame();
+    times.logicMs = msSince(times.start);
+    drawFrame(window, *resources->view, resources->layer, state, layout);
     ++frame;
     if (state.framesOwed > 0) --state.framesOwed;
 
     if (bench) {
-      glFinish(); // count the GL work of this frame, not of the next one
-      window.swapBuffers();
-      const double ms =
-          std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frameStart).count();
-      if (frame > opt.frames) {
-        benchStats.frameMs.push_back(ms);
-        benchStats.pollMs.push_back(pollMs);
-        benchStats.logicMs.push_back(logicMs);
-        benchStats.runningFrames += state.runner.running() ? 1 : 0;
-      }
-      if (frame >= opt.frames + opt.benchFrames) {
-        benchStats.print(opt.automatic ? "running" : "idle",
-                         state.document ? state.document->componentCount() : 0);
-        break;
-      }
+      if (benchFrameDone(window, state, opt, times, frame, benchStats)) break;
       continue;
     }
-    if (shot && frame >= opt.frames) {
-      // With --auto, wait (bounded) for the optimizer to finish so the picture shows its result;
-      // likewise for the export, the insertion map and the rattle check on their workers.
-      const double waited =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - shotStart).count();
-      // framesOwed: panels that just appeared settle their size within a few frames.
-      const bool waiting =
-          (opt.automatic && state.runner.active()) || backgroundBusy(state) || state.framesOwed > 0;
-      if (!(waiting && waited < 600.0)) {
-        if (!opt.exportPreview.empty() && !state.preview.active) {
-          std::fprintf(stderr, "mountwise gui: --export-preview: no preview (%s)\n", state.status.c_str());
-          exitCode = 1;
-        }
-        std::vector<uint8_t> rgba;
-        Status s = render::readWindowPixels(0, 0, fb.x, fb.y, rgba);
-        if (s) s = render::writePng(opt.screenshotPath, fb.x, fb.y, rgba);
-        if (!s) {
-          std::fprintf(stderr, "mountwise gui: %s\n", s.message().c_str());
-          exitCode = 1;
-        } else {
-          std::printf("wrote %s (%dx%d)\n", opt.screenshotPath.c_str(), fb.x, fb.y);
-        }
-        break;
-      }
-    }
+    if (shot && frame >= opt.frames &&
+        screenshotTaken(window, state, opt, msSince(shotStart) / 1000.0, exitCode))
+      break;
     window.swapBuffers();
 
     // Autosave a dirty, saved-before project at most every 30 s to its sidecar (on a worker).
