@@ -1,5 +1,7 @@
 #include "render/png_writer.h"
 
+#include "core/base/crc32.h"
+
 #include <algorithm>
 #include <array>
 #include <cerrno>
@@ -8,21 +10,6 @@
 
 namespace mw::render {
 namespace detail {
-
-uint32_t crc32(const uint8_t* data, size_t size, uint32_t crc) {
-  static const std::array<uint32_t, 256> table = [] {
-    std::array<uint32_t, 256> t{};
-    for (uint32_t n = 0; n < 256; ++n) {
-      uint32_t c = n;
-      for (int k = 0; k < 8; ++k) c = (c & 1) ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      t[n] = c;
-    }
-    return t;
-  }();
-  crc = ~crc;
-  for (size_t i = 0; i < size; ++i) crc = table[(crc ^ data[i]) & 0xFF] ^ (crc >> 8);
-  return ~crc;
-}
 
 uint32_t adler32(const uint8_t* data, size_t size, uint32_t adler) {
   uint32_t a = adler & 0xFFFF, b = adler >> 16;
@@ -54,7 +41,7 @@ void putChunk(std::string& out, const char type[4], const std::string& data) {
   const size_t start = out.size();
   out.append(type, 4);
   out += data;
-  putU32(out, detail::crc32(reinterpret_cast<const uint8_t*>(out.data() + start), out.size() - start));
+  putU32(out, crc32(reinterpret_cast<const uint8_t*>(out.data() + start), out.size() - start));
 }
 
 } // namespace

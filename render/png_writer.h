@@ -18,7 +18,6 @@ std::string encodePng(int width, int height, const uint8_t* rgba);
 Status writePng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba);
 
 namespace detail {
-uint32_t crc32(const uint8_t* data, size_t size, uint32_t crc = 0);     // PNG chunk CRC (ISO 3309)
 uint32_t adler32(const uint8_t* data, size_t size, uint32_t adler = 1); // zlib trailer
 } // namespace detail
 

@@ -106,14 +106,6 @@ std::vector<P2> clip(const std::vector<P2>& subject, const std::vector<P2>& poly
   return out;
 }
 
-void basisOf(const Vec3& n, Vec3& e1, Vec3& e2) {
-  int k = 0;
-  for (int i = 1; i < 3; ++i)
-    if (std::abs(n[i]) < std::abs(n[k])) k = i;
-  e1 = n.cross(Vec3::Unit(k)).normalized();
-  e2 = n.cross(e1);
-}
-
 struct RawContact {
   Vec3 point, normal; // normal from X into Y
 };
@@ -128,7 +120,7 @@ void faceContacts(const Polytope& X, const Polytope& Y, double tol, bool flip, s
     for (const auto& v : Y.vertices) minY = std::min(minY, n.dot(v));
     if (minY < o - tol || minY > o + tol) continue;
     Vec3 e1, e2;
-    basisOf(n, e1, e2);
+    orthonormalBasis(n, e1, e2);
     std::vector<P2> xf, yf;
     for (const auto& v : X.vertices)
       if (n.dot(v) >= o - planeEps) xf.push_back({e1.dot(v), e2.dot(v)});

@@ -1,5 +1,6 @@
 #include "core/analysis/tool_access.h"
 
+#include "core/base/format.h"
 #include "core/geometry/signed_distance.h"
 #include "core/model/placed_geometry.h"
 
@@ -34,16 +35,6 @@ Polytope screwdriverSolid(const Vec3& head, const Vec3& dir, const ToolAccessOpt
   MW_ASSERT(p.isOk(), "screwdriver prism is degenerate");
   return std::move(p).value();
 }
-
-namespace {
-
-std::string mm(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f mm", v);
-  return buf;
-}
-
-} // namespace
 
 std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design& design,
                                              const ToolAccessOptions& opt) {
@@ -84,7 +75,7 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
         double o = overlap(ts, tb, Shape::makePolytope(w.solid), w.solid.bounds);
         if (o > 0) {
           add(ToolAccessKind::Wall, -1, o,
-              "hits the wall of face " + std::to_string(w.face) + " by " + mm(o));
+              "hits the wall of face " + std::to_string(w.face) + " by " + formatMm(o));
           break;
         }
       }
@@ -92,7 +83,7 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
         for (size_t q = 0; q < parts[size_t(o)].mount.pieces.size(); ++q) {
           const auto& piece = parts[size_t(o)].mount.pieces[q];
           double d = overlap(ts, tb, parts[size_t(o)].mountShape(q), piece.solid.bounds);
-          if (d > 0) add(ToolAccessKind::Mount, o, d, "hits the mount of " + id(o) + " by " + mm(d));
+          if (d > 0) add(ToolAccessKind::Mount, o, d, "hits the mount of " + id(o) + " by " + formatMm(d));
         }
       // Components present: the earlier ones and the screw's own; screws already in.
       for (size_t j = 0; j <= i; ++j) {
@@ -111,7 +102,7 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
         }
         if (worst > 0)
           add(ToolAccessKind::Part, b, worst,
-              (b == c ? "hits its own part by " : "hits " + id(b) + " by ") + mm(worst));
+              (b == c ? "hits its own part by " : "hits " + id(b) + " by ") + formatMm(worst));
         const size_t nf = b == c ? k : B.fasteners.size();
         for (size_t q = 0; q < nf; ++q) {
           const Shape& fs = B.fasteners[q].capsule;
@@ -119,7 +110,7 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
           if (d > 0)
             add(ToolAccessKind::Screw, b, d,
                 "hits " + (b == c ? std::string("its screw ") : id(b) + " screw ") + std::to_string(q + 1) +
-                    " by " + mm(d));
+                    " by " + formatMm(d));
         }
       }
       if (opt.requireReachOutside) {

@@ -1,6 +1,9 @@
 // TriangleMesh utilities and the file formats of the export: binary STL and 3MF (an OPC zip of
 // XML, written with stored entries so that no compression library is needed). No CGAL here.
 #include "core/export/printable_export.h"
+
+#include "core/base/crc32.h"
+#include "core/base/format.h"
 #include "core/io/file_io.h"
 
 #include <cstdint>
@@ -155,19 +158,6 @@ Result<TriangleMesh> readBinaryStl(const std::string& path) {
 
 namespace {
 
-uint32_t crc32(const std::string& data) {
-  static uint32_t table[256] = {0};
-  if (table[1] == 0)
-    for (uint32_t i = 0; i < 256; ++i) {
-      uint32_t c = i;
-      for (int k = 0; k < 8; ++k) c = c & 1 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-      table[i] = c;
-    }
-  uint32_t c = 0xFFFFFFFFu;
-  for (unsigned char ch : data) c = table[(c ^ ch) & 0xff] ^ (c >> 8);
-  return c ^ 0xFFFFFFFFu;
-}
-
 // A zip archive with stored (uncompressed) entries, as the OPC packaging of 3MF allows.
 std::string zipStored(const std::vector<std::pair<std::string, std::string>>& entries) {
   std::string out, central;
@@ -220,12 +210,6 @@ std::string zipStored(const std::vector<std::pair<std::string, std::string>>& en
   return out;
 }
 
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  return buf;
-}
-
 std::string xmlEscape(const std::string& s) {
   std::string r;
   for (char c : s) {
@@ -256,7 +240,8 @@ std::string threeMf(const std::vector<ThreeMfObject>& objects) {
     model += "  <object id=\"" + std::to_string(i + 1) + "\" name=\"" + xmlEscape(o.name) +
              "\" type=\"model\">\n   <mesh>\n    <vertices>\n";
     for (const auto& v : o.mesh.vertices)
-      model += "     <vertex x=\"" + num(v.x()) + "\" y=\"" + num(v.y()) + "\" z=\"" + num(v.z()) + "\"/>\n";
+      model += "     <vertex x=\"" + formatNumber(v.x(), 9) + "\" y=\"" + formatNumber(v.y(), 9) + "\" z=\"" +
+               formatNumber(v.z(), 9) + "\"/>\n";
     model += "    </vertices>\n    <triangles>\n";
     for (const auto& t : o.mesh.triangles)
       model += "     <triangle v1=\"" + std::to_string(t[0]) + "\" v2=\"" + std::to_string(t[1]) +

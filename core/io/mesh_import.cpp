@@ -1,5 +1,6 @@
 #include "core/io/mesh_import.h"
 
+#include "core/base/format.h"
 #include "core/geometry/convex_hull.h"
 #include "core/io/file_io.h"
 
@@ -24,12 +25,9 @@ using Mat4 = Eigen::Matrix4d;
 
 enum class MeshFormat { Stl, Gltf };
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
+std::string fmtPoint(const Vec3& p) {
+  return "(" + formatNumber(p.x(), 4) + ", " + formatNumber(p.y(), 4) + ", " + formatNumber(p.z(), 4) + ")";
 }
-std::string fmtPoint(const Vec3& p) { return "(" + num(p.x()) + ", " + num(p.y()) + ", " + num(p.z()) + ")"; }
 std::string count(size_t n, const std::string& word) {
   if (n == 1) return "1 " + word;
   return std::to_string(n) + " " + (word == "vertex" ? "vertices" : word == "mesh" ? "meshes" : word + "s");
@@ -553,7 +551,7 @@ Result<std::vector<Vec3>> readPoints(const std::string& path, const MeshImportOp
   if (!(opt.scale == 0 || (opt.scale >= 1e-9 && opt.scale <= 1e9)))
     return Status::badInput("'" + path +
                             "': the scale must be a number in [1e-9, 1e9] (0: the format's default), not " +
-                            num(opt.scale));
+                            formatNumber(opt.scale, 4));
   auto bytes = readFile(path);
   if (!bytes) return bytes.status();
   const std::string& b = bytes.value();
@@ -601,8 +599,8 @@ Result<Enclosure> enclosureFromMesh(const std::string& path, const MeshImportOpt
   for (const Vec3& v : hull->vertices) box.extend(v);
   const Vec3 size = box.size();
   const double largest = size.maxCoeff();
-  const std::string dims =
-      "the enclosure is " + num(size.x()) + " x " + num(size.y()) + " x " + num(size.z()) + " mm";
+  const std::string dims = "the enclosure is " + formatNumber(size.x(), 4) + " x " +
+                           formatNumber(size.y(), 4) + " x " + formatNumber(size.z(), 4) + " mm";
   const bool defaultScale = !(opt.scale > 0);
   if (largest < opt.minExtent) {
     const std::string hint =
@@ -616,7 +614,8 @@ Result<Enclosure> enclosureFromMesh(const std::string& path, const MeshImportOpt
         defaultScale && format == MeshFormat::Gltf
             ? "is the glTF in millimetres rather than metres? Use scale 1 (mountwise import --scale 1)"
             : "check the units (mountwise import --scale S multiplies every coordinate by S)";
-    return Status::badInput(where + dims + ", larger than " + num(opt.maxExtent) + " mm: " + hint);
+    return Status::badInput(where + dims + ", larger than " + formatNumber(opt.maxExtent, 4) +
+                            " mm: " + hint);
   }
 
   if (opt.maxHullVertices > 0 && hull->vertices.size() > opt.maxHullVertices)

@@ -60,6 +60,18 @@ Result<json::Value> parseObject(const std::string& path, const std::string& text
   return v;
 }
 
+// What every part file names: "id" (else the file name without .json) and "name" (else the id).
+PartInfo namedPart(PartKind kind, const std::string& path, const json::Value& v) {
+  PartInfo p;
+  p.kind = kind;
+  p.path = path;
+  p.id = stringField(v, "id");
+  if (p.id.empty()) p.id = stem(path);
+  p.name = stringField(v, "name");
+  if (p.name.empty()) p.name = p.id;
+  return p;
+}
+
 } // namespace
 
 int PartLibrary::count(PartKind kind) const {
@@ -70,13 +82,7 @@ Result<PartInfo> readComponentInfo(const std::string& path, const std::string& t
   auto parsed = parseObject(path, text);
   if (!parsed) return parsed.status();
   const json::Value& v = parsed.value();
-  PartInfo p;
-  p.kind = PartKind::Component;
-  p.path = path;
-  p.id = stringField(v, "id");
-  if (p.id.empty()) p.id = stem(path);
-  p.name = stringField(v, "name");
-  if (p.name.empty()) p.name = p.id;
+  PartInfo p = namedPart(PartKind::Component, path, v);
   p.category = lower(stringField(v, "category"));
   if (p.category.empty()) p.category = "other";
   const json::Value* mount = v.find("mount");
@@ -108,13 +114,7 @@ Result<PartInfo> readEnclosureInfo(const std::string& path, const std::string& t
   if (!hull) {
     if (const json::Value* enc = v.find("enclosure"); enc && enc->isObject()) hull = enc->find("hull");
   }
-  PartInfo p;
-  p.kind = PartKind::Enclosure;
-  p.path = path;
-  p.id = stringField(v, "id");
-  if (p.id.empty()) p.id = stem(path);
-  p.name = stringField(v, "name");
-  if (p.name.empty()) p.name = p.id;
+  PartInfo p = namedPart(PartKind::Enclosure, path, v);
   p.category = "enclosure";
   Extent e;
   int points = 0;

@@ -6,6 +6,7 @@
 #include "ui/jobs/jobs.h"
 #include "ui/state/controller.h"
 #include "ui/state/editing.h"
+#include "ui/view/panel_style.h"
 
 #include <imgui.h>
 
@@ -17,10 +18,6 @@
 
 namespace mw::ui {
 namespace {
-
-const ImVec4 kRedText(0.98f, 0.45f, 0.42f, 1.0f);
-const ImVec4 kOrangeText(1.0f, 0.70f, 0.30f, 1.0f);
-const ImVec4 kYellowText(0.98f, 0.86f, 0.30f, 1.0f);
 
 constexpr ImGuiWindowFlags kOverlayFlags = ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove |
                                            ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse;
