@@ -1,5 +1,6 @@
 #include "core/analysis/tool_access.h"
 
+#include "core/base/format.h"
 #include "core/check/blocking_rule.h"
 #include "core/geometry/signed_distance.h"
 #include "core/model/placed_geometry.h"
@@ -35,16 +36,6 @@ Polytope screwdriverSolid(const Vec3& head, const Vec3& dir, const ToolAccessOpt
   MW_ASSERT(p.isOk(), "screwdriver prism is degenerate");
   return std::move(p).value();
 }
-
-namespace {
-
-std::string mm(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f mm", v);
-  return buf;
-}
-
-} // namespace
 
 std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design& design,
                                              const ToolAccessOptions& opt) {
@@ -83,10 +74,11 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
       world.fixedBlockers(m, ts, tb, tol, [&](const Obstacle& o) {
         const double d = -signedDistance(ts, o.shape);
         if (o.kind == Obstacle::Kind::Wall) {
-          if (!wallSeen) add(ToolAccessKind::Wall, -1, d, "hits " + wallName(enc, o.index) + " by " + mm(d));
+          if (!wallSeen)
+            add(ToolAccessKind::Wall, -1, d, "hits " + wallName(enc, o.index) + " by " + formatMm(d));
           wallSeen = true;
         } else {
-          add(ToolAccessKind::Mount, o.owner, d, "hits the mount of " + id(o.owner) + " by " + mm(d));
+          add(ToolAccessKind::Mount, o.owner, d, "hits the mount of " + id(o.owner) + " by " + formatMm(d));
         }
         return true;
       });
@@ -112,11 +104,11 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
         });
         if (worst > 0)
           add(ToolAccessKind::Part, b, worst,
-              (b == c ? "hits its own part by " : "hits " + id(b) + " by ") + mm(worst));
+              (b == c ? "hits its own part by " : "hits " + id(b) + " by ") + formatMm(worst));
         for (const auto& [q, d] : screws)
           add(ToolAccessKind::Screw, b, d,
               "hits " + (b == c ? std::string("its screw ") : id(b) + " screw ") + std::to_string(q + 1) +
-                  " by " + mm(d));
+                  " by " + formatMm(d));
       }
       if (opt.requireReachOutside) {
         const Vec3 end = f.head - (opt.standoff + opt.length) * f.dir.normalized();

@@ -1,5 +1,7 @@
 #include "core/check/checker.h"
 
+#include "core/base/format.h"
+
 #include "core/check/blocking_rule.h"
 #include "core/geometry/signed_distance.h"
 #include "core/model/placed_geometry.h"
@@ -51,12 +53,6 @@ std::vector<int> CheckReport::componentsInConflict() const {
 }
 
 namespace {
-
-std::string mm(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f mm", v);
-  return buf;
-}
 
 bool mentions(const std::string& name, std::initializer_list<const char*> words) {
   std::string s = name;
@@ -222,7 +218,8 @@ private:
         }
         if (worst > tol_)
           add(IssueKind::Outside, c, -1, worst,
-              "outside: " + id(c) + " box " + std::to_string(i) + " leaves the inner volume by " + mm(worst),
+              "outside: " + id(c) + " box " + std::to_string(i) + " leaves the inner volume by " +
+                  formatMm(worst),
               "sticks out of the enclosure's inner volume");
       }
       for (size_t k = 0; k < P.fasteners.size(); ++k) {
@@ -234,7 +231,7 @@ private:
         if (worst > tol_)
           add(IssueKind::Outside, c, -1, worst,
               "outside: " + id(c) + " fastener " + std::to_string(k) + " leaves the inner volume by " +
-                  mm(worst),
+                  formatMm(worst),
               "screw " + std::to_string(k + 1) + " sticks out of the inner volume");
       }
       for (size_t k = 0; k < P.mount.pieces.size(); ++k) {
@@ -243,7 +240,7 @@ private:
           for (const auto& f : faces) worst = std::max(worst, f.normal.dot(v) - f.offset);
         if (worst > tol_)
           add(IssueKind::Outside, c, -1, worst,
-              "outside: mount of " + id(c) + " sticks out of the enclosure by " + mm(worst),
+              "outside: mount of " + id(c) + " sticks out of the enclosure by " + formatMm(worst),
               "its mount sticks out of the enclosure");
       }
       keepouts(c, P);
@@ -262,7 +259,8 @@ private:
         double o = overlap(P.boxShape(i), P.boxes[i], wall, ks[q].wall.bounds);
         if (o > 0)
           add(IssueKind::Outside, c, -1, o,
-              "keep-out: " + id(c) + " (box " + std::to_string(i) + ") enters " + k + "'s wall by " + mm(o),
+              "keep-out: " + id(c) + " (box " + std::to_string(i) + ") enters " + k + "'s wall by " +
+                  formatMm(o),
               "enters the keep-out wall");
       }
       for (size_t f = 0; f < P.fasteners.size(); ++f) {
@@ -271,14 +269,14 @@ private:
         if (o > 0)
           add(IssueKind::Outside, c, -1, o,
               "keep-out: " + id(c) + " (fastener " + std::to_string(f) + ") enters " + k + "'s wall by " +
-                  mm(o),
+                  formatMm(o),
               "screw " + std::to_string(f + 1) + " enters the keep-out wall");
       }
       for (size_t m = 0; m < P.mount.pieces.size(); ++m) {
         double o = overlap(P.mountShape(m), P.mount.pieces[m].solid.bounds, solid, ks[q].solid.bounds);
         if (o > 0)
           add(IssueKind::Outside, c, -1, o,
-              "keep-out: mount of " + id(c) + " sticks into " + k + " by " + mm(o),
+              "keep-out: mount of " + id(c) + " sticks into " + k + " by " + formatMm(o),
               "its mount sticks into " + k);
       }
     }
@@ -303,7 +301,8 @@ private:
             double o = overlap(A.boxShape(a), A.boxes[a], B.boxShape(b), B.boxes[b]);
             if (o > 0)
               add(IssueKind::Layout, order_[i], order_[j], o,
-                  "layout: " + boxName(order_[i], a) + " overlaps " + boxName(order_[j], b) + " by " + mm(o),
+                  "layout: " + boxName(order_[i], a) + " overlaps " + boxName(order_[j], b) + " by " +
+                      formatMm(o),
                   "overlaps " + id(order_[j]));
           }
       }
@@ -319,7 +318,7 @@ private:
             double o = overlap(A.fasteners[k].capsule, fb, B.boxShape(q), B.boxes[q]);
             if (o > 0)
               add(IssueKind::Layout, a, b, o,
-                  "layout: " + fName(a, k) + " overlaps " + boxName(b, q) + " by " + mm(o),
+                  "layout: " + fName(a, k) + " overlaps " + boxName(b, q) + " by " + formatMm(o),
                   "screw " + std::to_string(k + 1) + " hits " + id(b));
           }
         }
@@ -335,7 +334,7 @@ private:
         if (o > 0)
           add(IssueKind::Layout, allf[i].first, allf[j].first, o,
               "layout: " + fName(allf[i].first, allf[i].second) + " overlaps " +
-                  fName(allf[j].first, allf[j].second) + " by " + mm(o),
+                  fName(allf[j].first, allf[j].second) + " by " + formatMm(o),
               "screw " + std::to_string(allf[i].second + 1) + " hits a screw of " + id(allf[j].first));
       }
     for (int o : order_) {
@@ -349,7 +348,7 @@ private:
             double d = overlap(ms, mb, B.boxShape(q), B.boxes[q]);
             if (d > 0)
               add(IssueKind::Layout, o, b, d,
-                  "layout: mount of " + id(o) + " overlaps " + boxName(b, q) + " by " + mm(d),
+                  "layout: mount of " + id(o) + " overlaps " + boxName(b, q) + " by " + formatMm(d),
                   b == o ? "its mount runs into the part itself" : "its mount runs into " + id(b));
           }
           if (b == o) continue;
@@ -358,7 +357,7 @@ private:
             double d = overlap(ms, mb, fs, fs.bounds());
             if (d > 0)
               add(IssueKind::Layout, o, b, d,
-                  "layout: mount of " + id(o) + " overlaps " + fName(b, q) + " by " + mm(d),
+                  "layout: mount of " + id(o) + " overlaps " + fName(b, q) + " by " + formatMm(d),
                   "its mount is in the way of a screw of " + id(b));
           }
         }
@@ -450,16 +449,16 @@ private:
                            if (o.kind == Obstacle::Kind::Wall) {
                              const std::string w = wallName(dev_.enclosure, o.index);
                              add(IssueKind::Insertion, c, -1, d,
-                                 "assembly: " + name + " hits " + w + " by " + mm(d),
+                                 "assembly: " + name + " hits " + w + " by " + formatMm(d),
                                  "blocked during insertion by " + w);
                            } else if (o.kind == Obstacle::Kind::Mount) {
                              add(IssueKind::Insertion, c, o.owner, d,
-                                 "assembly: " + name + " hits mount of " + id(o.owner) + " by " + mm(d),
+                                 "assembly: " + name + " hits mount of " + id(o.owner) + " by " + formatMm(d),
                                  o.owner == c ? "blocked during insertion by its own mount"
                                               : "blocked during insertion by the mount of " + id(o.owner));
                            } else {
                              add(IssueKind::Insertion, c, o.owner, d,
-                                 "assembly: " + name + " hits " + shapeName(o) + " by " + mm(d),
+                                 "assembly: " + name + " hits " + shapeName(o) + " by " + formatMm(d),
                                  "blocked during insertion by " + id(o.owner));
                            }
                            locate(int(g), int(k), -1, o.kind == Obstacle::Kind::Mount);
@@ -477,15 +476,15 @@ private:
           const double d = -signedDistance(sw, o.shape);
           if (o.kind == Obstacle::Kind::Wall) {
             const std::string w = wallName(dev_.enclosure, o.index);
-            add(IssueKind::Fastener, c, -1, d, "assembly: " + name + " hits " + w + " by " + mm(d),
+            add(IssueKind::Fastener, c, -1, d, "assembly: " + name + " hits " + w + " by " + formatMm(d),
                 screw + " hits " + w);
           } else if (o.kind == Obstacle::Kind::Mount) {
             add(IssueKind::Fastener, c, o.owner, d,
-                "assembly: " + name + " hits mount of " + id(o.owner) + " by " + mm(d),
+                "assembly: " + name + " hits mount of " + id(o.owner) + " by " + formatMm(d),
                 screw + " is blocked by the mount of " + id(o.owner));
           } else {
             add(IssueKind::Fastener, c, o.owner, d,
-                "assembly: " + name + " hits " + shapeName(o) + " by " + mm(d),
+                "assembly: " + name + " hits " + shapeName(o) + " by " + formatMm(d),
                 o.owner == c ? screw + " is blocked by another of its screws"
                              : screw + " is blocked by " + id(o.owner));
           }
@@ -539,7 +538,7 @@ private:
                                                 : "the mount of " + id(b.owner);
           const std::string why = path + " is blocked by " + by;
           add(IssueKind::Access, c, b.owner, b.depth,
-              "access: " + id(c) + ": " + why + " (by " + mm(b.depth) + ")", why);
+              "access: " + id(c) + ": " + why + " (by " + formatMm(b.depth) + ")", why);
           locate(-1, a.box, -1, b.mount);
         }
       }
