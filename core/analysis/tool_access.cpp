@@ -25,11 +25,23 @@ const char* toolAccessKindName(ToolAccessKind k) {
   return "?";
 }
 
-Polytope screwdriverSolid(const Vec3& head, const Vec3& dir, const ToolAccessOptions& opt) {
+double screwdriverRadius(double screwRadius) {
+  if (screwRadius <= 1.0 + 1e-9) return 1.5; // M1.6-M2: PH0
+  if (screwRadius <= 1.5 + 1e-9) return 2.5; // M2.5-M3: PH1
+  if (screwRadius <= 2.5 + 1e-9) return 3.0; // M3.5-M5: PH2
+  return 4.0;                                // M6 and up: PH3
+}
+
+double toolRadius(const ToolAccessOptions& opt, double screwRadius) {
+  return opt.radius > 0 ? opt.radius : screwdriverRadius(screwRadius);
+}
+
+Polytope screwdriverSolid(const Vec3& head, const Vec3& dir, double radius, const ToolAccessOptions& opt) {
+  MW_ASSERT(radius > 0, "screwdriver radius must be positive");
   const Vec3 d = dir.normalized();
   const Vec3 a = head - opt.standoff * d, b = a - opt.length * d;
   const int sides = std::max(3, opt.sides);
-  const double r = opt.radius / std::cos(kPi / sides);        // circumscribed
+  const double r = radius / std::cos(kPi / sides);            // circumscribed
   auto p = Polytope::fromPoints(prismPoints(b, a, r, sides)); // b to a runs along d: the ring basis is d's
   MW_ASSERT(p.isOk(), "screwdriver prism is degenerate");
   return std::move(p).value();
@@ -48,7 +60,7 @@ std::string mm(double v) {
 std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design& design,
                                              const ToolAccessOptions& opt) {
   std::vector<ToolAccessIssue> out;
-  if (!(opt.radius > 0) || !(opt.length > 0)) return out;
+  if (!(opt.radius >= 0) || !(opt.length > 0)) return out;
   const size_t n = device.components.size();
   const Enclosure& enc = device.enclosure;
   const double tol = opt.tolerance;
@@ -73,7 +85,7 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
     const PlacedComponent& P = parts[size_t(c)];
     for (size_t k = 0; k < P.fasteners.size(); ++k) {
       const PlacedFastener& f = P.fasteners[k];
-      const Polytope tool = screwdriverSolid(f.head, f.dir, opt);
+      const Polytope tool = screwdriverSolid(f.head, f.dir, toolRadius(opt, f.radius), opt);
       const Shape ts = Shape::makePolytope(tool);
       const Aabb tb = tool.bounds;
       const std::string who = "tool access: the screwdriver of " + id(c) + " screw " + std::to_string(k + 1);

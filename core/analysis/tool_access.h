@@ -1,12 +1,13 @@
 // Tool access (the seed paper's limit "we did not model the space needed for hands"): every screw
-// needs a screwdriver, a cylinder of configurable radius and length, coaxial with the screw and
-// outside its head (from the head back against the screw's direction). When the screw goes in, the
-// cylinder must be free of every part present then (earlier components, the screw's own
-// component, its earlier screws, all mounts) and of the solid walls, so that it reaches out
+// needs a screwdriver, a cylinder coaxial with the screw and outside its head (from the head back
+// against the screw's direction), as thick as the driver that fits the screw (ISO 7045 recess
+// sizes: an M2 takes a PH0 on a 3 mm shaft, an M3 a PH1) unless a radius is given. When the screw
+// goes in, the cylinder must be free of every part present then (earlier components, the screw's
+// own component, its earlier screws, all mounts) and of the solid walls, so that it reaches out
 // through a lid opening. A box of the screw's own component that contains the screw's head is the
 // exception: the screw goes through it by design (boxes are envelopes: a board's box includes its
-// headers, but the board is open above its mounting holes). The check command prints these as warnings; the
-// optimizer may add them to its cost on request.
+// headers, but the board is open above its mounting holes). The check command prints these as
+// warnings; the optimizer may add them to its cost on request.
 #pragma once
 
 #include "core/geometry/polytope.h"
@@ -19,11 +20,11 @@
 namespace mw {
 
 struct ToolAccessOptions {
-  double radius = 2.5;             // shaft radius (mm): a 5 mm screwdriver shaft, as for M2.5-M3 screws
-  double length = 120.0;           // from the head outward (mm)
-  double standoff = 0.0;           // gap between the screw head point and the tool's tip (mm)
-  int sides = 16;                  // the cylinder is a prism circumscribing it (conservative by < 2%)
-  double tolerance = 0.05;         // penetration still counted as touching (the spec's)
+  double radius = 0.0;     // shaft radius (mm); 0: the driver that fits each screw (screwdriverRadius)
+  double length = 120.0;   // from the head outward (mm)
+  double standoff = 0.0;   // gap between the screw head point and the tool's tip (mm)
+  int sides = 16;          // the cylinder is a prism circumscribing it (conservative by < 2%)
+  double tolerance = 0.05; // penetration still counted as touching (the spec's)
   bool requireReachOutside = true; // the tool's far end must be outside the hull
 };
 
@@ -48,7 +49,15 @@ struct ToolAccessIssue {
 std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design& design,
                                              const ToolAccessOptions& opt);
 
-// The screwdriver solid for a screw at `head` inserted along `dir` (for drawing).
-Polytope screwdriverSolid(const Vec3& head, const Vec3& dir, const ToolAccessOptions& opt);
+// The shaft radius (mm) of the screwdriver that fits a screw of thread radius `screwRadius`, by the
+// ISO 7045 cross-recess size and the usual shaft of that size: up to M2 a PH0 (3 mm shaft), M2.5-M3
+// a PH1 (4.5 mm, counted as 5), M3.5-M5 a PH2 (6 mm), larger a PH3 (8 mm).
+double screwdriverRadius(double screwRadius);
+
+// The radius the check uses for a screw: opt.radius when it is set, else screwdriverRadius.
+double toolRadius(const ToolAccessOptions& opt, double screwRadius);
+
+// The screwdriver solid of `radius` for a screw at `head` inserted along `dir` (for drawing).
+Polytope screwdriverSolid(const Vec3& head, const Vec3& dir, double radius, const ToolAccessOptions& opt);
 
 } // namespace mw

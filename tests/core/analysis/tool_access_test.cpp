@@ -99,10 +99,10 @@ TEST_CASE("a short screwdriver does not reach out and a sideways one hits the wa
   auto w = checkToolAccess(side, realizeDesign(side, s2), {});
   REQUIRE(count(w, ToolAccessKind::Wall) == 1);
   CHECK(w[0].other == -1);
-  auto solid = screwdriverSolid(Vec3(0, 0, 0), Vec3(1, 0, 0), {});
+  auto solid = screwdriverSolid(Vec3(0, 0, 0), Vec3(1, 0, 0), 2.5, {});
   CHECK(solid.bounds.lo.x() == Approx(-120.0));
   CHECK(solid.bounds.hi.x() == Approx(0.0));
-  CHECK(solid.bounds.hi.y() >= 2.5 - 1e-9); // circumscribes the 2.5 mm default radius
+  CHECK(solid.bounds.hi.y() >= 2.5 - 1e-9); // circumscribes the 2.5 mm radius
   CHECK(solid.bounds.hi.y() <= 2.5 / std::cos(kPi / 16) + 1e-9);
 }
 
@@ -125,4 +125,41 @@ TEST_CASE("a screw through its own part's envelope box has access; an overhang o
   CHECK(v[0].fastener == 0);
   CHECK(v[0].other == 0);
   CHECK(v[0].message.find("hits its own part") != std::string::npos);
+}
+
+TEST_CASE("the default screwdriver fits the screw: an M1.6 beside a part has room, a 5 mm shaft does not",
+          "[analysis]") {
+  // ISO 7045 recess sizes: PH0 up to M2, PH1 for M2.5-M3, PH2 for M3.5-M5, PH3 above.
+  CHECK(screwdriverRadius(0.8) == 1.5);
+  CHECK(screwdriverRadius(1.0) == 1.5);
+  CHECK(screwdriverRadius(1.25) == 2.5);
+  CHECK(screwdriverRadius(1.5) == 2.5);
+  CHECK(screwdriverRadius(2.0) == 3.0);
+  CHECK(screwdriverRadius(3.0) == 4.0);
+  ToolAccessOptions given;
+  given.radius = 4.0;
+  CHECK(toolRadius(given, 0.8) == 4.0);
+  CHECK(toolRadius(ToolAccessOptions{}, 0.8) == 1.5);
+
+  // The board's screw 1 becomes an M1.6, 1.5 mm inside the edge that faces the cell: 1.8 mm of room.
+  std::string json = kSmallBox;
+  const std::string screw = R"("head": [-17,-12,10], "dir": [0,0,-1], "length": 16, "radius": 1.5)";
+  REQUIRE(json.find(screw) != std::string::npos);
+  json.replace(json.find(screw), screw.size(),
+               R"("head": [-18.5,-12,10], "dir": [0,0,-1], "length": 16, "radius": 0.8)");
+  Device d = deviceFromJson(json.c_str());
+  Design g = besideScrew(d, 0.3);
+  {
+    CheckReport rep = checkDesign(d, g);
+    for (const auto& i : rep.issues) UNSCOPED_INFO(i.message);
+    REQUIRE(rep.valid());
+  }
+  CHECK(checkToolAccess(d, g, {}).empty()); // a PH0 driver, 1.5 mm
+  ToolAccessOptions ph1;
+  ph1.radius = 2.5;
+  auto v = checkToolAccess(d, g, ph1);
+  REQUIRE(v.size() == 1);
+  CHECK(v[0].fastener == 0);
+  CHECK(v[0].other == 1);
+  CHECK(v[0].amount > 0.5);
 }
