@@ -1,26 +1,34 @@
 #!/usr/bin/env python3
 """Checks the asset library against the interchange format (../shared/spec/device-format.md).
 
-    validate_assets.py [ASSETS_DIR] [--markdown] [--design-with MOUNTWISE [--time-limit S]]
+    validate_assets.py [ASSETS_DIR] [--markdown] [--design-with MOUNTWISE [--time-limit S] [--verify CHECKER]]
 
 Loads every asset:
   components/*.json  one component object each, plus library metadata ("name", "category",
-                     "source"; "note" optional). Checked field by field against the spec and
-                     against the library's conventions (fasteners point down, -z; a screw passes
-                     through its own part and its tip ends beyond it, where the printed boss goes;
-                     a part with screws has "mount": true). Every part must fit, in one of its
-                     allowed rotations, in at least one library enclosure.
+                     "source", "mass_g"; "note" optional). Checked field by field against the spec
+                     (rule 6's "access" only on port boxes, its dir one of the six axis directions,
+                     clearance and reach finite and >= 0) and against the library's conventions
+                     (fasteners point down, -z; a screw passes through its own part and its tip ends
+                     beyond it, where the printed boss goes; a part with screws has "mount": true;
+                     every port box has a "name"; access states its clearance and reach; no box of
+                     the part lies in front of an access face; "mass_g" is a positive number of
+                     grams). Every part must fit, in one of its allowed rotations, in at least one
+                     library enclosure.
   enclosures/*.json  enclosure objects ("hull", "wall_thickness", "lids"; "id"/"name"/"note").
                      The hull must be solid, every lid must match a hull face (2.6 degrees, as
                      the program), one face at least must stay solid, the inner volume non-empty.
   devices/*.json     device files ("format": "device/1") are checked against the spec; design
-                     files are skipped (tools/verify_design.py checks those). maker-*.json
-                     devices must also be feasible on their face: fill ratio <= 25 %, every part
-                     fits its enclosure, every part is a library part (same boxes and fasteners).
+                     files are skipped (tools/verify_design.py checks those). maker-*.json and
+                     example.device.json (the library's devices) must also be feasible on their
+                     face: fill ratio <= 25 %, every part fits its enclosure, every part is a
+                     library part (same boxes and fasteners; a device may drop the access of a
+                     port it does not use).
 
 --markdown prints the parts table of docs/components.md. --design-with runs the program's
-`design` and `check` on every maker device (slow: time limit per device, 120 s default).
-Exit 0 when nothing is wrong, 1 when something is (each problem printed), 2 on bad usage.
+`design` and `check` on every library device (slow: time limit per device, 120 s default);
+--verify also runs the shared checker (../shared/tools/verify_design.py) on each design.
+Exit 0 when nothing is wrong, 1 when something is (each problem printed), 2 on bad usage, 77
+without numpy (ctest's "assets" test then reports a skip).
 Needs python3 and numpy only.
 """
 import argparse
@@ -32,12 +40,19 @@ import subprocess
 import sys
 import tempfile
 
-import numpy as np
+try:
+    import numpy as np
+except ImportError:  # ctest runs this; without numpy it is skipped, not passed
+    print("SKIP: tools/validate_assets.py needs numpy")
+    sys.exit(77)
 
 CATEGORIES = {"board", "motor", "power", "sensor", "display", "input", "output", "misc"}
 ROTATION_SETS = {"axis24", "z4", "none"}
 COMPONENT_KEYS = {"id", "boxes", "fasteners", "mount", "slide", "rotations", "lock"}
-METADATA_KEYS = {"name", "category", "source", "note"}
+METADATA_KEYS = {"name", "category", "source", "note", "mass_g"}
+BOX_KEYS = ("min", "max", "role", "name", "access")  # "name" is an extension key (ignored by the spec)
+ACCESS_KEYS = ("dir", "clearance", "reach")
+AXES = [np.array(v, dtype=float) for v in ((1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1))]
 ENCLOSURE_KEYS = {"hull", "wall_thickness", "lids"}
 LID_COS = math.cos(math.radians(2.6))
 MAX_MAKER_FILL = 0.25
@@ -289,6 +304,10 @@ def parse_component(obj, where, probs, library):
         for k in ("name", "category", "source", "note"):
             if k in obj and not isinstance(obj[k], str):
                 probs.add(where, f"'{k}' should be a string")
+    if library or "mass_g" in obj:
+        m = obj.get("mass_g")
+        if not is_num(m) or m <= 0:
+            probs.add(where, "'mass_g' must be a positive number of grams" + (" (library metadata)" if library else ""))
 
     boxes = obj.get("boxes")
     if not isinstance(boxes, list) or not boxes:
@@ -300,19 +319,28 @@ def parse_component(obj, where, probs, library):
         if not isinstance(b, dict):
             probs.add(bw, "expected an object")
             continue
-        report_unknown_keys(b, ("min", "max", "role"), bw, probs)
+        report_unknown_keys(b, BOX_KEYS, bw, probs)
         lo = read_vec(b.get("min"), bw + ".min", probs)
         hi = read_vec(b.get("max"), bw + ".max", probs)
         role = b.get("role", "body")
         if role not in ("body", "port"):
             probs.add(bw + ".role", f'expected "body" or "port", got {json.dumps(role)}')
             continue
+        name = b.get("name")
+        if "name" in b and (not isinstance(name, str) or not name.strip()):
+            probs.add(bw + ".name", "must be a non-empty string")
+            name = None
+        if library and role == "port" and name is None:
+            probs.add(bw, "a port box needs a \"name\" (\"USB-B socket\"), used in messages")
+        access = read_access(b, role, bw, probs, library) if "access" in b else None
         if lo is None or hi is None:
             continue
         if not (hi > lo).all():
             probs.add(bw + ".max", "must exceed min on every axis")
             continue
         out["boxes"].append((lo, hi, role))
+        out.setdefault("access", []).append(access)
+        out.setdefault("box_names", []).append(name)
     if not any(r == "body" for _, _, r in out["boxes"]):
         probs.add(where, "needs at least one body box")
 
@@ -401,6 +429,63 @@ def parse_component(obj, where, probs, library):
     return out
 
 
+def read_access(b, role, bw, probs, library):
+    """Rule 6's access object of a box: (unit dir, clearance or None, reach or None), or None."""
+    aw = bw + ".access"
+    if role != "port":
+        probs.add(aw, "only a box with \"role\": \"port\" may have access")
+        return None
+    a = b["access"]
+    if not isinstance(a, dict):
+        probs.add(aw, "expected an object")
+        return None
+    report_unknown_keys(a, ACCESS_KEYS, aw, probs)
+    d = read_vec(a.get("dir"), aw + ".dir", probs) if "dir" in a else None
+    if "dir" not in a:
+        probs.add(aw + ".dir", "is required")
+    if d is not None and not any(np.array_equal(d, x) for x in AXES):
+        probs.add(aw + ".dir", f"must be one of the part's six axis directions, e.g. [0, -1, 0], not {list(a['dir'])}")
+        d = None
+    vals = []
+    for k in ("clearance", "reach"):
+        v = a.get(k)
+        if k not in a:
+            if library:
+                probs.add(f"{aw}.{k}", "library access states its clearance and reach (from the part's datasheet)")
+            vals.append(None)
+        elif not is_num(v) or v < 0:
+            probs.add(f"{aw}.{k}", "must be a finite number >= 0")
+            vals.append(None)
+        else:
+            vals.append(float(v))
+    if d is None:
+        return None
+    return (d, vals[0], vals[1])
+
+
+def check_access_faces(c, where, probs):
+    """No box of the part may stand in front of an access face (rule 6 lets a part's own boxes into
+    its corridor, so a face buried behind its own body would pass unnoticed)."""
+    for i, acc in enumerate(c.get("access", [])):
+        if acc is None:
+            continue
+        d, clearance, _ = acc
+        lo, hi = c["boxes"][i][0], c["boxes"][i][1]
+        ax = int(np.argmax(np.abs(d)))
+        s = d[ax]
+        grow = (clearance or 0.0) * (1 - np.abs(d))
+        glo, ghi = lo - grow, hi + grow
+        face = hi[ax] if s > 0 else lo[ax]
+        for j, (blo, bhi, _) in enumerate(c["boxes"]):
+            if j == i:
+                continue
+            across = all(bhi[k] > glo[k] + 1e-9 and blo[k] < ghi[k] - 1e-9 for k in range(3) if k != ax)
+            beyond = bhi[ax] > face + 1e-9 if s > 0 else blo[ax] < face - 1e-9
+            if across and beyond:
+                probs.add(f"{where}: boxes[{i}].access", f"its face is behind the part's own boxes[{j}] "
+                                                         "(move the face to the real opening)")
+
+
 def seg_box_hits(a, b, lo, hi, r):
     """Whether the capsule a-b with radius r meets the box [lo, hi] (conservative: box grown by r)."""
     lo, hi = lo - r, hi + r
@@ -419,6 +504,7 @@ def seg_box_hits(a, b, lo, hi, r):
 
 
 def check_library_conventions(c, where, probs):
+    check_access_faces(c, where, probs)
     if c["fasteners"] and not c["mount"]:
         probs.add(where, "has screws but \"mount\": false (a screw needs a printed boss to bite into)")
     for i, (head, u, length, radius) in enumerate(c["fasteners"]):
@@ -533,7 +619,7 @@ def load_json(path, probs):
 
 def check_device(path, obj, probs, library_parts):
     name = os.path.basename(path)
-    maker = name.startswith("maker-")
+    maker = name.startswith("maker-") or name == "example.device.json"
     if obj.get("format") != "device/1":
         probs.add(name, 'format: expected "device/1"')
         return None
@@ -598,15 +684,35 @@ def fmt(v):
     return f"{v:.1f}".rstrip("0").rstrip(".")
 
 
+AXIS_NAMES = {(1, 0, 0): "+x", (-1, 0, 0): "-x", (0, 1, 0): "+y", (0, -1, 0): "-y", (0, 0, 1): "+z", (0, 0, -1): "-z"}
+
+
+def ports_cell(c):
+    """The part's port boxes: name (access dir, clearance, reach in mm), repeated names counted."""
+    items = []
+    for (lo, hi, role), acc, name in zip(c["boxes"], c.get("access", []), c.get("box_names", [])):
+        if role != "port":
+            continue
+        if acc is None:
+            text = f"{name or 'port'} (no access)"
+        else:
+            d, cl, re_ = acc
+            text = (f"{name or 'port'} ({AXIS_NAMES[tuple(int(v) for v in d)]}, {fmt(cl or 0.0)}, "
+                    f"{'wall+2' if re_ is None else fmt(re_)})")
+        if items and items[-1][0] == text:
+            items[-1][1] += 1
+        else:
+            items.append([text, 1])
+    return "; ".join(t if n == 1 else f"{t} x{n}" for t, n in items) or "-"
+
+
 def markdown_table(parts, raw):
-    lines = ["| part | id | category | body (mm) | with ports (mm) | screws (hole span x by y, mm) | mount | "
-             "rotations | source |",
-             "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| part | id | category | mass (g) | body (mm) | screws (hole span x by y, mm) | mount | rotations | "
+             "ports: name (access dir, clearance, reach in mm) | source |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     order = sorted(parts, key=lambda k: (raw[k]["category"], raw[k]["name"]))
     for k in order:
         c, r = parts[k], raw[k]
-        lo, hi = bounds(c)
-        size = " x ".join(fmt(v) for v in hi - lo)
         blo = np.min([b[0] for b in c["boxes"] if b[2] == "body"], axis=0)
         bhi = np.max([b[1] for b in c["boxes"] if b[2] == "body"], axis=0)
         body = " x ".join(fmt(v) for v in bhi - blo)
@@ -621,13 +727,14 @@ def markdown_table(parts, raw):
             holes = f"{len(c['fasteners'])} x {screw}, {pattern}"
         else:
             holes = "none"
-        ports = sum(1 for b in c["boxes"] if b[2] == "port")
         mount = "screwed" if c["fasteners"] else ("cradle" if c["mount"] else "panel (no mount)")
         if c["slide"] is not None:
             mount += ", slide"
         src = r["source"].replace("|", "/")
-        lines.append(f"| {r['name']} | `{k}` | {r['category']} | {body} | {size if ports else '-'} | {holes} | "
-                     f"{mount} | {c['rotations']} | {src} |")
+        mass = r.get("mass_g")
+        mass = f"{mass:g}" if is_num(mass) else "?"
+        lines.append(f"| {r['name']} | `{k}` | {r['category']} | {mass} | {body} | {holes} | {mount} | "
+                     f"{c['rotations']} | {ports_cell(c)} | {src} |")
     return "\n".join(lines)
 
 
@@ -638,6 +745,7 @@ def main():
     ap.add_argument("--markdown", action="store_true", help="print the parts table of docs/components.md")
     ap.add_argument("--design-with", metavar="MOUNTWISE", help="also run `design` + `check` on maker devices")
     ap.add_argument("--time-limit", type=float, default=120.0)
+    ap.add_argument("--verify", metavar="CHECKER", help="with --design-with: also run this verify_design.py")
     args = ap.parse_args()
 
     probs = Problems()
@@ -704,6 +812,11 @@ def main():
                 r = subprocess.run([args.design_with, "check", path, out], capture_output=True, text=True)
                 if r.returncode != 0:
                     probs.add(os.path.basename(path), f"check of the design failed: {r.stdout.strip()[:300]}")
+                if args.verify:
+                    r = subprocess.run([sys.executable, args.verify, path, out], capture_output=True, text=True)
+                    if r.returncode != 0:
+                        probs.add(os.path.basename(path), f"the shared checker rejects the design: "
+                                                          f"{(r.stdout + r.stderr).strip()[:600]}")
 
     if args.markdown:
         print(markdown_table(parts, raw))
