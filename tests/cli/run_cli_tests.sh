@@ -29,6 +29,13 @@ expect() {
 expect "check valid example" 0 "^VALID" -- "$MOUNTWISE" check "$A/example-n8.device.json" "$A/example-n8.design.json"
 expect "check --json" 0 '"valid": true' -- "$MOUNTWISE" check "$A/example-n8.device.json" "$A/example-n8.design.json" --json
 
+# The stored design of the distance meter (library parts, access on their ports): valid, and no
+# part warns (tool access).
+expect "check stored distance meter" 0 "^VALID" -- "$MOUNTWISE" check "$A/example.device.json" "$A/example.design.json"
+if "$MOUNTWISE" check "$A/example.device.json" "$A/example.design.json" | grep -q "^warning"; then
+  echo "FAIL stored distance meter: check warns"; fails=$((fails + 1))
+else pass=$((pass + 1)); fi
+
 # An invalid design: the first placement moved onto the second.
 "${MW_PYTHON:-python3}" - "$A/example-n8.design.json" "$T/nudged.json" <<'PY'
 import json, sys
@@ -113,6 +120,8 @@ if [ -f "$V" ] && [ -n "$PY" ]; then
   expect "shared agrees on nudged" "$want" "" -- "$MOUNTWISE" check "$A/example-n8.device.json" "$T/nudged.json"
   expect "shared accepts the designed example" 0 "VALID" -- "$PY" "$V" "$A/example-n8.device.json" "$T/d1.json"
   expect "shared accepts the 2-thread chirpy" 0 "VALID" -- "$PY" "$V" "$A/chirpy.json" "$T/t1.json"
+  # Rule 6 (access) included: the stored distance-meter design is one a maker can use.
+  expect "shared accepts the stored distance meter" 0 "^VALID" -- "$PY" "$V" "$A/example.device.json" "$A/example.design.json"
 else
   echo "SKIP shared-checker agreement: $V not found or no Python with numpy"
 fi

@@ -127,8 +127,9 @@ TEST_CASE("every library enclosure parses, and each part fits one of them", "[li
 }
 
 TEST_CASE("the maker example devices are read and can be built", "[library]") {
-  const auto files = jsonFiles(assetPath("devices"), "maker-");
+  auto files = jsonFiles(assetPath("devices"), "maker-");
   REQUIRE(files.size() >= 2);
+  files.push_back(assetPath("devices/example.device.json")); // the distance meter, library parts too
   for (const auto& f : files) {
     INFO(f);
     auto d = readDeviceFile(f);
