@@ -46,6 +46,24 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountw
 add_test(NAME bad_input COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountwise>
          MW_ASSETS_DIR=${MW_ASSETS_DIR} bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_bad_input.sh)
 
+# Issue 16 item 7: each library part alone in a big box gets a valid design and no warning.
+add_test(NAME library_alone COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountwise>
+         MW_ASSETS_DIR=${MW_ASSETS_DIR} MW_PYTHON=${MW_PYTHON}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_library_alone.sh)
+set_tests_properties(library_alone PROPERTIES SKIP_RETURN_CODE 77)
+
+# The asset library against the spec and its conventions; skipped (77) without numpy.
+if(MW_PYTHON)
+  set(MW_ASSETS_PYTHON ${MW_PYTHON})
+else()
+  set(MW_ASSETS_PYTHON python3)
+endif()
+add_test(NAME assets COMMAND ${MW_ASSETS_PYTHON} ${MW_ROOT}/tools/validate_assets.py ${MW_ASSETS_DIR})
+set_tests_properties(assets PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME assets_validator COMMAND ${MW_ASSETS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_assets_test.py
+         ${MW_ASSETS_DIR})
+set_tests_properties(assets_validator PROPERTIES SKIP_RETURN_CODE 77)
+
 # Formatting (.clang-format, docs/style.md); skipped (exit 77) only where clang-format is missing.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh)
 set_tests_properties(format PROPERTIES SKIP_RETURN_CODE 77)
