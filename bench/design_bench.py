@@ -7,6 +7,7 @@ Prints a table, writes a CSV and (with matplotlib) a PNG into --out.
   design_bench.py --mountwise build/app/mountwise suite  [--seeds 10] [--time-limit 120] [--variant ARGS]...
   design_bench.py ... table2  [--seeds 5]        # Table 2 ablations on crusher + incremental on clumsy
   design_bench.py ... sweep   [--time-limit 60]  # Fig. 12: largest fill ratio per part count
+  design_bench.py ... shapes  [--n 8 --fill 0.2 --scenes 1]  # L and U scenes (keep-outs) beside convex twins
 """
 import argparse
 import csv
@@ -219,6 +220,30 @@ def cmd_sweep(args):
         print("matplotlib not found: no PNG written")
 
 
+def cmd_shapes(args):
+    """Concave scenes (tools/gen_shapes.py: an L and a U made with a keep-out) beside the convex scene
+    of the same parts at the same usable fill ratio."""
+    gen = os.path.join(ROOT, "tools", "gen_shapes.py")
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for scene in range(1, args.scenes + 1):
+            for shape in args.shapes.split(","):
+                dev = os.path.join(tmp, f"{shape}-n{args.n}-f{int(round(args.fill * 100))}-s{scene}.json")
+                with open(dev, "w") as f:
+                    subprocess.run([sys.executable, gen, shape, "--n", str(args.n), "--fill", str(args.fill),
+                                    "--seed", str(scene)], stdout=f, check=True)
+                for seed in range(1, args.seeds + 1):
+                    r = run_one(args, dev, args.method, seed, args.time_limit)
+                    print(f"  {r['device']} seed {seed}: exit {r['exit']} verified {r['verified']} "
+                          f"{r['seconds']:.2f} s", flush=True)
+                    rows.append(r)
+    summary = summarize(rows)
+    print_table(summary)
+    write_csv(os.path.join(args.out, "shapes_runs.csv"), rows)
+    write_csv(os.path.join(args.out, "shapes_summary.csv"), summary)
+    plot(os.path.join(args.out, "shapes.png"), "keep-outs: L and U beside convex (verified)", summary, "device")
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--mountwise", default=os.path.join(ROOT, "build", "app", "mountwise"))
@@ -250,11 +275,22 @@ def main():
     w.add_argument("--time-limit", type=float, default=60)
     w.add_argument("--keep-going", action="store_true", help="try higher fills after a failure")
     w.add_argument("--method", default="pt")
+    h = sub.add_parser("shapes")
+    h.add_argument("--n", type=int, default=8)
+    h.add_argument("--fill", type=float, default=0.2)
+    h.add_argument("--scenes", type=int, default=1, help="part sets (gen_shapes.py --seed)")
+    h.add_argument("--shapes", default="convex,L,U")
+    h.add_argument("--seeds", type=int, default=10, help="design seeds per scene")
+    h.add_argument("--time-limit", type=float, default=120)
+    h.add_argument("--method", default="pt")
     args = ap.parse_args()
     if not os.path.exists(args.verifier):
         sys.exit(f"the shared checker {args.verifier} is missing: this benchmark needs it")
     os.makedirs(args.out, exist_ok=True)
-    {"suite": cmd_suite, "table2": cmd_table2, "sweep": cmd_sweep}[args.mode](args)
+    # Other work shares the machine: the load beside the figures says how much.
+    print("load average at start: %.2f %.2f %.2f" % os.getloadavg(), flush=True)
+    {"suite": cmd_suite, "table2": cmd_table2, "sweep": cmd_sweep, "shapes": cmd_shapes}[args.mode](args)
+    print("load average at end: %.2f %.2f %.2f" % os.getloadavg(), flush=True)
 
 
 if __name__ == "__main__":

@@ -139,7 +139,9 @@ Device packed(int nx, int ny, int nz) {
         Component c;
         c.id = "box" + std::to_string(d.components.size());
         Vec3 a = lo + Vec3(i * size.x(), j * size.y(), k * size.z());
-        c.boxes.push_back({Aabb(a, a + size), BoxRole::Body});
+        ComponentBox box;
+        box.box = Aabb(a, a + size);
+        c.boxes.push_back(box);
         c.rotations = RotationSet::None;
         d.components.push_back(c);
       }

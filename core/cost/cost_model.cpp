@@ -13,6 +13,12 @@ CostModel::CostModel(const Device& device, const CostOptions& opt)
     walls_.push_back(Shape::makePolytope(w.solid));
     wallBounds_.push_back(w.solid.bounds);
   }
+  for (const auto& k : device.enclosure.keepouts()) {
+    keepoutWalls_.push_back(Shape::makePolytope(k.wall));
+    keepoutWallBounds_.push_back(k.wall.bounds);
+    keepouts_.push_back(Shape::makePolytope(k.solid));
+    keepoutBounds_.push_back(k.solid.bounds);
+  }
 }
 
 void CostModel::place(int c, const ComponentState& cs, PlacedComponent& out) const {
@@ -64,6 +70,26 @@ TermValue CostModel::selfTerm(const PlacedComponent& p) const {
       double slack = enc.innerOffset(k) - std::max(n.dot(f.head), n.dot(f.tip)) - f.radius;
       if (slack < eps) t.add(cost_(slack), -slack);
     }
+  // J_b of keep-outs: body boxes and screws stay out of each keep-out wall K+, mount pieces out of K.
+  for (size_t q = 0; q < keepoutWalls_.size(); ++q) {
+    for (size_t i = 0; i < p.boxes.size(); ++i)
+      if (!p.isPort[i])
+        shapeCost(Shape::makeBox(p.boxes[i]), p.boxes[i], keepoutWalls_[q], keepoutWallBounds_[q], t);
+    for (const auto& f : p.fasteners)
+      shapeCost(f.capsule, f.capsule.bounds(), keepoutWalls_[q], keepoutWallBounds_[q], t);
+    for (size_t k = 0; k < p.mount.pieces.size(); ++k)
+      if (p.mount.pieces[k].solid.bounds.gap(keepoutBounds_[q]) < 0.0)
+        contactCost(p.mountShape(k), keepouts_[q], t);
+  }
+  // Rule 6: each access port within its reach of the outside (the slack is C^2 through o), and its
+  // corridor clear of the part's own mount.
+  for (const auto& a : p.access) {
+    const double slack = -a.excess();
+    if (slack < eps) t.add(cost_(slack), -slack);
+    const Aabb cb = a.corridor.bounds();
+    for (size_t k = 0; k < p.mount.pieces.size(); ++k)
+      shapeCost(a.corridor, cb, p.mountShape(k), p.mount.pieces[k].solid.bounds, t);
+  }
   // Sweeps against the solid walls and the part's own mount.
   const size_t ns = p.segmentCount();
   for (size_t g = 0; g < ns; ++g)
@@ -115,6 +141,10 @@ TermValue CostModel::pairTerm(const PlacedComponent& e, const PlacedComponent& l
         shapeCost(s, sb, e.mountShape(k), e.mount.pieces[k].solid.bounds, t);
     }
   }
+  // Access corridors (rule 6), whichever part comes first: each part's against the other's boxes,
+  // screws and mount.
+  accessCost(e, l, t);
+  accessCost(l, e, t);
   // The earlier part was inserted past the later part's mount, which exists from the start.
   if (!l.mount.pieces.empty()) {
     if (!e.sweepBounds.empty() && e.sweepBounds.gap(l.mountBounds) < eps)
@@ -133,6 +163,23 @@ TermValue CostModel::pairTerm(const PlacedComponent& e, const PlacedComponent& l
       }
   }
   return t;
+}
+
+void CostModel::accessCost(const PlacedComponent& a, const PlacedComponent& b, TermValue& t) const {
+  if (a.access.empty()) return;
+  const double eps = cost_.margin();
+  Aabb bStatic = b.boxBounds;
+  bStatic.extend(b.fastenerBounds);
+  bStatic.extend(b.mountBounds);
+  if (a.accessBounds.gap(bStatic) >= eps) return;
+  for (const auto& x : a.access) {
+    const Aabb cb = x.corridor.bounds();
+    if (cb.gap(bStatic) >= eps) continue;
+    for (const auto& box : b.boxes) shapeCost(x.corridor, cb, Shape::makeBox(box), box, t);
+    for (const auto& f : b.fasteners) shapeCost(x.corridor, cb, f.capsule, f.capsule.bounds(), t);
+    for (size_t k = 0; k < b.mount.pieces.size(); ++k)
+      shapeCost(x.corridor, cb, b.mountShape(k), b.mount.pieces[k].solid.bounds, t);
+  }
 }
 
 // ---- CostCache ---------------------------------------------------------------------------------

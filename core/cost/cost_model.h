@@ -1,16 +1,21 @@
 // The cost J = J_c + J_b of the seed paper (eq. 12-14), split into per-component and
 // per-pair terms so that a move of one component re-evaluates O(n) terms, not O(n^2).
 //
-//   self(c):   c's body boxes and screws against the inner volume (J_b), c's swept boxes and screw
-//              sweeps against the solid walls (port boxes exempt on the last segment), c's sweep
-//              against its own mount (contact allowed), c's later screws against its earlier
-//              screws, and a penalty when c's mount cannot be built.
+//   self(c):   c's body boxes and screws against the inner volume and the keep-out walls K+ (J_b),
+//              c's mount pieces against the keep-outs K (contact allowed), c's swept boxes and screw
+//              sweeps against the solid walls, K+ included (port boxes exempt on the last segment),
+//              c's sweep against its own mount (contact allowed), c's later screws against its
+//              earlier screws, each access port's reach excess and its corridor against c's own
+//              mount (rule 6), and a penalty when c's mount cannot be built.
 //   pair(i,j): i inserted before j: j's sweeps and screw sweeps against i's boxes, screws and
-//              mount; i's sweeps and screw sweeps against j's mount (mounts exist from the start).
+//              mount; i's sweeps and screw sweeps against j's mount (mounts exist from the start);
+//              and, whatever the order, each one's access corridors against the other's boxes,
+//              screws and mount.
 //
-// Together the terms cover every rule of a valid design (spec rules 2, 3, 5; rule 4 holds by
-// construction of the mounts), so "every term has delta >= 0 and every mount is sound" implies the
-// checker's verdict; tests/core/cost/cost_model_test.cpp compares the two on random designs.
+// Every term is o(delta) of a signed distance or slack (C^2 in delta, eq. 20). Together the terms
+// cover every rule of a valid design (spec rules 2, 3, 5, 6; rule 4 holds by construction of the
+// mounts), so "every term has delta >= 0 and every mount is sound" implies the checker's verdict;
+// tests/core/cost/cost_model_test.cpp compares the two on random designs.
 #pragma once
 
 #include "core/cost/overlap_cost.h"
@@ -62,12 +67,16 @@ private:
   double shapeCost(const Shape& a, const Aabb& aBounds, const Shape& b, const Aabb& bBounds,
                    TermValue& t) const;
   double contactCost(const Shape& a, const Shape& b, TermValue& t) const;
+  // a's access corridors against b's boxes, screws and mount pieces.
+  void accessCost(const PlacedComponent& a, const PlacedComponent& b, TermValue& t) const;
 
   const Device& device_;
   CostOptions opt_;
   OverlapCost cost_;
-  std::vector<Shape> walls_;
+  std::vector<Shape> walls_; // every solid wall, keep-out walls K+ included
   std::vector<Aabb> wallBounds_;
+  std::vector<Shape> keepoutWalls_, keepouts_; // K+ and K of each keep-out
+  std::vector<Aabb> keepoutWallBounds_, keepoutBounds_;
 };
 
 // The terms of one design state, cached: what a chain of the optimizer carries.

@@ -1,6 +1,7 @@
 #include "core/optim/optimizer.h"
 
 #include "core/check/checker.h"
+#include "core/optim/access_moves.h"
 #include "core/plan/planner.h"
 
 #include <algorithm>
@@ -72,6 +73,7 @@ struct Optimizer::Chain {
 Optimizer::Optimizer(const Device& device, const OptimizerOptions& opt)
     : device_(device), opt_(opt), model_(device, opt.cost), master_(opt.seed, 0x5eed) {
   for (const auto& v : device.enclosure.inner().vertices) innerBox_.extend(v);
+  for (const auto& c : device.components) hasAccess_ |= c.hasAccess();
 }
 
 Optimizer::~Optimizer() = default;
@@ -188,6 +190,11 @@ bool Optimizer::samplePosition(const ComponentState& cs, int c, Rng& rng, Vec3& 
       double s = n.dot(ctr) + std::abs(n.x()) * h.x() + std::abs(n.y()) * h.y() + std::abs(n.z()) * h.z();
       inside = s <= device_.enclosure.innerOffset(f) + 1e-9;
     }
+    if (inside && !device_.enclosure.keepouts().empty()) { // no proposals wasted in keep-out walls
+      ComponentState at = cs;
+      at.position = p;
+      inside = !entersKeepoutWall(device_, c, at);
+    }
     if (inside || attempt == 29) {
       out = p;
       return inside;
@@ -223,6 +230,7 @@ void Optimizer::randomizeActive(Chain& ch) {
     cs.rotation = rots[size_t(ch.rng.below(int(rots.size())))];
     cs.mountChoice.clear();
     samplePosition(cs, int(c), ch.rng, cs.position);
+    if (comp.hasAccess() && ch.rng.chance(0.5)) proposeAccessPose(device_, int(c), cs, ch.rng, innerBox_);
     applyLocks(device_, int(c), cs);
   }
   ch.state.order = heuristicOrder(device_, ch.state);
@@ -247,6 +255,7 @@ void Optimizer::placeNewComponent(Chain& ch, int c) {
     cs.mountChoice.clear();
     approachAngles(sampleApproach(ch.rng), cs.alpha, cs.beta);
     samplePosition(cs, c, ch.rng, cs.position);
+    if (comp.hasAccess() && ch.rng.chance(0.5)) proposeAccessPose(device_, c, cs, ch.rng, innerBox_);
     applyLocks(device_, c, cs);
     double cost = cache.trialComponentCost(c, cs, ch.scratch);
     if (cost < bestCost) {
@@ -356,8 +365,22 @@ bool Optimizer::proposeAndAccept(Chain& ch, double beta) {
   auto save = [&](int c) { old.emplace_back(c, s.components[size_t(c)]); };
   bool positionMove = false;
 
-  double r = rng.uniform();
-  if (r < 0.40 && !free.empty()) { // Gaussian position step, rejection-sampled inside
+  // Access ports (rule 6): now and then turn a part so that a port faces a wall or a lid, and move it
+  // there. Drawn only on devices with access ports, so that other devices see the same proposals.
+  std::vector<int> withAccess;
+  if (hasAccess_)
+    for (int c : free)
+      if (device_.components[size_t(c)].hasAccess()) withAccess.push_back(c);
+  double r = withAccess.empty() || !rng.chance(opt_.accessMoveProbability) ? rng.uniform() : -1.0;
+  if (r < 0) { // the targeted turn
+    int c = withAccess[size_t(rng.below(int(withAccess.size())))];
+    ComponentState cs = s.components[size_t(c)];
+    if (!proposeAccessPose(device_, c, cs, rng, innerBox_)) return false;
+    applyLocks(device_, c, cs);
+    save(c);
+    s.components[size_t(c)] = cs;
+    changed.push_back(c);
+  } else if (r < 0.40 && !free.empty()) { // Gaussian position step, rejection-sampled inside
     int c = free[size_t(rng.below(int(free.size())))];
     const Component& comp = device_.components[size_t(c)];
     Aabb b = axisRotation(s.components[size_t(c)].rotation).apply(comp.insideBounds());
@@ -370,6 +393,11 @@ bool Optimizer::proposeAndAccept(Chain& ch, double beta) {
       ok = device_.enclosure.innerExcess(p) < 0 &&
            (b.translated(p).lo.array() >= innerBox_.lo.array() - 1e-9).all() &&
            (b.translated(p).hi.array() <= innerBox_.hi.array() + 1e-9).all();
+      if (ok && !device_.enclosure.keepouts().empty()) {
+        ComponentState at = s.components[size_t(c)];
+        at.position = p;
+        ok = !entersKeepoutWall(device_, c, at);
+      }
     }
     if (!ok) return false;
     save(c);
@@ -691,6 +719,7 @@ DesignState Optimizer::bestState() const {
       cs.mountChoice.clear();
       approachAngles(sampleApproach(rng), cs.alpha, cs.beta);
       samplePosition(cs, c, rng, cs.position);
+      if (comp.hasAccess() && rng.chance(0.5)) proposeAccessPose(device_, c, cs, rng, innerBox_);
       applyLocks(device_, c, cs);
       double cost = cache.trialComponentCost(c, cs, scratch);
       if (cost < bestCost) {

@@ -42,6 +42,8 @@ struct OptimizerOptions {
   double orderSwapProbability = 0.15; // an order move swaps two parts with this probability,
                                       // otherwise it applies the heuristic order
   double pathConeDegrees = 20;        // approach directions are drawn within this cone around a lid normal
+  double accessMoveProbability = 0.1; // on devices with access ports: share of proposals that turn a
+                                      // part so that a port faces a wall or a lid (access_moves.h)
   double ptShare = 0.8;               // PtThenBfgs: share of the time spent in PT
   // Penetration (mm) up to which a chain counts as collision-free. The spec tolerates 0.05 mm;
   // staying well below it leaves room for the checker's exact confirmation, and not demanding ~0
@@ -138,6 +140,7 @@ private:
   bool bfgsStarted_ = false;
   double timeBudget_ = 1e9, elapsed_ = 0.0;
   Aabb innerBox_;
+  bool hasAccess_ = false; // some component has an access port
 };
 
 } // namespace mw

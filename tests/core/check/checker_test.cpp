@@ -365,7 +365,12 @@ namespace {
 // Random perturbations of a valid design, as the shared checker sees them.
 Design perturb(const Device& d, const Design& base, Rng& rng, int kind) {
   Design g = base;
-  auto& p = g.placements[size_t(rng.below(int(g.placements.size())))];
+  std::vector<size_t> withAccess; // kind 4 slides a part with an access port when there is one
+  for (size_t i = 0; i < g.placements.size(); ++i)
+    if (d.components[size_t(g.placements[i].component)].hasAccess()) withAccess.push_back(i);
+  auto& p = kind == 4 && !withAccess.empty()
+                ? g.placements[withAccess[size_t(rng.below(int(withAccess.size())))]]
+                : g.placements[size_t(rng.below(int(g.placements.size())))];
   const Component& comp = d.components[size_t(p.component)];
   switch (kind) {
   case 0: // nudge a part (and its path) by up to 4 mm
@@ -439,4 +444,46 @@ TEST_CASE(
               invalid);
   CHECK(valid > 0);
   CHECK(invalid > 0);
+}
+
+TEST_CASE(
+    "on random perturbations of optimized access and keep-out designs, check agrees with the shared checker",
+    "[check][agreement][access][keepout][optim]") {
+  requireSharedOrSkip();
+  int valid = 0, invalid = 0, accessIssues = 0, keepoutIssues = 0;
+  for (const char* name :
+       {"crusher-access.json", "chirpy-access.json", "clumsy-access.json", "ushape-n8.json"}) {
+    Device d = assetDevice(name);
+    OptimizerOptions o;
+    o.seed = 3;
+    Optimizer opt(d, o);
+    opt.begin(initialState(d));
+    InlineRunner inl;
+    for (int i = 0; i < 50000 && !opt.iterate(inl); ++i) {
+    }
+    REQUIRE(opt.converged());
+    const Design base = realizeDesign(d, opt.bestState());
+    REQUIRE(checkDesign(d, base).valid());
+    expectAgreement(d, base, true);
+    Rng rng(19);
+    for (int trial = 0; trial < 12; ++trial) { // a Python checker run each (~2 s): 12 per device
+      const int kind = trial % 6;
+      Design g = perturb(d, base, rng, kind);
+      const CheckReport r = checkDesign(d, g);
+      r.valid() ? ++valid : ++invalid;
+      for (const auto& i : r.issues) {
+        accessIssues += i.kind == IssueKind::Access;
+        keepoutIssues += i.message.find("keep-out") != std::string::npos;
+      }
+      INFO(name << " trial " << trial << " kind " << kind << "\n" << messages(r));
+      expectAgreement(d, g, r.valid());
+    }
+  }
+  std::printf("optimized access/keep-out agreement: %d valid and %d invalid perturbations, all agreed "
+              "(%d access and %d keep-out issues among them)\n",
+              valid, invalid, accessIssues, keepoutIssues);
+  CHECK(valid > 0);
+  CHECK(invalid > 0);
+  CHECK(accessIssues > 0);
+  CHECK(keepoutIssues > 0);
 }
