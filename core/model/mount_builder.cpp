@@ -1,6 +1,7 @@
 #include "core/model/mount_builder.h"
 
 #include "core/geometry/signed_distance.h"
+#include "core/model/placed_geometry.h"
 
 #include <algorithm>
 #include <array>
@@ -126,6 +127,29 @@ bool entersKeepout(const Enclosure& enc, const Polytope& piece) {
 // Penetration of an axis-aligned box into another (> 0 means their interiors overlap).
 double aabbOverlap(const Aabb& a, const Aabb& b) { return -a.gap(b); }
 
+// A part's own access corridors (rule 6 (b)): no mount piece may enter them, its own included. A port
+// box grown across its axis direction and swept along it is again an axis-aligned world box; this one
+// runs longer than the checker's, harmlessly, since mount pieces stay in the hull.
+std::vector<Aabb> ownCorridors(const Enclosure& enc, const Component& comp, const AxisRotation& R,
+                               const Vec3& position) {
+  std::vector<Aabb> out;
+  for (const auto& b : comp.boxes) {
+    if (!b.access) continue;
+    const Vec3 d = R.apply(b.access->dir);
+    const Aabb grown = accessGrownBox(R.apply(b.box).translated(position), d, b.access->clearance);
+    Aabb corridor = grown;
+    corridor.extend(grown.translated((2.0 * enc.diameter() + 1.0) * d));
+    out.push_back(corridor);
+  }
+  return out;
+}
+
+bool blocksOwnCorridor(const Aabb& pieceBounds, const std::vector<Aabb>& corridors) {
+  for (const auto& c : corridors)
+    if (aabbOverlap(pieceBounds, c) > 1e-7) return true;
+  return false;
+}
+
 struct Candidate {
   bool valid = false;
   double length = kInf;
@@ -196,7 +220,8 @@ bool hitsOwnBoxes(const MountPiece& piece, const std::vector<Aabb>& own) {
 }
 
 Candidate screwCandidate(const Enclosure& enc, const Vec3& tip, const Vec3& u, double radius,
-                         const std::vector<Aabb>& own, int direction, const MountOptions& opt) {
+                         const std::vector<Aabb>& own, const std::vector<Aabb>& corridors, int direction,
+                         const MountOptions& opt) {
   Candidate none;
   Frame f = screwFrame(u);
   const double h = radius + opt.bossClearance;
@@ -216,6 +241,22 @@ Candidate screwCandidate(const Enclosure& enc, const Vec3& tip, const Vec3& u, d
     none.problem = "its tip ends inside the part";
     return none;
   }
+  // A port's corridor between the part and the tip (a socket's cable room reaching under the board):
+  // the pillar starts beyond it, so the part rests on its other pillars there and the cable still
+  // fits. A corridor over the tip itself leaves this screw nothing to bite in.
+  for (const auto& c : corridors) {
+    double l1, h1, l2, h2, lu, hu;
+    project(c, f.e1, l1, h1);
+    project(c, f.e2, l2, h2);
+    if (h1 <= a1 - h + 1e-9 || l1 >= a1 + h - 1e-9 || h2 <= a2 - h + 1e-9 || l2 >= a2 + h - 1e-9) continue;
+    project(c, u, lu, hu);
+    if (hu <= s0 || lu >= sT) continue;
+    if (hu >= sT - 0.2) {
+      none.problem = "its own port's access corridor runs over the screw tip";
+      return none;
+    }
+    s0 = std::max(s0, hu + 0.01);
+  }
   // A coaxial boss only has to pass the tip; a sideways arm wraps the tip by the boss half-width.
   FrameBox box{Vec3(s0, a1 - h, a2 - h), Vec3(direction == 0 ? sT + 1e-3 : sT + h, a1 + h, a2 + h)};
   Candidate c;
@@ -230,13 +271,46 @@ Candidate screwCandidate(const Enclosure& enc, const Vec3& tip, const Vec3& u, d
     c.valid = false;
     c.problem = "would run into its own part";
   }
+  if (c.valid && blocksOwnCorridor(c.piece.solid.bounds, corridors)) {
+    c.valid = false;
+    c.problem = "would block its own port's access";
+  }
   c.piece.direction = direction;
   return c;
 }
 
+// Cuts an axis-aligned cradle away from the corridors it enters, across its axis only (it must still
+// span part to wall), each time on the side that keeps the most of it. False when less than a quarter
+// of its footprint is left: too little to rest a part on.
+bool cutAwayCorridors(Aabb& cradle, int axis, const std::vector<Aabb>& corridors) {
+  const int a1 = (axis + 1) % 3, a2 = (axis + 2) % 3;
+  const double area0 = (cradle.hi[a1] - cradle.lo[a1]) * (cradle.hi[a2] - cradle.lo[a2]);
+  for (const auto& c : corridors) {
+    if (aabbOverlap(cradle, c) <= 1e-7) continue;
+    Aabb best;
+    double bestArea = 0.0;
+    for (int a : {a1, a2})
+      for (int side = 0; side < 2; ++side) {
+        Aabb cut = cradle;
+        if (side == 0)
+          cut.lo[a] = c.hi[a];
+        else
+          cut.hi[a] = c.lo[a];
+        const double area = std::max(0.0, cut.hi[a1] - cut.lo[a1]) * std::max(0.0, cut.hi[a2] - cut.lo[a2]);
+        if (area > bestArea) {
+          bestArea = area;
+          best = cut;
+        }
+      }
+    if (bestArea < 0.25 * area0) return false;
+    cradle = best;
+  }
+  return !blocksOwnCorridor(cradle, corridors);
+}
+
 // A part with "mount" but no screws rests on a cradle: a block under one face reaching a wall.
 Candidate cradleCandidate(const Enclosure& enc, const std::vector<Aabb>& own, const Aabb& bounds,
-                          int direction, const MountOptions& opt) {
+                          const std::vector<Aabb>& corridors, int direction, const MountOptions& opt) {
   int axis = direction / 2;
   double sgn = direction % 2 ? -1.0 : 1.0;
   Frame f = screwFrame(Vec3::Unit(axis) * sgn);
@@ -253,6 +327,15 @@ Candidate cradleCandidate(const Enclosure& enc, const std::vector<Aabb>& own, co
   if (c.valid && hitsOwnBoxes(c.piece, own)) {
     c.valid = false;
     c.problem = "would run into its own part";
+  }
+  if (c.valid && blocksOwnCorridor(c.piece.solid.bounds, corridors)) {
+    Aabb cut = c.piece.solid.bounds;
+    if (cutAwayCorridors(cut, axis, corridors)) {
+      c.piece.solid = Polytope::fromAabb(cut);
+    } else {
+      c.valid = false;
+      c.problem = "would block its own port's access";
+    }
   }
   c.piece.direction = direction;
   return c;
@@ -274,11 +357,12 @@ ComponentMount buildMount(const Device& device, int component, const Vec3& posit
     own.push_back(R.apply(b.box).translated(position));
     if (b.role == BoxRole::Body) bounds.extend(own.back());
   }
+  const std::vector<Aabb> corridors = ownCorridors(enc, comp, R, position);
 
   if (comp.fasteners.empty()) {
     Candidate best;
     for (int d = 0; d < 6; ++d) {
-      Candidate c = cradleCandidate(enc, own, bounds, d, opt);
+      Candidate c = cradleCandidate(enc, own, bounds, corridors, d, opt);
       if (c.valid && c.length < best.length) best = std::move(c);
     }
     if (best.valid) {
@@ -299,7 +383,7 @@ ComponentMount buildMount(const Device& device, int component, const Vec3& posit
     std::string why;
     for (int d = 0; d < kMountDirections; ++d) {
       if (wanted >= 0 && d != wanted) continue;
-      Candidate c = screwCandidate(enc, tip, u, fs.radius, own, d, opt);
+      Candidate c = screwCandidate(enc, tip, u, fs.radius, own, corridors, d, opt);
       // A coaxial boss is preferred on near ties: the screw then bites along the pillar's axis.
       double len = c.length * (d == 0 ? 0.9 : 1.0);
       if (c.valid && len < best.length) {
@@ -311,7 +395,7 @@ ComponentMount buildMount(const Device& device, int component, const Vec3& posit
     }
     if (!best.valid && wanted >= 0) { // the asked-for direction is not sound: fall back to auto
       for (int d = 0; d < kMountDirections; ++d) {
-        Candidate c = screwCandidate(enc, tip, u, fs.radius, own, d, opt);
+        Candidate c = screwCandidate(enc, tip, u, fs.radius, own, corridors, d, opt);
         double len = c.length * (d == 0 ? 0.9 : 1.0);
         if (c.valid && len < best.length) {
           best = std::move(c);

@@ -4,6 +4,13 @@
 
 namespace mw {
 
+Aabb accessGrownBox(const Aabb& worldBox, const Vec3& dir, double clearance) {
+  const int axis = std::abs(dir.x()) > 0.5 ? 0 : std::abs(dir.y()) > 0.5 ? 1 : 2;
+  Vec3 grow = Vec3::Constant(clearance);
+  grow[axis] = 0.0;
+  return Aabb(worldBox.lo - grow, worldBox.hi + grow);
+}
+
 void placeComponent(const Device& device, int component, const Vec3& position, int rotation,
                     const std::vector<Vec3>& path, ComponentMount mount, PlacedComponent& out) {
   const Component& c = device.components[size_t(component)];
@@ -62,9 +69,7 @@ void placeComponent(const Device& device, int component, const Vec3& position, i
     a.box = int(i);
     a.dir = R.apply(acc.dir);
     const int axis = std::abs(a.dir.x()) > 0.5 ? 0 : std::abs(a.dir.y()) > 0.5 ? 1 : 2;
-    Vec3 grow = Vec3::Constant(acc.clearance);
-    grow[axis] = 0.0;
-    a.grown = Aabb(out.boxes[i].lo - grow, out.boxes[i].hi + grow);
+    a.grown = accessGrownBox(out.boxes[i], a.dir, acc.clearance);
     a.face = a.grown.center();
     a.face[axis] = a.dir[axis] > 0 ? a.grown.hi[axis] : a.grown.lo[axis];
     a.reach = acc.reachFor(enc.wallThickness());

@@ -31,6 +31,10 @@ struct PlacedAccess {
   double excess() const { return exit - reach; } // > 0: the port sits too deep
 };
 
+// B of rule 6: `worldBox` grown by `clearance` on its four sides across the axis direction `dir`.
+// The checker, the cost model and the mount builder (which keeps a part's own corridors free) use it.
+Aabb accessGrownBox(const Aabb& worldBox, const Vec3& dir, double clearance);
+
 struct PlacedComponent {
   int component = -1;
   Vec3 position = Vec3::Zero();
