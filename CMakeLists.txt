@@ -29,14 +29,18 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
-# Clp solves the immobilization LP (issue 6); the analysis reports itself unavailable without it.
-pkg_check_modules(CLP IMPORTED_TARGET clp)
-set(MW_HAVE_CLP ${CLP_FOUND})
+# Clp (coinor-libclp-dev) is the one LP solver: the immobilization LP (issue 6) and the Chebyshev
+# centre of half-space intersections (core/base/lp_solver.h).
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 
 # Every target includes from the repository root: #include "core/model/device.h".
 set(MW_ROOT ${CMAKE_CURRENT_SOURCE_DIR})
 set(MW_ASSETS_DIR ${CMAKE_CURRENT_SOURCE_DIR}/assets)
 set(MW_SHARED_DIR ${CMAKE_CURRENT_SOURCE_DIR}/../shared)
+# The build tree has the installed layout (core/io/asset_paths.h): build/app/mountwise finds
+# build/share/mountwise as the installed bin/mountwise finds share/mountwise. Nothing else.
+file(MAKE_DIRECTORY ${CMAKE_BINARY_DIR}/share)
+file(CREATE_LINK ${MW_ASSETS_DIR} ${CMAKE_BINARY_DIR}/share/mountwise SYMBOLIC)
 # The shared checker needs Python 3 with numpy; pick the first interpreter that has it.
 set(MW_PYTHON "")
 foreach(py python3 /usr/bin/python3)
@@ -66,3 +70,22 @@ endif()
 if(MW_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+
+# `cmake --install build --prefix P`: bin/mountwise, share/mountwise (the assets), the docs, the
+# desktop entry, icon and MIME types (app/CMakeLists.txt). `cpack -G DEB` in build/ packs the same
+# tree for /usr; dpkg-shlibdeps derives the Debian dependencies from the binary's libraries.
+set(CPACK_PACKAGE_NAME mountwise)
+set(CPACK_PACKAGE_VENDOR "Mountwise")
+set(CPACK_PACKAGE_CONTACT "Mountwise developers <mountwise@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "assembly-aware design of printable electromechanical devices")
+set(CPACK_PACKAGE_DESCRIPTION
+    "Place boards, motors, batteries and sensors into an enclosure: Mountwise finds where each part goes, in which order and along which path it is inserted, builds the printed mounts and exports the printable enclosure.")
+set(CPACK_PACKAGE_INSTALL_DIRECTORY mountwise)
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT) # mountwise_<version>_<arch>.deb
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Mesa's drivers: the GUI draws with OpenGL 3.3 (llvmpipe where there is no GPU).
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libgl1-mesa-dri")
+set(CPACK_GENERATOR DEB)
+include(CPack)

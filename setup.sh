@@ -8,8 +8,8 @@ $SUDO apt-get update
 $SUDO apt-get install -y --no-install-recommends \
   build-essential cmake ninja-build pkg-config git python3 python3-numpy \
   libeigen3-dev libccd-dev libcgal-dev libgmp-dev libmpfr-dev \
-  libglfw3-dev libglm-dev libimgui-dev libgl-dev libgl1-mesa-dri libtinygltf-dev libopenmesh-dev \
-  catch2 coinor-libclp-dev clang-format-14 \
+  libglfw3-dev libglm-dev libimgui-dev libstb-dev libgl-dev libgl1-mesa-dri libtinygltf-dev libopenmesh-dev \
+  catch2 coinor-libclp-dev clang-format-14 dpkg-dev desktop-file-utils \
   xvfb xauth xdotool imagemagick admesh prusa-slicer unzip clang-14 libclang-rt-14-dev
 # The shared checker needs numpy in whichever python3 is first on PATH (pyenv shims may shadow Debian's).
 python3 -c "import numpy" 2>/dev/null || python3 -m pip install -q numpy || true

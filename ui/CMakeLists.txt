@@ -37,7 +37,6 @@ add_library(mw_ui_logic STATIC
 target_include_directories(mw_ui_logic PUBLIC ${MW_ROOT})
 # mw_render only for its pure-math camera and ray helpers; no GL call is made from here.
 target_link_libraries(mw_ui_logic PUBLIC mw_core mw_render glm::glm)
-target_compile_definitions(mw_ui_logic PUBLIC MW_DEFAULT_ASSETS_DIR="${MW_ASSETS_DIR}")
 # The STL export (CGAL) when it is built: ui/export_runner.cpp runs mw::ExportJob. Without it the
 # GUI builds the same and File > Export STL says why it is unavailable.
 if(TARGET mw_export)

@@ -4,6 +4,7 @@
 // PNG of the whole window after the requested number of frames.
 #include "ui/gui_app.h"
 
+#include "core/io/asset_paths.h"
 #include "core/io/device_io.h"
 #include "core/io/mesh_import.h"
 #include "render/framebuffer.h"
@@ -36,14 +37,9 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string findAssets() {
-  if (const char* e = std::getenv("MW_ASSETS_DIR"); e && *e) return e;
-  std::error_code ec;
-  if (fs::is_directory(MW_DEFAULT_ASSETS_DIR, ec)) return MW_DEFAULT_ASSETS_DIR;
-  // Next to the binary: <prefix>/bin/mountwise and <prefix>/share/mountwise/assets.
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  for (const fs::path& p : {exe.parent_path() / "assets", exe.parent_path() / "../share/mountwise/assets"})
-    if (fs::is_directory(p, ec)) return p.string();
-  return "assets";
+  auto dir = findAssetsDir(); // core/io/asset_paths.h: $MOUNTWISE_ASSETS, then next to the binary
+  if (!dir) std::fprintf(stderr, "mountwise gui: %s\n", dir.message().c_str());
+  return dir ? dir.value() : std::string();
 }
 
 void openInitial(AppState& st, const DocumentServices& sv, const GuiOptions& opt) {
