@@ -1,5 +1,6 @@
 #include "app/cli.h"
 #include "app/cli_args.h"
+#include "app/help.h"
 
 #include "core/io/device_io.h"
 #include "core/model/fit_check.h"
@@ -21,8 +22,10 @@ const char* kUsage =
     "  mountwise check DEVICE DESIGN [--json] [--tol MM] [--tool-access warn|error|off] [--rattle]\n"
     "  mountwise plan DEVICE DESIGN -o DESIGN2     order and paths for a fixed layout\n"
     "  mountwise export DEVICE DESIGN --out DIR    printable STL of enclosure, mounts and lids\n"
-    "  mountwise import MESH -o DEVICE [--wall MM] [--scale S] [--name NAME]\n"
-    "                   device file from the convex hull of an STL (mm) or glTF (m) mesh\n";
+    "  mountwise import MESH -o DEVICE [--wall MM] [--scale S] [--name NAME] [--max-hull-vertices N]\n"
+    "                   device file from the convex hull of an STL, OBJ, OFF, PLY (mm) or glTF (m) mesh\n"
+    "  mountwise --version                         the version\n"
+    "  mountwise COMMAND --help                    a command's options\n";
 
 bool parseNumber(const std::string& text, double& out) {
   if (text.empty()) return false;
@@ -44,16 +47,29 @@ Result<Device> loadDeviceForCommand(const std::string& path) {
 int runCli(int argc, char** argv) {
   if (argc < 2) return cmdGui(argc, argv, 1);
   std::string cmd = argv[1];
+  if (cmd == "--version" || cmd == "-V") {
+    std::printf("mountwise %s\n", MW_VERSION);
+    return 0;
+  }
+  bool help = asksForHelp(argc, argv, 2);
+  if (cmd == "-h" || cmd == "--help" || cmd == "help") {
+    if (argc < 3) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    cmd = argv[2]; // `mountwise help COMMAND` is `mountwise COMMAND --help`
+    help = true;
+  }
+  if (const char* text = commandHelp(cmd); text && help) {
+    std::fputs(text, stdout);
+    return 0;
+  }
   if (cmd == "check") return cmdCheck(argc, argv, 2);
   if (cmd == "design") return cmdDesign(argc, argv, 2);
   if (cmd == "export") return cmdExport(argc, argv, 2);
   if (cmd == "plan") return cmdPlan(argc, argv, 2);
   if (cmd == "import") return cmdImport(argc, argv, 2);
   if (cmd == "gui") return cmdGui(argc, argv, 2);
-  if (cmd == "-h" || cmd == "--help" || cmd == "help") {
-    std::fputs(kUsage, stdout);
-    return 0;
-  }
   return badInput("unknown command '" + cmd + "'\n" + kUsage);
 }
 

@@ -51,6 +51,25 @@ expect "unknown id" 2 "unknown component 'ghost'" -- "$MOUNTWISE" check "$A/exam
 expect "unknown command" 2 "unknown command" -- "$MOUNTWISE" frobnicate
 expect "unknown option" 2 "unknown option" -- "$MOUNTWISE" check "$A/example-n8.device.json" "$A/example-n8.design.json" --bogus
 
+# --help and --version: exit 0 on stdout. Every option a command's help lists is one it accepts
+# (given with four extra words, every command stops at its argument count before doing anything).
+expect "--version" 0 "^mountwise [0-9]+\.[0-9]+\.[0-9]+$" -- "$MOUNTWISE" --version
+expect "--help" 0 "mountwise COMMAND --help" -- "$MOUNTWISE" --help
+expect "help design" 0 "^usage: mountwise design DEVICE" -- "$MOUNTWISE" help design
+expect "help unknown" 2 "unknown command 'frobnicate'" -- "$MOUNTWISE" help frobnicate
+for cmd in gui design check plan export import; do
+  expect "$cmd --help" 0 "^usage: mountwise $cmd" -- "$MOUNTWISE" "$cmd" --help
+  expect "$cmd -h" 0 "^usage: mountwise $cmd" -- "$MOUNTWISE" "$cmd" -h
+  # --help wins over everything else on the line, even a bad option.
+  expect "$cmd --bogus --help" 0 "^usage: mountwise $cmd" -- "$MOUNTWISE" "$cmd" --bogus --help
+  help_out=$("$MOUNTWISE" "$cmd" --help 2>/dev/null)
+  [ -z "$("$MOUNTWISE" "$cmd" --help 2>&1 >/dev/null)" ] && pass=$((pass + 1)) || { echo "FAIL $cmd --help wrote to stderr"; fails=$((fails + 1)); }
+  for opt in $(grep -oE '^  (-[a-z], )?--?[a-z0-9-]+' <<<"$help_out" | grep -oE -- '--?[a-z0-9-]+'); do
+    out=$("$MOUNTWISE" "$cmd" "$opt" v a b c 2>&1)
+    if grep -q "unknown option" <<<"$out"; then echo "FAIL $cmd --help lists $opt, which $cmd refuses"; fails=$((fails + 1)); else pass=$((pass + 1)); fi
+  done
+done
+
 # design: a valid design of the example, deterministic for a seed and thread count.
 expect "design example" 0 "valid design" -- "$MOUNTWISE" design "$A/example-n8.device.json" -o "$T/d1.json" --seed 7 --reproducible
 expect "check designed example" 0 "^VALID" -- "$MOUNTWISE" check "$A/example-n8.device.json" "$T/d1.json"
