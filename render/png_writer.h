@@ -1,25 +1,20 @@
-// A minimal PNG encoder (RGBA8, no filtering, stored deflate blocks): screenshots and tests need
-// exact, dependency-free output, not small files. Pure CPU code (no GL).
+// PNG files of RGBA8 images (screenshots, tests), compressed by stb_image_write (Debian's
+// libstb: per-row filters and deflate, so a 1400x860 screenshot takes a few hundred kB, not the
+// 4.8 MB of stored pixels). Pure CPU code (no GL).
 #pragma once
 
 #include "core/base/result.h"
 
-#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 namespace mw::render {
 
-// The PNG file bytes of a width x height RGBA8 image, rows top first.
+// The PNG file bytes of a width x height RGBA8 image, rows top first; empty if encoding failed.
 std::string encodePng(int width, int height, const uint8_t* rgba);
 
 // Writes the PNG to `path`; fails with an Io status naming the path.
 Status writePng(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba);
-
-namespace detail {
-uint32_t crc32(const uint8_t* data, size_t size, uint32_t crc = 0);     // PNG chunk CRC (ISO 3309)
-uint32_t adler32(const uint8_t* data, size_t size, uint32_t adler = 1); // zlib trailer
-} // namespace detail
 
 } // namespace mw::render

@@ -33,6 +33,14 @@ if(TARGET mw_export AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/export)
   endif()
 endif()
 
+# render/: the CPU-side code only (PNG files); no GL context is made.
+if(TARGET mw_render)
+  file(GLOB MW_RENDER_TEST_SOURCES CONFIGURE_DEPENDS render/*_test.cpp)
+  add_executable(mw_render_tests ${MW_RENDER_TEST_SOURCES})
+  target_link_libraries(mw_render_tests PRIVATE mw_test_main mw_render PkgConfig::STB)
+  add_test(NAME render COMMAND mw_render_tests)
+endif()
+
 if(TARGET mw_ui AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
