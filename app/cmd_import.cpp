@@ -1,8 +1,10 @@
-// `mountwise import MESH -o DEVICE [--wall MM] [--scale S] [--name NAME] [--quiet]`: a device file
-// (format device/1, no components) whose enclosure is the convex hull of an STL or glTF mesh
-// (core/io/mesh_import.h): walls of --wall mm (2), one lid on the face that points most nearly up.
-// --scale multiplies every coordinate (file units -> mm); by default STL is millimetres and glTF
-// metres. The device is named NAME (default: the mesh's file name without extension).
+// `mountwise import MESH -o DEVICE [--wall MM] [--scale S] [--name NAME] [--max-hull-vertices N]
+// [--max-volume-loss PERCENT] [--quiet]`: a device file (format device/1, no components) whose
+// enclosure is the convex hull of an STL, OBJ, OFF, PLY or glTF mesh (core/io/mesh_import.h): walls
+// of --wall mm (2), one lid on the face that points most nearly up. --scale multiplies every
+// coordinate (file units -> mm); by default glTF is metres and the others millimetres. A hull of
+// more than N vertices (2000) is simplified to N, losing at most PERCENT (5) of its volume. The
+// device is named NAME (default: the mesh's file name without extension).
 //   exit 0: DEVICE written
 //   exit 2: bad input (one message naming the file and the problem); nothing written
 #include "app/cli_args.h"
@@ -17,10 +19,12 @@
 namespace mw::app {
 
 int cmdImport(int argc, char** argv, int first) {
-  Args a(argc, argv, first, {"-o", "--out", "--wall", "--scale", "--name"}, {"--quiet"});
+  Args a(argc, argv, first,
+         {"-o", "--out", "--wall", "--scale", "--name", "--max-hull-vertices", "--max-volume-loss"},
+         {"--quiet"});
   if (!a.error.empty()) return badInput(a.error);
   if (a.positional.size() != 1)
-    return badInput("import needs one MESH (.stl, .gltf or .glb)\n" + std::string(kUsage));
+    return badInput("import needs one MESH (.stl, .obj, .off, .ply, .gltf or .glb)\n" + std::string(kUsage));
   const std::string* out = a.get("-o");
   if (!out) out = a.get("--out");
   if (!out) return badInput("import needs -o DEVICE (where to write the device file)");
@@ -31,9 +35,22 @@ int cmdImport(int argc, char** argv, int first) {
   if (const std::string* s = a.get("--scale"))
     if (!parseNumber(*s, opt.scale) || !(opt.scale > 0))
       return badInput("--scale: expected a positive factor (file units -> mm), got '" + *s + "'");
+  double x = 0;
+  if (const std::string* n = a.get("--max-hull-vertices")) {
+    if (!parseNumber(*n, x) || x != double(long(x)) || !(x == 0 || (x >= 4 && x <= 1e7)))
+      return badInput("--max-hull-vertices: expected a whole number from 4 to 10000000 (0: no limit), got '" +
+                      *n + "'");
+    opt.maxHullVertices = size_t(x);
+  }
+  if (const std::string* v = a.get("--max-volume-loss")) {
+    if (!parseNumber(*v, x) || !(x >= 0 && x <= 100))
+      return badInput("--max-volume-loss: expected a percentage from 0 to 100, got '" + *v + "'");
+    opt.maxVolumeLoss = x / 100;
+  }
   const std::string& mesh = a.positional[0];
 
-  auto enc = enclosureFromMesh(mesh, opt);
+  MeshImportReport report;
+  auto enc = enclosureFromMesh(mesh, opt, &report);
   if (!enc) return badInput(enc.message());
   Device dev;
   const std::string* name = a.get("--name");
@@ -49,6 +66,11 @@ int cmdImport(int argc, char** argv, int first) {
                 "%.4g, %.4g)\n",
                 mesh.c_str(), dev.enclosure.hullPoints().size(), dev.enclosure.faces().size(), size.x(),
                 size.y(), size.z(), dev.enclosure.wallThickness(), lid.x(), lid.y(), lid.z());
+    if (report.simplified())
+      std::printf("simplified the hull of %zu mesh vertices from %zu to %zu vertices (OpenMesh decimation): "
+                  "volume %.6g -> %.6g mm^3 (%.3g%% less)\n",
+                  report.meshPoints, report.hullVertices, report.keptHullVertices, report.hullVolume,
+                  report.keptVolume, 100 * report.volumeLoss());
     std::printf("wrote %s (no components yet)\n", out->c_str());
   }
   return kExitValid;

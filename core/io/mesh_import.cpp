@@ -1,7 +1,10 @@
 #include "core/io/mesh_import.h"
 
 #include "core/geometry/convex_hull.h"
+#include "core/geometry/hull_simplification.h"
 #include "core/io/file_io.h"
+#include "core/io/mesh_triangles.h"
+#include "core/io/openmesh_reader.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -22,7 +25,8 @@ namespace {
 namespace fs = std::filesystem;
 using Mat4 = Eigen::Matrix4d;
 
-enum class MeshFormat { Stl, Gltf };
+// glTF is read here (TinyGLTF); the others by OpenMesh (core/io/openmesh_reader.h).
+enum class MeshFormat { Stl, Obj, Off, Ply, Gltf };
 
 std::string num(double v) {
   char b[32];
@@ -52,167 +56,6 @@ float leFloat(const unsigned char* p) {
   float f;
   std::memcpy(&f, &u, 4);
   return f;
-}
-
-// The vertices of the non-degenerate triangles seen so far.
-struct Triangles {
-  std::vector<Vec3> points;
-  size_t total = 0, degenerate = 0;
-
-  void add(const Vec3& a, const Vec3& b, const Vec3& c) {
-    ++total;
-    const double l2 = std::max({(b - a).squaredNorm(), (c - a).squaredNorm(), (c - b).squaredNorm()});
-    // Zero area: coincident corners, or collinear ones up to rounding (sine of the spread ~1e-9).
-    if (!(l2 > 0) || (b - a).cross(c - a).norm() <= 1e-9 * l2) {
-      ++degenerate;
-      return;
-    }
-    points.push_back(a);
-    points.push_back(b);
-    points.push_back(c);
-  }
-};
-
-Result<std::vector<Vec3>> finish(Triangles& t, const std::string& noTriangles) {
-  if (t.total == 0) return bad("no triangles found (" + noTriangles + ")");
-  if (t.points.empty()) return bad("all " + count(t.total, "triangle") + " are degenerate (zero area)");
-  auto less = [](const Vec3& a, const Vec3& b) {
-    return a.x() != b.x() ? a.x() < b.x() : a.y() != b.y() ? a.y() < b.y() : a.z() < b.z();
-  };
-  std::sort(t.points.begin(), t.points.end(), less);
-  t.points.erase(std::unique(t.points.begin(), t.points.end()), t.points.end());
-  return std::move(t.points);
-}
-
-// ---- STL ---------------------------------------------------------------------------------------
-
-Result<std::vector<Vec3>> binaryStl(const std::string& b, uint32_t n, double s) {
-  Triangles t;
-  const auto* data = reinterpret_cast<const unsigned char*>(b.data());
-  for (uint32_t i = 0; i < n; ++i) {
-    const unsigned char* tri = data + 84 + size_t(i) * 50 + 12; // after the facet normal
-    Vec3 v[3];
-    for (int k = 0; k < 3; ++k) {
-      v[k] = Vec3(leFloat(tri + 12 * k), leFloat(tri + 12 * k + 4), leFloat(tri + 12 * k + 8));
-      if (!isFinite(v[k]))
-        return bad("binary STL triangle " + std::to_string(i) + " vertex " + std::to_string(k) +
-                   " is not finite " + fmtPoint(v[k]));
-      v[k] *= s;
-    }
-    t.add(v[0], v[1], v[2]);
-  }
-  return finish(t, "the binary STL header says 0 triangles");
-}
-
-// Whitespace-separated words with the line each starts on.
-class Words {
-public:
-  explicit Words(const std::string& s) : s_(s) {}
-  bool next(std::string& word, int& line) {
-    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_])))
-      if (s_[i_++] == '\n') ++line_;
-    if (i_ >= s_.size()) return false;
-    const size_t start = i_;
-    while (i_ < s_.size() && !std::isspace(static_cast<unsigned char>(s_[i_]))) ++i_;
-    word.assign(s_, start, i_ - start);
-    line = line_;
-    return true;
-  }
-  void skipLine() {
-    while (i_ < s_.size() && s_[i_] != '\n') ++i_;
-  }
-
-private:
-  const std::string& s_;
-  size_t i_ = 0;
-  int line_ = 1;
-};
-
-bool parseCoordinate(const std::string& w, double& out) {
-  if (w.empty()) return false;
-  char* end = nullptr;
-  out = std::strtod(w.c_str(), &end);
-  return end == w.c_str() + w.size();
-}
-
-// solid NAME / facet normal N / outer loop / vertex X Y Z (x3) / endloop / endfacet / ... / endsolid
-Result<std::vector<Vec3>> asciiStl(const std::string& b, double s) {
-  Triangles t;
-  Words words(b);
-  std::string w;
-  int line = 0, facetLine = 0;
-  bool inFacet = false, ended = false;
-  size_t facet = 0, vertex = 0; // facets closed, vertices read (both from 0)
-  int nv = 0;
-  Vec3 v[3];
-  auto at = [&](int l) { return "line " + std::to_string(l) + ": "; };
-  while (words.next(w, line)) {
-    for (char& c : w) c = char(std::tolower(static_cast<unsigned char>(c)));
-    if (w == "solid" || w == "endsolid") {
-      if (inFacet)
-        return bad(at(line) + "'" + w + "' inside facet " + std::to_string(facet) + " (missing 'endfacet')");
-      ended = w == "endsolid";
-      words.skipLine(); // the solid's name
-    } else if (w == "facet") {
-      if (inFacet)
-        return bad(at(line) + "facet " + std::to_string(facet) + " is not closed (missing 'endfacet')");
-      inFacet = true;
-      facetLine = line;
-      nv = 0;
-    } else if (w == "vertex") {
-      if (!inFacet) return bad(at(line) + "'vertex' outside a facet");
-      Vec3 p;
-      int got = 0;
-      std::string c;
-      int cl = line;
-      bool more = true;
-      while (got < 3 && (more = words.next(c, cl)) && parseCoordinate(c, p[got])) ++got;
-      if (got < 3)
-        return bad(
-            at(line) + "vertex " + std::to_string(vertex) + " (facet " + std::to_string(facet) + ") has " +
-            std::to_string(got) + " of 3 coordinates" +
-            (more ? ", then '" + c.substr(0, 20) + "'" : std::string(" (the file ends there: truncated?)")));
-      if (!isFinite(p))
-        return bad(at(line) + "vertex " + std::to_string(vertex) + " (facet " + std::to_string(facet) +
-                   ") is not finite " + fmtPoint(p));
-      if (nv == 3) return bad(at(line) + "facet " + std::to_string(facet) + " has more than 3 vertices");
-      v[nv++] = s * p;
-      ++vertex;
-    } else if (w == "endfacet") {
-      if (!inFacet) return bad(at(line) + "'endfacet' without 'facet'");
-      if (nv != 3)
-        return bad(at(line) + "facet " + std::to_string(facet) + " has " + std::to_string(nv) +
-                   " vertices (expected 3)");
-      t.add(v[0], v[1], v[2]);
-      inFacet = false;
-      ++facet;
-    }
-    // "normal", "outer", "loop", "endloop" and the normal's numbers carry nothing we use.
-  }
-  if (inFacet)
-    return bad("the file ends inside facet " + std::to_string(facet) + " (begun on line " +
-               std::to_string(facetLine) + "): truncated?");
-  if (t.total == 0) return bad("no triangles found (not an STL or glTF mesh)");
-  if (!ended)
-    return bad("the ASCII STL ends after facet " + std::to_string(facet - 1) +
-               " without 'endsolid' (truncated?)");
-  return finish(t, "");
-}
-
-Result<std::vector<Vec3>> stlPoints(const std::string& b, double s) {
-  const uint64_t size = b.size();
-  const uint32_t n = size >= 84 ? le32(reinterpret_cast<const unsigned char*>(b.data()) + 80) : 0;
-  const uint64_t expected = 84 + 50 * uint64_t(n);
-  // Binary first, by the size equation: binary files may also begin with "solid".
-  if (size >= 84 && size == expected) return binaryStl(b, n, s);
-  // Text (an ASCII STL, or not a mesh at all) has no NUL byte; binary STL data nearly always does.
-  if (std::memchr(b.data(), 0, b.size()) == nullptr) return asciiStl(b, s);
-  if (size >= 84)
-    return bad("binary STL header says " + count(n, "triangle") + " (" + std::to_string(expected) +
-               " bytes) but the file has " + std::to_string(size) + " bytes (room for " +
-               count(size_t((size - 84) / 50), "triangle") + "): truncated or not an STL");
-  return bad("no triangles found (" + std::to_string(size) +
-             " bytes of binary data: not an STL or glTF mesh)");
 }
 
 // ---- glTF --------------------------------------------------------------------------------------
@@ -443,7 +286,7 @@ Result<std::vector<Vec3>> gltfPoints(const std::string& bytes, bool binary, cons
   auto instances = sceneMeshes(m, opt.applyNodeTransforms);
   if (!instances) return instances.status();
   const double s = opt.scale > 0 ? opt.scale : 1000.0;
-  Triangles t;
+  MeshTriangles t;
   size_t withPositions = 0;
   std::vector<Vec3> p;
   std::vector<uint32_t> ix;
@@ -499,7 +342,7 @@ Result<std::vector<Vec3>> gltfPoints(const std::string& bytes, bool binary, cons
     }
   }
   if (withPositions == 0) return bad("no mesh primitive has a POSITION attribute");
-  return finish(t, "only points or lines");
+  return t.finish("only points or lines");
 }
 
 // Mesh coordinates are floats, so a planar face split into triangles is planar only to ~1e-7 of
@@ -563,12 +406,26 @@ Result<std::vector<Vec3>> readPoints(const std::string& path, const MeshImportOp
   if (!b.empty()) {
     const bool glbMagic = b.size() >= 4 && std::memcmp(b.data(), "glTF", 4) == 0;
     const size_t first = b.find_first_not_of(" \t\r\n");
-    const bool json = ext == ".gltf" || (ext != ".stl" && first != std::string::npos && b[first] == '{');
+    const bool known = ext == ".stl" || ext == ".obj" || ext == ".off" || ext == ".ply";
+    const bool json = ext == ".gltf" || (!known && first != std::string::npos && b[first] == '{');
     if (glbMagic || ext == ".glb" || json) {
       format = MeshFormat::Gltf;
       r = gltfPoints(b, glbMagic || ext == ".glb", path, opt);
     } else {
-      r = stlPoints(b, opt.scale > 0 ? opt.scale : 1.0);
+      // By extension, else by the first bytes; anything else is taken for an STL (as before).
+      const bool plyMagic = b.compare(0, 4, "ply\n") == 0 || b.compare(0, 5, "ply\r\n") == 0;
+      const bool offMagic = first != std::string::npos && b.compare(first, 3, "OFF") == 0;
+      format = ext == ".obj"               ? MeshFormat::Obj
+               : ext == ".off"             ? MeshFormat::Off
+               : ext == ".ply"             ? MeshFormat::Ply
+               : ext != ".stl" && plyMagic ? MeshFormat::Ply
+               : ext != ".stl" && offMagic ? MeshFormat::Off
+                                           : MeshFormat::Stl;
+      const MeshFileFormat f = format == MeshFormat::Obj   ? MeshFileFormat::Obj
+                               : format == MeshFormat::Off ? MeshFileFormat::Off
+                               : format == MeshFormat::Ply ? MeshFileFormat::Ply
+                                                           : MeshFileFormat::Stl;
+      r = readOpenMeshPoints(b, f, opt.scale > 0 ? opt.scale : 1.0);
     }
   }
   if (!r) return Status::badInput("'" + path + "': " + r.message());
@@ -579,7 +436,7 @@ Result<std::vector<Vec3>> readPoints(const std::string& path, const MeshImportOp
 
 bool isMeshPath(const std::string& path) {
   const std::string e = lowerExtension(path);
-  return e == ".stl" || e == ".gltf" || e == ".glb";
+  return e == ".stl" || e == ".obj" || e == ".off" || e == ".ply" || e == ".gltf" || e == ".glb";
 }
 
 Result<std::vector<Vec3>> readMeshPoints(const std::string& path, const MeshImportOptions& opt) {
@@ -587,10 +444,17 @@ Result<std::vector<Vec3>> readMeshPoints(const std::string& path, const MeshImpo
   return readPoints(path, opt, format);
 }
 
-Result<Enclosure> enclosureFromMesh(const std::string& path, const MeshImportOptions& opt) {
+Result<Enclosure> enclosureFromMesh(const std::string& path, const MeshImportOptions& opt,
+                                    MeshImportReport* report) {
   const std::string where = "'" + path + "': ";
   if (!(opt.wallThickness > 0) || !std::isfinite(opt.wallThickness))
     return Status::badInput(where + "the wall thickness must be a positive number of millimetres");
+  if (opt.maxHullVertices != 0 && opt.maxHullVertices < 4)
+    return Status::badInput(where + "the hull vertex budget must be at least 4 (or 0: no limit), not " +
+                            std::to_string(opt.maxHullVertices));
+  if (!(opt.maxVolumeLoss >= 0 && opt.maxVolumeLoss <= 1))
+    return Status::badInput(where + "the largest volume loss must be a fraction in [0, 1], not " +
+                            num(opt.maxVolumeLoss));
   MeshFormat format;
   auto pts = readPoints(path, opt, format);
   if (!pts) return pts.status();
@@ -619,10 +483,29 @@ Result<Enclosure> enclosureFromMesh(const std::string& path, const MeshImportOpt
     return Status::badInput(where + dims + ", larger than " + num(opt.maxExtent) + " mm: " + hint);
   }
 
-  if (opt.maxHullVertices > 0 && hull->vertices.size() > opt.maxHullVertices)
-    return Status::badInput(where + "its convex hull has " + count(hull->vertices.size(), "vertex") +
-                            ", more than " + std::to_string(opt.maxHullVertices) +
-                            ": decimate the mesh (fewer triangles on its curved outside) and import again");
+  MeshImportReport rep;
+  rep.meshPoints = pts->size();
+  rep.hullVertices = hull->vertices.size();
+  rep.hullVolume = hull->volume;
+  if (opt.maxHullVertices > 0 && hull->vertices.size() > opt.maxHullVertices) {
+    HullSimplificationOptions so;
+    so.maxVertices = opt.maxHullVertices;
+    so.hull = floatHullOptions();
+    auto simple = simplifyHull(hull.value(), so);
+    if (!simple)
+      return Status::badInput(where + "its convex hull has " + count(hull->vertices.size(), "vertex") + "; " +
+                              simple.message());
+    const double loss = hull->volume > 0 ? 1 - simple->volume / hull->volume : 0;
+    if (loss > opt.maxVolumeLoss)
+      return Status::badInput(where + "simplifying its convex hull from " +
+                              count(hull->vertices.size(), "vertex") + " to " +
+                              std::to_string(simple->vertices.size()) + " loses " + num(100 * loss) +
+                              "% of its volume, more than " + num(100 * opt.maxVolumeLoss) +
+                              "%: allow more hull vertices (mountwise import --max-hull-vertices N)");
+    hull = std::move(simple);
+  }
+  rep.keptHullVertices = hull->vertices.size();
+  rep.keptVolume = hull->volume;
 
   // The lid is the face whose outward normal points most nearly up (the first of equals).
   Vec3 lid(0, 0, 1);
@@ -658,6 +541,7 @@ Result<Enclosure> enclosureFromMesh(const std::string& path, const MeshImportOpt
                               "); a mesh with fewer, larger triangles may import");
     return Status::badInput(where + enc.message());
   }
+  if (report) *report = rep;
   return enc;
 }
 

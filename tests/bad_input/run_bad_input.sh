@@ -79,7 +79,7 @@ while IFS='|' read -r file pattern; do
   case $file in
   *.device.json) expect_bad "$C/$file" "$DES" "$pattern" "$file" ;;
   *.design.json) expect_bad "$DEV" "$C/$file" "$pattern" "$file" ;;
-  *.stl | *.gltf | *.glb) expect_bad_import "$C/$file" "$pattern" "$file" ;;
+  *.stl | *.obj | *.off | *.ply | *.gltf | *.glb) expect_bad_import "$C/$file" "$pattern" "$file" ;;
   esac
 done <"$C/cases.txt"
 

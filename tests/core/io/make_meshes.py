@@ -12,7 +12,12 @@ Good meshes (millimetres, z up unless said otherwise):
   rotated-box.stl    the box turned 0.3 rad about z, then 0.17 rad about x, moved by (100, 20, 5):
                      its faces are planar only to float precision
   uv-sphere.stl      a UV sphere of radius 50, 24 segments x 12 rings (266 vertices)
-Bad ones: see BAD below and tests/bad_input/cases.txt.
+  box.obj            the 80 x 60 x 40 box as OBJ: quads, "i//n" and negative corners, normals,
+                     texture coordinates, groups and comments
+  trapezoid.off      the trapezoid prism as ASCII OFF (quads and triangles)
+  octagon.ply        an octagonal prism (radius 62.5, height 31.25), ASCII PLY, 8-gons top and bottom
+  box-binary.ply     the box as binary little-endian PLY, with an extra vertex property
+Bad ones: see the "bad input" section of main() and tests/bad_input/cases.txt.
 """
 import base64
 import json
@@ -264,6 +269,73 @@ def uv_sphere(r, segments, rings):
     return tris
 
 
+# ---- OBJ, OFF, PLY --------------------------------------------------------------------------------
+
+BOX_CORNERS = [[x, y, z] for z in (0, 40) for y in (0, 60) for x in (0, 80)]  # corner index = x + 2y + 4z
+BOX_QUADS = [(0, 2, 3, 1), (4, 5, 7, 6), (0, 1, 5, 4), (2, 6, 7, 3), (0, 4, 6, 2), (1, 3, 7, 5)]
+
+
+def box_obj(vertex_line=None, face_line=None):
+    """The box as OBJ; vertex_line/face_line = (index, text) replace one 'v' or 'f' line."""
+    lines = ["# the 80 x 60 x 40 mm box (make_meshes.py)", "mtllib none.mtl", "o box"]
+    for i, p in enumerate(BOX_CORNERS):
+        text = "v %g %g %g" % tuple(p)
+        lines.append(vertex_line[1] if vertex_line and vertex_line[0] == i else text)
+    lines += ["vt 0 0", "vn 0 0 -1", "vn 0 0 1", "g sides", "usemtl grey"]
+    for k, q in enumerate(BOX_QUADS):
+        if k == 0:
+            text = "f " + " ".join("%d//1" % (i + 1) for i in q)
+        elif k == 1:
+            text = "f " + " ".join(str(i - 8) for i in q)  # negative: counted back from the last vertex
+        else:
+            text = "f " + " ".join(str(i + 1) for i in q) + "  # side"
+        lines.append(face_line[1] if face_line and face_line[0] == k else text)
+    return "\n".join(lines) + "\n"
+
+
+def trapezoid_off(counts=None, cut_lines=0, face_line=None):
+    section = [(0, 0), (100, 0), (80, 30), (20, 30)]
+    pts = [[x, y, z] for y in (0, 50) for x, z in section]  # 0..3 front (y 0), 4..7 back
+    faces = [(0, 1, 2, 3), (4, 7, 6, 5)] + [(i, 4 + i, 4 + (i + 1) % 4) for i in range(4)] + \
+            [(i, 4 + (i + 1) % 4, (i + 1) % 4) for i in range(4)]
+    lines = ["OFF", "# the trapezoid prism of trapezoid.stl", counts or "%d %d 0" % (len(pts), len(faces))]
+    lines += ["%g %g %g" % tuple(p) for p in pts]
+    for k, f in enumerate(faces):
+        text = "%d %s" % (len(f), " ".join(str(i) for i in f))
+        lines.append(face_line[1] if face_line and face_line[0] == k else text)
+    if cut_lines:
+        lines = lines[:-cut_lines]
+    return "\n".join(lines) + "\n"
+
+
+def octagon_ply():
+    r, h = 62.5, 31.25
+    ring = [(round(r * math.cos(k * math.pi / 4), 9), round(r * math.sin(k * math.pi / 4), 9)) for k in range(8)]
+    pts = [[x, y, z] for z in (0, h) for x, y in ring]
+    faces = [list(range(7, -1, -1)), list(range(8, 16))] + [[i, (i + 1) % 8, 8 + (i + 1) % 8, 8 + i] for i in range(8)]
+    head = ["ply", "format ascii 1.0", "comment octagonal prism (make_meshes.py)", "element vertex %d" % len(pts),
+            "property float x", "property float y", "property float z", "element face %d" % len(faces),
+            "property list uchar int vertex_indices", "end_header"]
+    body = ["%g %g %g" % tuple(p) for p in pts] + ["%d %s" % (len(f), " ".join(map(str, f))) for f in faces]
+    return "\n".join(head + body) + "\n"
+
+
+def box_binary_ply(nan_vertex=None, cut=0, header_extra=None):
+    head = ["ply", "format binary_little_endian 1.0", "element vertex 8", "property float x", "property float y",
+            "property float z", "property uchar quality", "element face 6",
+            "property list uchar int vertex_indices", "end_header"]
+    if header_extra:
+        head = header_extra(head)
+    body = b""
+    for i, p in enumerate(BOX_CORNERS):
+        q = [float("nan"), p[1], p[2]] if i == nan_vertex else p
+        body += struct.pack("<3fB", *q, 7)
+    for q in BOX_QUADS:
+        body += struct.pack("<B4i", 4, *q)
+    data = ("\n".join(head) + "\n").encode() + body
+    return data[: len(data) - cut] if cut else data
+
+
 def main():
     os.makedirs(OUT, exist_ok=True)
     box = box_triangles(0, 0, 0, 80, 60, 40)
@@ -325,6 +397,21 @@ def main():
     write("count-overflow.gltf", bad_gltf(set_path(["accessors", 0, "count"], 1000000)))
     write("nan.gltf", nan_gltf())
     write("bad-node.gltf", bad_gltf(set_path(["scenes", 0, "nodes"], [4])))
+
+    # ---- OBJ, OFF, PLY (read by OpenMesh after our checks) ----
+    write("box.obj", box_obj())
+    write("trapezoid.off", trapezoid_off())
+    write("octagon.ply", octagon_ply())
+    write("box-binary.ply", box_binary_ply())
+    write("bad-index.obj", box_obj(face_line=(3, "f 2 3 99 7")))
+    write("nan.obj", box_obj(vertex_line=(5, "v nan 0 40")))
+    write("short-vertex.obj", box_obj(vertex_line=(6, "v 0 60")))
+    write("truncated.off", trapezoid_off(cut_lines=2))  # ends after 8 of its 10 faces
+    write("huge-count.off", trapezoid_off(counts="1000000000 10 0"))
+    write("bad-index.off", trapezoid_off(face_line=(4, "3 2 66 3")))
+    write("truncated.ply", box_binary_ply(cut=10))  # room for its counts, then cut inside a face
+    write("nan.ply", box_binary_ply(nan_vertex=3))
+    write("no-end-header.ply", box_binary_ply(header_extra=lambda h: h[:-1]))
 
 
 if __name__ == "__main__":

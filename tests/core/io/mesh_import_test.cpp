@@ -95,6 +95,32 @@ TEST_CASE("a glb octagonal prism with interleaved positions and a node matrix", 
   requireEnclosure(mesh("octagon.glb"), Vec3(62.5, -62.5, 0), Vec3(187.5, 62.5, 31.25), 16, 10);
 }
 
+TEST_CASE("OBJ, OFF and PLY (ASCII and binary) through OpenMesh's readers", "[mesh_import]") {
+  // OBJ: quads, "i//n" and negative corners, normals, texture coordinates, a missing material file.
+  requireEnclosure(mesh("box.obj"), Vec3(0, 0, 0), Vec3(80, 60, 40), 8, 6);
+  // OFF with a comment line (OpenMesh's own reader would loop on it).
+  requireEnclosure(mesh("trapezoid.off"), Vec3(0, 0, 0), Vec3(100, 50, 30), 8, 6);
+  // PLY: 8-gon faces (ASCII); an extra vertex property (binary little-endian).
+  requireEnclosure(mesh("octagon.ply"), Vec3(-62.5, -62.5, 0), Vec3(62.5, 62.5, 31.25), 16, 10);
+  requireEnclosure(mesh("box-binary.ply"), Vec3(0, 0, 0), Vec3(80, 60, 40), 8, 6);
+  // Same points as the STL box, whatever the format.
+  auto stl = readMeshPoints(mesh("box.stl"));
+  REQUIRE(stl.isOk());
+  for (const char* name : {"box.obj", "box-binary.ply"}) {
+    INFO(name);
+    auto other = readMeshPoints(mesh(name));
+    REQUIRE(other.isOk());
+    REQUIRE(other.value() == stl.value());
+  }
+  // The format is the extension's, else the first bytes': a PLY or OFF named .mesh is read as one.
+  std::string text;
+  REQUIRE(readFile(mesh("octagon.ply")).isOk());
+  text = readFile(mesh("octagon.ply")).value();
+  requireEnclosure(tempFile("octagon.mesh", text), Vec3(-62.5, -62.5, 0), Vec3(62.5, 62.5, 31.25), 16, 10);
+  text = readFile(mesh("trapezoid.off")).value();
+  requireEnclosure(tempFile("trapezoid.mesh", text), Vec3(0, 0, 0), Vec3(100, 50, 30), 8, 6);
+}
+
 TEST_CASE("open and non-manifold meshes import (only the hull counts)", "[mesh_import]") {
   requireEnclosure(mesh("non-manifold.stl"), Vec3(0, 0, 0), Vec3(80, 60, 40), 8, 6);
 }
@@ -123,10 +149,9 @@ TEST_CASE("a curved mesh: a UV sphere", "[mesh_import]") {
           enc->faces().size()); // every solid face has its wall
 }
 
-TEST_CASE("a dense UV sphere imports with its inner volume", "[mesh_import]") {
-  // 40 x 25 segments, radius 50, as float STL: the hull's faces at tiny angles gave near-duplicate
-  // inner planes (a wrong inner volume here, a refusal at 80 x 50).
-  const int seg = 40, rings = 25;
+namespace {
+// A binary STL of a UV sphere of radius 50 (seg x rings), float coordinates.
+std::string sphereStl(int seg, int rings) {
   auto at = [&](int i, int j) {
     const double th = kPi * j / rings, ph = 2 * kPi * i / seg;
     return Vec3(50 * std::sin(th) * std::cos(ph), 50 * std::sin(th) * std::sin(ph), 50 * std::cos(th));
@@ -139,8 +164,8 @@ TEST_CASE("a dense UV sphere imports with its inner volume", "[mesh_import]") {
     }
   std::string stl(80, ' ');
   auto put = [&](const void* p, size_t n) { stl.append(static_cast<const char*>(p), n); };
-  const std::uint32_t count = std::uint32_t(tris.size());
-  put(&count, 4);
+  const std::uint32_t n = std::uint32_t(tris.size());
+  put(&n, 4);
   for (const auto& t : tris) {
     const float zero[3] = {0, 0, 0};
     put(zero, 12);
@@ -151,6 +176,57 @@ TEST_CASE("a dense UV sphere imports with its inner volume", "[mesh_import]") {
     const std::uint16_t attr = 0;
     put(&attr, 2);
   }
+  return stl;
+}
+} // namespace
+
+TEST_CASE("a dense sphere is simplified to the hull budget and imported, not refused", "[mesh_import]") {
+  // 120 x 60: 7082 hull vertices, more than the default budget of 2000.
+  const std::string path = tempFile("uv-sphere-120x60.stl", sphereStl(120, 60));
+  MeshImportReport rep;
+  auto enc = enclosureFromMesh(path, {}, &rep);
+  INFO(enc.message());
+  REQUIRE(enc.isOk());
+  CHECK(rep.meshPoints >= rep.hullVertices); // float poles: near-copies inside the hull
+  CHECK(rep.hullVertices == 120 * 59 + 2);
+  REQUIRE(rep.simplified());
+  CHECK(rep.keptHullVertices <= 2000);
+  CHECK(rep.keptHullVertices >= 1900); // the budget is used, not wasted
+  CHECK(enc->hull().vertices.size() == rep.keptHullVertices);
+  // Kept vertices are original ones: the hull shrinks, a little (a sphere of radius 50: 523599 mm^3).
+  CHECK(rep.keptVolume < rep.hullVolume);
+  CHECK(rep.volumeLoss() > 0);
+  CHECK(rep.volumeLoss() < 0.01);
+  CHECK(rep.hullVolume == Approx(4.0 / 3 * kPi * 125000).epsilon(0.01));
+  CHECK(enc->innerVolume() > 0);
+  // Without a budget the full hull is used.
+  MeshImportOptions all;
+  all.maxHullVertices = 0;
+  MeshImportReport full;
+  auto whole = enclosureFromMesh(path, all, &full);
+  REQUIRE(whole.isOk());
+  CHECK(!full.simplified());
+  CHECK(whole->hull().vertices.size() == 120 * 59 + 2);
+  // A tight budget (50 vertices) loses several percent: refused at the default 5%? It says which.
+  MeshImportOptions tight;
+  tight.maxHullVertices = 50;
+  tight.maxVolumeLoss = 1;
+  MeshImportReport coarse;
+  auto small = enclosureFromMesh(path, tight, &coarse);
+  REQUIRE(small.isOk());
+  CHECK(coarse.keptHullVertices <= 50);
+  CHECK(coarse.volumeLoss() > rep.volumeLoss());
+}
+
+TEST_CASE("a dense UV sphere imports with its inner volume", "[mesh_import]") {
+  // 40 x 25 segments, radius 50, as float STL: the hull's faces at tiny angles gave near-duplicate
+  // inner planes (a wrong inner volume here, a refusal at 80 x 50).
+  const int seg = 40, rings = 25;
+  auto at = [&](int i, int j) {
+    const double th = kPi * j / rings, ph = 2 * kPi * i / seg;
+    return Vec3(50 * std::sin(th) * std::cos(ph), 50 * std::sin(th) * std::sin(ph), 50 * std::cos(th));
+  };
+  const std::string stl = sphereStl(seg, rings);
   auto enc = enclosureFromMesh(tempFile("uv-sphere-40x25.stl", stl));
   INFO(enc.message());
   REQUIRE(enc.isOk());
@@ -190,10 +266,20 @@ TEST_CASE("scale and wall options", "[mesh_import]") {
   MeshImportOptions thick;
   thick.wallThickness = 30;
   requireBadFile("box.stl", "wall_thickness", thick);
+  // A budget below the hull's vertex count simplifies it; here that costs too much volume.
   MeshImportOptions few;
   few.maxHullVertices = 12;
   requireEnclosure(mesh("octagon.glb"), Vec3(62.5, -62.5, 0), Vec3(187.5, 62.5, 31.25), 16, 10, {});
-  requireBadFile("octagon.glb", "its convex hull has 16 vertices, more than 12: decimate the mesh", few);
+  requireBadFile("octagon.glb", "simplifying its convex hull from 16 vertices to 12 loses ", few);
+  requireBadFile(
+      "octagon.glb",
+      "% of its volume, more than 5%: allow more hull vertices (mountwise import --max-hull-vertices N)",
+      few);
+  few.maxHullVertices = 3;
+  requireBadFile("box.stl", "the hull vertex budget must be at least 4 (or 0: no limit), not 3", few);
+  few.maxHullVertices = 12;
+  few.maxVolumeLoss = 1.5;
+  requireBadFile("box.stl", "the largest volume loss must be a fraction in [0, 1], not 1.5", few);
   MeshImportOptions negative;
   negative.scale = -2;
   requireBadFile("box.stl", "the scale must be a number in [1e-9, 1e9] (0: the format's default), not -2",
@@ -244,6 +330,23 @@ TEST_CASE("bad STL files give one message naming the file and the problem", "[me
   requireBadFile("degenerate.stl", "all 4 triangles are degenerate (zero area)");
   requireBadFile("metres.stl",
                  "the enclosure is 0.08 x 0.06 x 0.04 mm: is the STL in metres? Scale it by 1000");
+}
+
+TEST_CASE("bad OBJ, OFF and PLY files: our checks catch what OpenMesh's readers let through",
+          "[mesh_import]") {
+  // OpenMesh alone: skips the unreadable vertex and shifts every later index (nan, short), drops the
+  // face silently (bad index), allocates 10^9 vertices (huge count), reads garbage past the end.
+  requireBadFile("bad-index.obj",
+                 "line 20: face corner 99 refers to a vertex that does not exist (8 vertices before");
+  requireBadFile("nan.obj", "line 9: vertex 6 is not finite (nan, 0, 40)");
+  requireBadFile("short-vertex.obj", "line 10: vertex 7 needs 3 numbers");
+  requireBadFile("truncated.off", "the file ends after 8 of its 10 faces (truncated?)");
+  requireBadFile("huge-count.off", "the header declares 1000000000 vertices and 10 faces, more than");
+  requireBadFile("bad-index.off", "line 16: face 4 corner '66' is not a vertex index (0 to 8 - 1)");
+  requireBadFile("truncated.ply",
+                 "OpenMesh's PLY reader failed: Unexpected end of file while reading (truncated?)");
+  requireBadFile("nan.ply", "vertex 3 is not finite (nan, 60, 0)");
+  requireBadFile("no-end-header.ply", "the PLY header has no 'end_header' line (truncated?)");
 }
 
 TEST_CASE("bad glTF files give one message naming the file and the problem", "[mesh_import]") {
@@ -307,6 +410,9 @@ TEST_CASE("isMeshPath knows the extensions in any case", "[mesh_import]") {
   REQUIRE(isMeshPath("B.STL"));
   REQUIRE(isMeshPath("c.glTF"));
   REQUIRE(isMeshPath("d.GLB"));
+  REQUIRE(isMeshPath("scan.PLY"));
+  REQUIRE(isMeshPath("part.obj"));
+  REQUIRE(isMeshPath("shape.Off"));
   REQUIRE(!isMeshPath("e.device.json"));
   REQUIRE(!isMeshPath("stl"));
 }
