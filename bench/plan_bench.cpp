@@ -11,8 +11,8 @@
 // Prints medians (ms) and the ratio to the 8-part case measured in the same run.
 #include "core/analysis/immobilization.h"
 #include "core/analysis/insertion_map.h"
-#include "core/analysis/lp_solver.h"
 #include "core/analysis/tool_access.h"
+#include "core/base/lp_solver.h"
 #include "core/check/checker.h"
 #include "core/io/device_io.h"
 #include "core/optim/design_job.h"

@@ -1,6 +1,6 @@
 #include "core/analysis/immobilization.h"
 
-#include "core/analysis/lp_solver.h"
+#include "core/base/lp_solver.h"
 #include "core/geometry/signed_distance.h"
 #include "core/model/placed_geometry.h"
 

@@ -6,7 +6,7 @@
 // onto the walls) are fixed. A fastener whose tip lies in its component's mount binds the part
 // to it: head and tip move with the mount (bilateral), and a tightened screw also clamps the
 // rotation about its axis (option). A part is immobilized when every twist satisfying all
-// constraints gives it zero motion. The linear programs run on Clp (core/analysis/lp_solver.h):
+// constraints gives it zero motion. The linear programs run on Clp (core/base/lp_solver.h):
 //  1. the thesis's global test (eq. 3.19): maximize the total separation sum t_k, 0 <= t_k <= 1,
 //     B v >= t; zero, with [B; E] of full column rank (its rank test for motions tangent to every
 //     contact), means nothing moves at all;

@@ -1,5 +1,7 @@
 #include "core/geometry/convex_hull.h"
 
+#include "core/base/lp_solver.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -403,78 +405,28 @@ Result<ConvexHull> hullOf(const std::vector<Vec3>& points, const ConvexHullOptio
   return out;
 }
 
-// ---------------------------------------------------------------- Chebyshev centre (small LP)
+// ---------------------------------------------------------------- Chebyshev centre (Clp)
 
-// max t s.t. n_i . x + t <= d_i (unit n_i), t <= tCap. Dense tableau simplex with Bland's rule.
-// x is split as x = u - w (u, w >= 0) and t = s - M with M large enough that the origin is
-// feasible, so no phase 1 is needed. Returns false if it did not converge.
+// max t s.t. n_i . x + t <= d_i (unit n_i), t <= tCap: the centre of the largest ball inside, on the
+// project's one LP solver (core/base/lp_solver.h, Clp). It replaced a dense tableau simplex of our
+// own: that one was faster on the few planes of a box or a mount piece (1 us against Clp's 0.13 ms
+// at 6 planes) but quadratic per pivot, 0.9 s against Clp's 0.17 s at 2000 planes (the hull of a
+// dense imported mesh). The enclosure passes an interior hint; the export's pieces often do not,
+// yet its CPU time did not change measurably (crusher: 0.12-0.14 s before, 0.11-0.13 s after).
+// Returns false if Clp did not find an optimum.
 bool chebyshevCentre(const std::vector<Vec3>& n, const std::vector<double>& d, double tCap, Vec3& x,
                      double& t) {
-  const int m = int(n.size());
-  double M = 1.0;
-  for (double di : d) M = std::max(M, 1.0 - di);
-  const int rows = m + 1, nv = 7, cols = nv + rows + 1; // structural, slacks, rhs
-  std::vector<double> tab(size_t(rows + 1) * cols, 0.0);
-  auto at = [&](int r, int c) -> double& { return tab[size_t(r) * cols + c]; };
-  for (int i = 0; i < m; ++i) {
-    for (int k = 0; k < 3; ++k) {
-      at(i, k) = n[i][k];
-      at(i, 3 + k) = -n[i][k];
-    }
-    at(i, 6) = 1.0;
-    at(i, nv + i) = 1.0;
-    at(i, cols - 1) = d[i] + M;
-  }
-  at(m, 6) = 1.0;
-  at(m, nv + m) = 1.0;
-  at(m, cols - 1) = tCap + M;
-  // objective row: maximise s  ->  reduced costs c_j - z_j; we store -c and pivot while any < 0.
-  at(rows, 6) = -1.0;
-  std::vector<int> basis(rows);
-  for (int r = 0; r < rows; ++r) basis[r] = nv + r;
-  const double tol = 1e-12;
-  bool done = false;
-  for (int iter = 0; iter < 50 * (rows + nv) && !done; ++iter) {
-    int enter = -1;
-    for (int c = 0; c < cols - 1; ++c)
-      if (at(rows, c) < -tol) {
-        enter = c;
-        break;
-      }
-    if (enter < 0) {
-      done = true;
-      break;
-    }
-    int leave = -1;
-    double bestRatio = kInf;
-    for (int r = 0; r < rows; ++r) {
-      const double a = at(r, enter);
-      if (a > tol) {
-        const double ratio = at(r, cols - 1) / a;
-        if (ratio < bestRatio - 1e-15 ||
-            (ratio <= bestRatio + 1e-15 && leave >= 0 && basis[r] < basis[leave])) {
-          bestRatio = ratio;
-          leave = r;
-        }
-      }
-    }
-    if (leave < 0) return false; // unbounded objective: cannot happen with the cap row
-    const double piv = at(leave, enter);
-    for (int c = 0; c < cols; ++c) at(leave, c) /= piv;
-    for (int r = 0; r <= rows; ++r) {
-      if (r == leave) continue;
-      const double f = at(r, enter);
-      if (f == 0.0) continue;
-      for (int c = 0; c < cols; ++c) at(r, c) -= f * at(leave, c);
-    }
-    basis[leave] = enter;
-  }
-  if (!done) return false;
-  double val[7] = {0, 0, 0, 0, 0, 0, 0};
-  for (int r = 0; r < rows; ++r)
-    if (basis[r] < nv) val[basis[r]] = at(r, cols - 1);
-  x = Vec3(val[0] - val[3], val[1] - val[4], val[2] - val[5]);
-  t = val[6] - M;
+  LinearProgram lp;
+  for (int k = 0; k < 3; ++k) lp.addVariable(-kLpInf, kLpInf);
+  lp.addVariable(-kLpInf, tCap);
+  for (size_t i = 0; i < n.size(); ++i)
+    lp.addRow({{0, n[i].x()}, {1, n[i].y()}, {2, n[i].z()}, {3, 1.0}}, -kLpInf, d[i]);
+  auto solver = createLpSolver(lp);
+  MW_ASSERT(solver != nullptr, "Clp is a required dependency");
+  const LpSolution s = solver->maximize({0, 0, 0, 1});
+  if (s.status != LpStatus::Optimal) return false;
+  x = Vec3(s.x[0], s.x[1], s.x[2]);
+  t = s.x[3];
   return true;
 }
 

@@ -1,5 +1,5 @@
 #include "core/analysis/immobilization.h"
-#include "core/analysis/lp_solver.h"
+#include "core/base/lp_solver.h"
 
 #include "tests/core/plan/plan_fixtures.h"
 

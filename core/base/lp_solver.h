@@ -1,6 +1,6 @@
-// The one linear-programming interface of the analyses. The backend is COIN-OR Clp
-// (coinor-libclp-dev) when the build found it (MW_HAVE_CLP); without it createLpSolver returns
-// nullptr and the analyses report that the test is unavailable. There is no home-made simplex.
+// The project's one linear-programming interface: the immobilization analysis and the Chebyshev
+// centre of half-space intersections (core/geometry/convex_hull.cpp). The backend is COIN-OR Clp
+// (coinor-libclp-dev, a required dependency). There is no home-made simplex.
 //
 // A problem is built once (variables with bounds, sparse rows with bounds) and then solved for
 // several objectives: the solver keeps its basis between solves (warm start), which is what the
@@ -51,9 +51,9 @@ public:
   virtual LpSolution maximize(const std::vector<double>& objective) = 0;
 };
 
-// nullptr when no LP backend was built in.
+// Never nullptr (Clp is always built in).
 std::unique_ptr<LpSolver> createLpSolver(const LinearProgram& lp);
-bool lpAvailable();
-const char* lpBackendName(); // "Clp 1.17.x" or "none"
+bool lpAvailable();          // true; kept for the analyses' "unavailable" reports
+const char* lpBackendName(); // "Clp 1.17.x"
 
 } // namespace mw

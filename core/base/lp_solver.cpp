@@ -1,14 +1,11 @@
-#include "core/analysis/lp_solver.h"
+#include "core/base/lp_solver.h"
 
-#ifdef MW_HAVE_CLP
 #include <ClpConfig.h>
 #include <ClpSimplex.hpp>
 #include <CoinPackedMatrix.hpp>
-#endif
 
 namespace mw {
 
-#ifdef MW_HAVE_CLP
 namespace {
 
 class ClpBackend final : public LpSolver {
@@ -78,10 +75,5 @@ const char* lpBackendName() {
   return "Clp";
 #endif
 }
-#else
-std::unique_ptr<LpSolver> createLpSolver(const LinearProgram&) { return nullptr; }
-bool lpAvailable() { return false; }
-const char* lpBackendName() { return "none"; }
-#endif
 
 } // namespace mw
