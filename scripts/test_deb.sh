@@ -24,22 +24,23 @@ deps=$(tr ',|' '\n\n' <<<"$depends" | sed 's/(.*//; s/ //g')
 missing=0
 for soname in $(objdump -p "$B/app/mountwise" | awk '$1 == "NEEDED" {print $2}'); do
   lib=$(ldd "$B/app/mountwise" | awk -v s="$soname" '$1 == s {print $3}')
-  pkg=$(dpkg -S "$(readlink -f "$lib")" 2>/dev/null | head -1 | cut -d: -f1)
-  [ -z "$pkg" ] && pkg=$(dpkg -S "$lib" 2>/dev/null | head -1 | cut -d: -f1)
+  pkg=$(dpkg -S "$(readlink -f "$lib")" 2>/dev/null | head -1 | cut -d: -f1) || pkg=""
+  [ -n "$pkg" ] || pkg=$(dpkg -S "$lib" 2>/dev/null | head -1 | cut -d: -f1) || pkg=""
   if [ -z "$pkg" ]; then echo "FAIL: no package owns $soname ($lib)"; missing=1; continue; fi
   if grep -qxF "$pkg" <<<"$deps"; then echo "ok   $soname: $pkg"; else echo "FAIL: $soname ($pkg) is not in Depends"; missing=1; fi
 done
 [ "$missing" = 0 ] || exit 1
+contents=$(dpkg-deb -c "$deb")
 for path in ./usr/bin/mountwise ./usr/share/mountwise/devices/example-n8.device.json \
   ./usr/share/applications/mountwise.desktop ./usr/share/mime/packages/mountwise.xml \
   ./usr/share/icons/hicolor/scalable/apps/mountwise.svg ./usr/share/doc/mountwise/README.md; do
-  dpkg-deb -c "$deb" | grep -q " $path\$" || { echo "FAIL: $path is not in the package"; exit 1; }
+  grep -q " $path\$" <<<"$contents" || { echo "FAIL: $path is not in the package"; exit 1; }
 done
 
 export DEBIAN_FRONTEND=noninteractive
 $SUDO apt-get install -y "$(readlink -f "$deb")" >"$B/apt-install.log" 2>&1 || { cat "$B/apt-install.log"; exit 1; }
 status=0
-bash tests/install/check_installed.sh /usr || status=$?
+MW_SHARED_DIR="$PWD/../shared" bash tests/install/check_installed.sh /usr || status=$?
 # The package's MIME types were registered by shared-mime-info's trigger.
 if [ -f /usr/share/mime/application/x-mountwise-device.xml ]; then
   echo "ok   MIME database: application/x-mountwise-device"

@@ -60,6 +60,6 @@ set_tests_properties(format PROPERTIES SKIP_RETURN_CODE 77)
 
 # `cmake --install` into a temporary prefix (moved once), the installed program run from there:
 # assets found relative to the binary, desktop entry, icon, MIME types, one screenshot.
-add_test(NAME install COMMAND ${CMAKE_COMMAND} -E env MW_BINARY_DIR=${CMAKE_BINARY_DIR}
+add_test(NAME install COMMAND ${CMAKE_COMMAND} -E env MW_BINARY_DIR=${CMAKE_BINARY_DIR} MW_SHARED_DIR=${MW_SHARED_DIR}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh)
 set_tests_properties(install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -48,6 +48,14 @@ else
 fi
 out=$(run "$BIN" check "$EX" "$T/example.design.json" 2>&1) && grep -q "^VALID" <<<"$out" &&
   ok "check: $(grep '^VALID' <<<"$out")" || fail "check: $out"
+# The independent checker agrees, where ../shared is (MW_SHARED_DIR; Python with numpy).
+V="${MW_SHARED_DIR:-}/tools/verify_design.py"
+if [ -f "$V" ] && python3 -c "import numpy" 2>/dev/null; then
+  out=$(python3 "$V" "$EX" "$T/example.design.json" 2>&1) && ok "verify_design.py accepts it" ||
+    fail "verify_design.py: $out"
+else
+  echo "note: no shared checker (MW_SHARED_DIR) here; the design was checked by mountwise only"
+fi
 
 shot=skipped
 if command -v xvfb-run >/dev/null 2>&1; then
