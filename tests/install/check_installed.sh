@@ -16,8 +16,12 @@ fails=0
 pass=0
 ok() { pass=$((pass + 1)); echo "ok   $1"; }
 fail() { fails=$((fails + 1)); echo "FAIL $1"; }
-# The installed binary, run from $T with nothing of the caller's environment but PATH's system dirs.
-run() { (cd "$T" && env -i PATH=/usr/bin:/bin HOME="$T" XDG_STATE_HOME="$T/state" "$@"); }
+# The installed binary, run from $T with nothing of the caller's environment but PATH's system dirs
+# (and the sanitizers' options, for scripts/sanitize.sh).
+CLEAN=(PATH=/usr/bin:/bin HOME="$T" XDG_STATE_HOME="$T/state")
+[ -n "${ASAN_OPTIONS:-}" ] && CLEAN+=(ASAN_OPTIONS="$ASAN_OPTIONS")
+[ -n "${UBSAN_OPTIONS:-}" ] && CLEAN+=(UBSAN_OPTIONS="$UBSAN_OPTIONS")
+run() { (cd "$T" && env -i "${CLEAN[@]}" "$@"); }
 
 for f in "$BIN" "$SHARE/devices/example-n8.device.json" "$SHARE/components/arduino_uno.json" \
   "$SHARE/enclosures/box_140x100x60.json" "$P/share/doc/mountwise/README.md" \
@@ -59,15 +63,13 @@ fi
 
 shot=skipped
 if command -v xvfb-run >/dev/null 2>&1; then
-  out=$(cd "$T" && env -i PATH=/usr/bin:/bin HOME="$T" XDG_STATE_HOME="$T/state" MOUNTWISE_ASSETS="$T/nowhere" \
-    LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 1280x800x24" "$BIN" gui --size 640x480 --frames 2 \
-    --screenshot "$T/none.png" 2>&1)
+  out=$(cd "$T" && env -i "${CLEAN[@]}" MOUNTWISE_ASSETS="$T/nowhere" LIBGL_ALWAYS_SOFTWARE=1 \
+    xvfb-run -a -s "-screen 0 1280x800x24" "$BIN" gui --size 640x480 --frames 2 --screenshot "$T/none.png" 2>&1)
   # A wrong MOUNTWISE_ASSETS is reported, not silently replaced by the installed assets.
   grep -q "MOUNTWISE_ASSETS='$T/nowhere' is not an assets folder" <<<"$out" &&
     ok "gui names a wrong MOUNTWISE_ASSETS" || fail "gui with a wrong MOUNTWISE_ASSETS: $out"
   # The bundled example from the installed assets; the GUI says nothing on stderr when all is found.
-  if err=$(cd "$T" && env -i PATH=/usr/bin:/bin HOME="$T" XDG_STATE_HOME="$T/state" LIBGL_ALWAYS_SOFTWARE=1 \
-    xvfb-run -a -s "-screen 0 1280x800x24" "$BIN" gui --size 1200x760 --frames 4 --screenshot "$T/shot.png" \
+  if err=$(cd "$T" && env -i "${CLEAN[@]}" LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 1280x800x24" "$BIN" gui --size 1200x760 --frames 4 --screenshot "$T/shot.png" \
     2>&1 >"$T/gui.out") && [ -z "$err" ] && [ -s "$T/shot.png" ]; then
     read -r w h sd _ <<<"$(python3 "$HERE/../ui/png_stats.py" "$T/shot.png" 0.2 0.02 0.8 0.95)"
     if [ "$w" = 1200 ] && python3 -c "import sys; sys.exit(0 if $sd >= 15 else 1)"; then
