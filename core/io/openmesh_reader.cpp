@@ -676,7 +676,8 @@ Result<std::vector<Vec3>> readOpenMeshPoints(const std::string& bytes, MeshFileF
   // OpenMesh drops STL triangles two of whose corners are one point; none read of a file our checks
   // passed means it did not understand the file (a dialect), not that every triangle is degenerate.
   if (format == MeshFileFormat::Stl && mesh.n_faces() == 0 && mesh.n_vertices() == 0)
-    return bad("OpenMesh's STL reader read no triangle of the " + count(l.faces, "triangle") + " in the file");
+    return bad("OpenMesh's STL reader read no triangle of the " + count(l.faces, "triangle") +
+               " in the file");
   // STL triangles OpenMesh dropped (corners that are one point) and faces it refused: zero area.
   const uint64_t dropped =
       format == MeshFileFormat::Stl ? l.faces - std::min<uint64_t>(l.faces, mesh.n_faces()) : refused;
