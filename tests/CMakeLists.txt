@@ -36,6 +36,14 @@ if(TARGET mw_export AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/export)
   endif()
 endif()
 
+# render/: the CPU-side code only (PNG files); no GL context is made.
+if(TARGET mw_render)
+  file(GLOB MW_RENDER_TEST_SOURCES CONFIGURE_DEPENDS render/*_test.cpp)
+  add_executable(mw_render_tests ${MW_RENDER_TEST_SOURCES})
+  target_link_libraries(mw_render_tests PRIVATE mw_test_main mw_render PkgConfig::STB)
+  add_test(NAME render COMMAND mw_render_tests)
+endif()
+
 if(TARGET mw_ui AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
@@ -84,3 +92,9 @@ add_test(NAME board_import COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FI
          MW_SHARED_DIR=${MW_SHARED_DIR} MW_PYTHON=${MW_PYTHON} bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_board_import.sh)
 set_tests_properties(kicad_demos board_import PROPERTIES SKIP_RETURN_CODE 77)
 set_tests_properties(board_import PROPERTIES TIMEOUT 1800)
+
+# `cmake --install` into a temporary prefix (moved once), the installed program run from there:
+# assets found relative to the binary, desktop entry, icon, MIME types, one screenshot.
+add_test(NAME install COMMAND ${CMAKE_COMMAND} -E env MW_BINARY_DIR=${CMAKE_BINARY_DIR} MW_SHARED_DIR=${MW_SHARED_DIR}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh)
+set_tests_properties(install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
