@@ -13,7 +13,6 @@
 #include <string>
 
 using namespace mw;
-using Catch::Approx;
 
 namespace {
 
@@ -326,7 +325,7 @@ TEST_CASE("kicad import: bad files get one message naming the place", "[kicad]")
         "closed "
         "(the file ends with 2 lists open)");
   CHECK(errorOf(board("  (gr_line (start 0 zero) (end 1 1) (layer \"Edge.Cuts\"))")) ==
-        "'bad.kicad_pcb': line 5, column 20: start y: expected a number, got 'zero'");
+        "'bad.kicad_pcb': line 5, column 21: start y: expected a number, got 'zero'");
   CHECK(errorOf(board("  (gr_line (start 0 0) (layer \"Edge.Cuts\"))")) ==
         "'bad.kicad_pcb': line 5, column 3: (gr_line ...) has no (end x y)");
   CHECK(errorOf(board(std::string(kRect) + "  (footprint \"X:Y\" (layer \"F.Cu\") (at 1 nan))")) ==

@@ -70,7 +70,7 @@ TEST_CASE("sexpr refuses deep nesting, huge input and too many elements without 
   few.maxNodes = 3;
   auto many = sexpr::parse("(a b c d)", few);
   REQUIRE_FALSE(many);
-  CHECK(many.message() == "line 1, column 8: more than 3 elements; the file is refused");
+  CHECK(many.message() == "line 1, column 6: more than 3 elements; the file is refused");
 
   // At the depth limit itself the reader still works.
   std::string ok = std::string(100, '(') + std::string(100, ')');
