@@ -56,15 +56,7 @@ int cmdImportBoard(int argc, char** argv, int first) {
     written = *out;
   }
   if (!a.has("--quiet")) {
-    const BoardImportStats& s = board->stats;
-    const Vec3 size = board->component.boxes.front().box.size();
-    const double pct = s.volumeBefore > 0 ? 100.0 * s.volumeAdded() / s.volumeBefore : 0.0;
-    std::printf(
-        "imported %s: board %.6g x %.6g x %.6g mm, %zu boxes (%d footprints, %d skipped), %d fasteners, "
-        "%d ports, volume added %.0f mm^3 (%.1f%%)%s\n",
-        path.c_str(), size.x(), size.y(), size.z(), board->component.boxes.size(), s.boxedFootprints,
-        s.skippedFootprints, s.mountingHoles, s.ports, s.volumeAdded(), pct,
-        board->component.fasteners.empty() ? ", no mounting holes: cradle" : "");
+    std::printf("%s\n", boardImportSummary(*board, path).c_str());
     std::printf("wrote %s\n", written.c_str());
   }
   return kExitValid;

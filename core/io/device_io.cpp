@@ -1,7 +1,9 @@
 #include "core/io/device_io.h"
 
+#include "core/geometry/signed_distance.h"
 #include "core/io/file_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -186,6 +188,13 @@ Result<Component> parseComponent(const json::Value& v, const std::string& path) 
         return Status::badInput(fp +
                                 ".length: must be positive (a zero-length fastener cannot hold anything)");
       if (fs.radius <= 0) return Status::badInput(fp + ".radius: must be positive");
+      // A screw that touches none of its part's boxes holds nothing: a slip in the numbers.
+      const Shape capsule = Shape::makeCapsule(fs.head, fs.tip(), fs.radius);
+      if (std::none_of(c.boxes.begin(), c.boxes.end(), [&](const ComponentBox& b) {
+            return signedDistance(Shape::makeBox(b.box), capsule) <= 1e-9;
+          }))
+        return Status::badInput(fp + ": outside every box of the part (a fastener must touch or pass "
+                                     "through one of them)");
       c.fasteners.push_back(fs);
     }
   }
@@ -237,6 +246,10 @@ Result<Component> parseComponent(const json::Value& v, const std::string& path) 
   if (const auto* n = v.find("name"); n && n->isString()) c.name = n->asString();
   if (const auto* n = v.find("category"); n && n->isString()) c.category = n->asString();
   if (const auto* n = v.find("source"); n && n->isString()) c.source = n->asString();
+  // Like the names, metadata the format does not know: kept when it makes sense, else ignored.
+  if (const auto* m = v.find("mass_g");
+      m && m->isNumber() && std::isfinite(m->asNumber()) && m->asNumber() > 0)
+    c.massGrams = m->asNumber();
   return c;
 }
 
@@ -301,6 +314,7 @@ json::Value componentToJson(const Component& c) {
   if (!c.name.empty()) o.set("name", c.name);
   if (!c.category.empty()) o.set("category", c.category);
   if (!c.source.empty()) o.set("source", c.source);
+  if (c.massGrams) o.set("mass_g", *c.massGrams);
   json::Value boxes = json::Value::array();
   for (const auto& b : c.boxes) {
     json::Value bo = json::Value::object();

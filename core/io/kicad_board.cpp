@@ -8,6 +8,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <limits>
 
@@ -945,6 +946,21 @@ json::Value boardImportToJson(const BoardImport& board) {
   }
   o.set("boxes", std::move(withAccess));
   return o;
+}
+
+std::string boardImportSummary(const BoardImport& board, const std::string& name) {
+  const BoardImportStats& s = board.stats;
+  const Vec3 size = board.component.boxes.empty() ? Vec3::Zero() : board.component.boxes.front().box.size();
+  const double pct = s.volumeBefore > 0 ? 100.0 * s.volumeAdded() / s.volumeBefore : 0.0;
+  char buf[512];
+  std::snprintf(
+      buf, sizeof buf,
+      "imported %s: board %.6g x %.6g x %.6g mm, %zu boxes (%d footprints, %d skipped), %d fasteners, "
+      "%d ports, volume added %.0f mm^3 (%.1f%%)%s",
+      name.c_str(), size.x(), size.y(), size.z(), board.component.boxes.size(), s.boxedFootprints,
+      s.skippedFootprints, s.mountingHoles, s.ports, s.volumeAdded(), pct,
+      board.component.fasteners.empty() ? ", no mounting holes: cradle" : "");
+  return buf;
 }
 
 } // namespace mw

@@ -80,6 +80,10 @@ Result<BoardImport> importKicadBoardFile(const std::string& path, const KicadImp
 // The component object (assets/components format), with "access" on its port boxes.
 json::Value boardImportToJson(const BoardImport& board);
 
+// One line for the user (`mountwise import-board`, the window's drop): "imported NAME: board
+// 160 x 99 x 1.6 mm, 12 boxes (57 footprints, 6 skipped), 6 fasteners, 1 ports, volume added ...".
+std::string boardImportSummary(const BoardImport& board, const std::string& name);
+
 // Height (mm) of a footprint above (or below) the board, and the rule that gave it
 // ("model name _H11mm", "library Connector_Dsub"). `footprint` is "Library:Name"; `model` the 3D
 // model's file name or path (may be empty). A height of 0 means the footprint is not a physical

@@ -64,6 +64,9 @@ TEST_CASE("bad device input names the field", "[device_io]") {
               "'board': fasteners[0].length: must be positive");
   expectError(variant("\"dir\": [0,0,-1], \"length\": 16", "\"dir\": [0,0,0], \"length\": 16"),
               "fasteners[0].dir: must not be zero");
+  // The first screw moved 10 mm off the board's side (x = -30, the board ends at -20).
+  expectError(variant("\"head\": [-17,-12,10]", "\"head\": [-30,-12,10]"),
+              "'board': fasteners[0]: outside every box of the part");
   expectError(variant("\"id\": \"cell\"", "\"id\": \"board\""), "components[1].id: duplicate id 'board'");
   expectError(variant("\"rotations\": \"z4\"", "\"rotations\": \"any\""), "'board': rotations: expected");
   expectError(variant("\"mount\": true", "\"mount\": 1"), "'board': mount: expected true or false");
@@ -128,4 +131,29 @@ TEST_CASE("the benchmark devices in assets are read", "[device_io]") {
   auto missing = readDeviceFile(assetPath("devices/does-not-exist.json"));
   REQUIRE(!missing.isOk());
   REQUIRE_THAT(missing.message(), Catch::Contains("does-not-exist.json"));
+}
+
+TEST_CASE("a fastener that only touches a box, or passes through it, is fine", "[device_io]") {
+  // Its capsule touches the board's side face (x = -20 - radius): not outside.
+  Device touching = deviceFromJson(variant("\"head\": [-17,-12,10]", "\"head\": [-21.5,-12,10]"));
+  CHECK(touching.components[0].fasteners[0].head.x() == -21.5);
+  // Far above the board, pointing down through it.
+  Device through = deviceFromJson(variant("\"head\": [-17,-12,10]", "\"head\": [-17,-12,20]"));
+  CHECK(through.components[0].fasteners.size() == 2);
+}
+
+TEST_CASE("mass_g is kept when it is a positive number and ignored otherwise", "[device_io]") {
+  Device d = deviceFromJson(variant("\"id\": \"board\",", "\"id\": \"board\", \"mass_g\": 25.5,"));
+  REQUIRE(d.components[0].massGrams);
+  CHECK(*d.components[0].massGrams == 25.5);
+  CHECK(!d.components[1].massGrams);
+  Device again = deviceFromJson(json::write(deviceToJson(d)));
+  REQUIRE(again.components[0].massGrams);
+  CHECK(*again.components[0].massGrams == 25.5);
+  // An extension key the format does not know: a bad value is not an error, it is dropped.
+  for (const char* bad : {"-3", "0", "\"heavy\""}) {
+    Device b = deviceFromJson(
+        variant("\"id\": \"board\",", std::string("\"id\": \"board\", \"mass_g\": ") + bad + ","));
+    CHECK(!b.components[0].massGrams);
+  }
 }
