@@ -1,7 +1,7 @@
 // `mountwise gui [DEVICE] [--screenshot PNG] [--frames N] [--size WxH] [--empty] [--select ID]
 //  [--move ID:X,Y,Z[;ID:X,Y,Z...]] [--animate FRACTION] [--auto] [--stall-seconds S]
 //  [--save-on-exit DESIGN] [--export-preview DIR] [--insertion-map] [--bench-frames N] [--threads K]
-//  [--no-recover]`.
+//  [--no-recover] [--edit-part PART.json|BOARD.kicad_pcb]`.
 #include "app/cli_args.h"
 
 #include <cstdio>
@@ -18,7 +18,7 @@ namespace mw::app {
 int cmdGui(int argc, char** argv, int first) {
   Args a(argc, argv, first,
          {"--screenshot", "--frames", "--size", "--select", "--move", "--animate", "--stall-seconds",
-          "--save-on-exit", "--export-preview", "--bench-frames", "--threads"},
+          "--save-on-exit", "--export-preview", "--bench-frames", "--threads", "--edit-part"},
          {"--empty", "--auto", "--insertion-map", "--no-recover"});
   if (!a.error.empty()) return badInput(a.error);
   ui::GuiOptions opt;
@@ -53,6 +53,10 @@ int cmdGui(int argc, char** argv, int first) {
     if (opt.benchFrames < 1) return badInput("--bench-frames: expected a positive number");
   }
   if (const auto* s = a.get("--save-on-exit")) opt.saveOnExit = *s;
+  if (const auto* s = a.get("--edit-part")) {
+    if (s->empty()) return badInput("--edit-part: expected a component file or a .kicad_pcb board");
+    opt.editPart = *s;
+  }
   if (const auto* s = a.get("--animate")) {
     double t = 0;
     if (!parseNumber(*s, t) || t < 0 || t > 1) return badInput("--animate: expected a fraction from 0 to 1");

@@ -25,6 +25,8 @@ add_library(mw_ui_logic STATIC
   state/controller.cpp
   state/document.cpp
   state/editing.cpp
+  state/part_draft.cpp
+  state/part_editor.cpp
   jobs/automatic.cpp
   jobs/design_analyses.cpp
   jobs/export_runner.cpp
@@ -33,7 +35,9 @@ add_library(mw_ui_logic STATIC
   scene/gizmo.cpp
   scene/layout.cpp
   scene/part_icon.cpp
+  scene/part_editor_input.cpp
   scene/part_library.cpp
+  scene/part_scene.cpp
   scene/scene.cpp
   scene/scene_builder.cpp
   scene/workspace_input.cpp
@@ -71,6 +75,7 @@ add_library(mw_ui STATIC
   view/imgui_layer.cpp
   view/inspector.cpp
   view/panels.cpp
+  view/part_editor_panel.cpp
   view/window.cpp
   view/workspace_view.cpp
 )

@@ -7,15 +7,26 @@ target_link_libraries(mw_ui_tests PRIVATE mw_test_main mw_ui_logic)
 target_include_directories(mw_ui_tests PRIVATE ${MW_ROOT})
 target_compile_definitions(mw_ui_tests PRIVATE ${MW_TEST_DEFS})
 add_test(NAME ui_logic COMMAND mw_ui_tests)
-set_tests_properties(ui_logic PROPERTIES ENVIRONMENT XDG_STATE_HOME=${CMAKE_BINARY_DIR}/ui-logic-state)
+# XDG_DATA_HOME: the user library ("My parts") of the tests, never the user's own.
+set_tests_properties(ui_logic PROPERTIES ENVIRONMENT
+                     "XDG_STATE_HOME=${CMAKE_BINARY_DIR}/ui-logic-state;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/ui-logic-data")
 
 # GUI tests: they exit 77 (skipped) when xvfb-run or xdotool is missing.
 set(MW_GUI_TEST_ENV MOUNTWISE=$<TARGET_FILE:mountwise> MW_ASSETS_DIR=${MW_ASSETS_DIR}
     MW_GUI_OUT=${CMAKE_BINARY_DIR}/gui-test-output
     # Autosaves of unsaved work go here, not into the user's ~/.local/state.
-    XDG_STATE_HOME=${CMAKE_BINARY_DIR}/gui-test-output/state)
+    XDG_STATE_HOME=${CMAKE_BINARY_DIR}/gui-test-output/state
+    # The user library ("My parts") of the GUI tests, never the user's own.
+    XDG_DATA_HOME=${CMAKE_BINARY_DIR}/gui-test-output/data)
 add_test(NAME ui_screenshots COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/view/screenshot_test.sh)
 add_test(NAME ui_end_to_end COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/view/e2e_test.sh)
-set_tests_properties(ui_screenshots ui_end_to_end PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+add_test(NAME ui_part_editor_end_to_end COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/view/part_editor_e2e_test.sh)
+add_test(NAME ui_part_editor_verify COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}
+         MW_SHARED_DIR=${MW_SHARED_DIR} MW_PYTHON=${MW_PYTHON} bash ${CMAKE_CURRENT_SOURCE_DIR}/view/verify_e2e_design.sh)
+set_tests_properties(ui_part_editor_end_to_end PROPERTIES FIXTURES_SETUP part_editor_design)
+set_tests_properties(ui_part_editor_verify PROPERTIES FIXTURES_REQUIRED part_editor_design)
+set_tests_properties(ui_screenshots ui_end_to_end ui_part_editor_end_to_end ui_part_editor_verify PROPERTIES
+                     SKIP_RETURN_CODE 77 TIMEOUT 600)

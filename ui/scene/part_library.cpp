@@ -2,6 +2,7 @@
 
 #include "core/io/file_io.h"
 #include "core/io/json.h"
+#include "core/io/user_library.h"
 
 #include <glm/common.hpp>
 
@@ -165,6 +166,42 @@ PartLibrary loadPartLibrary(const std::string& assetsDir) {
     return a.name < b.name;
   });
   return lib;
+}
+
+PartInfo componentInfo(const std::string& path, const Component& c) {
+  PartInfo p;
+  p.kind = PartKind::Component;
+  p.path = path;
+  p.id = c.id;
+  p.name = c.name.empty() ? c.id : c.name;
+  p.category = c.category.empty() ? std::string("other") : lower(c.category);
+  p.mount = c.mount;
+  Aabb b; // of the boxes, as readComponentInfo measures the shipped parts
+  for (const ComponentBox& x : c.boxes) b.extend(x.box);
+  p.size = b.empty() ? glm::vec3(0.0f)
+                     : glm::vec3(float(b.hi.x() - b.lo.x()), float(b.hi.y() - b.lo.y()),
+                                 float(b.hi.z() - b.lo.z()));
+  p.boxCount = int(c.boxes.size());
+  p.portCount = int(std::count_if(c.boxes.begin(), c.boxes.end(),
+                                  [](const ComponentBox& x) { return x.role == BoxRole::Port; }));
+  p.fastenerCount = int(c.fasteners.size());
+  return p;
+}
+
+void addUserParts(PartLibrary& lib, const std::string& userDir) {
+  lib.userDir = userDir;
+  if (userDir.empty()) return;
+  UserLibraryListing listing = listUserParts(userDir);
+  std::vector<PartInfo> mine;
+  for (const UserPart& u : listing.parts) {
+    PartInfo p = componentInfo(u.path, u.component);
+    p.user = true;
+    mine.push_back(std::move(p));
+  }
+  std::stable_sort(mine.begin(), mine.end(),
+                   [](const PartInfo& a, const PartInfo& b) { return a.name < b.name; });
+  lib.parts.insert(lib.parts.end(), mine.begin(), mine.end());
+  for (auto& msg : listing.problems) lib.problems.push_back("My parts: " + msg);
 }
 
 std::string formatSize(const glm::vec3& s) {

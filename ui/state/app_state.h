@@ -16,6 +16,7 @@
 #include "ui/state/actions.h"
 #include "ui/state/autosave.h"
 #include "ui/state/document.h"
+#include "ui/state/part_editor_state.h"
 #include "ui/state/undo_history.h"
 
 #include <optional>
@@ -135,6 +136,8 @@ struct AppState {
   BackgroundTask<Status> autosaveTask; // the sidecar write, on a worker
   std::string autosavePath;            // the sidecar written last (empty: none yet)
   RecoveryPrompt recovery;             // "recover the autosave?" at start
+
+  PartEditorState partEditor; // the part editor (ui/state/part_editor.h); open: the workspace shows it
 
   render::Camera camera;
   PartLibrary library;

@@ -2,6 +2,7 @@
 
 #include "ui/jobs/jobs.h"
 #include "ui/state/editing.h"
+#include "ui/state/part_editor.h"
 
 #include <glm/trigonometric.hpp>
 
@@ -94,6 +95,7 @@ bool isEnabled(const AppState& s, const DocumentServices& sv, Action a) {
 }
 
 const char* disabledReason(const AppState& s, const DocumentServices& sv, Action a) {
+  if (const char* why = partEditorDisabledReason(s, a)) return why; // the part editor's rules while open
   const char* noDoc = "Start or open a design first";
   const char* busy = "Pause the optimizer first";
   const bool running = s.automatic == AutoState::Running;
@@ -205,6 +207,7 @@ void apply(AppState& s, const DocumentServices& sv, Action a) {
     return;
   }
   s.requestRedraw();
+  if (applyPartEditorAction(s, a)) return;
   switch (a) {
   case Action::FileNew:
   case Action::FileOpen:
@@ -420,6 +423,10 @@ void dropPart(AppState& s, const DocumentServices& sv, const PartInfo& part, con
   }
   if (s.automatic == AutoState::Running) {
     s.setStatus("Pause the optimizer before adding parts");
+    return;
+  }
+  if (s.partEditor.open) {
+    s.setStatus("Close the part editor to add parts to the design");
     return;
   }
   if (!s.document) startNewDocument(s, sv);

@@ -6,17 +6,21 @@
 
 #include "core/io/device_io.h"
 #include "core/io/mesh_import.h"
+#include "core/io/user_library.h"
 #include "render/framebuffer.h"
 #include "render/gl.h"
 #include "render/png_writer.h"
 #include "ui/jobs/jobs.h"
+#include "ui/scene/part_editor_input.h"
 #include "ui/scene/workspace_input.h"
 #include "ui/state/controller.h"
 #include "ui/state/editing.h"
+#include "ui/state/part_editor.h"
 #include "ui/view/analysis_panels.h"
 #include "ui/view/imgui_layer.h"
 #include "ui/view/inspector.h"
 #include "ui/view/panels.h"
+#include "ui/view/part_editor_panel.h"
 #include "ui/view/window.h"
 #include "ui/view/workspace_view.h"
 
@@ -107,6 +111,35 @@ void applyScript(AppState& st, const GuiOptions& opt) {
   if (opt.automatic) apply(st, defaultServices(), Action::Automatic);
 }
 
+// --edit-part: the part editor on a component file or on a KiCad board imported for it;
+// --select box:N selects its box N (1-based, as the panel numbers them).
+void openScriptedPart(AppState& st, const std::string& path, const std::string& select) {
+  PartInfo part;
+  part.kind = PartKind::Component;
+  part.path = path;
+  if (isKicadBoardPath(path)) {
+    auto saved = importBoardToLibrary(st, path);
+    if (!saved) {
+      std::fprintf(stderr, "mountwise gui: --edit-part: %s\n", st.status.c_str());
+      return;
+    }
+    part.path = *saved;
+    part.user = true;
+  } else {
+    std::error_code ec;
+    part.user =
+        !st.library.userDir.empty() && fs::equivalent(fs::path(path).parent_path(), st.library.userDir, ec);
+  }
+  part.name = fs::path(part.path).stem().string();
+  const std::string importStatus = st.status;
+  if (Status s = openPartEditor(st, part); !s)
+    std::fprintf(stderr, "mountwise gui: --edit-part: %s\n", s.message().c_str());
+  else if (isKicadBoardPath(path))
+    st.setStatus(importStatus); // the import summary, as a drop shows it
+  if (st.partEditor.open && select.rfind("box:", 0) == 0)
+    selectPartItem(st, PartSelection{PartItem::Box, std::atoi(select.c_str() + 4) - 1});
+}
+
 // --bench-frames: per-frame wall time (input, panels, hand-over from the workers, the 3-D view,
 // ImGui, swap, glFinish) and the time the UI thread spends taking the workers' results.
 struct FrameBench {
@@ -177,6 +210,11 @@ void writeTrace(const std::string& path, const AppState& st, const PanelContext&
       st.anim.time, st.document && st.document->dirty ? 1 : 0, st.prompt.isOpen() ? 1 : 0);
   t += buf;
   t += "status " + st.status + "\n";
+  t += partEditorTrace(st, glm::vec2(ws.x, ws.y));
+  for (const auto& [name, c] : ctx.widgetCentres) {
+    std::snprintf(buf, sizeof buf, "widget %s %.0f %.0f\n", name.c_str(), c.x, c.y);
+    t += buf;
+  }
   std::snprintf(buf, sizeof buf,
                 "export %d\npreview %d\nimap %d %d\nloose %zu\ntools %zu\nrecovery %d\nbusy %d\n",
                 st.exporter.active() ? 1 : 0, st.preview.active ? 1 : 0, st.insertion.open ? 1 : 0,
@@ -227,8 +265,9 @@ int runGui(const GuiOptions& opt) {
   state.runner.options.threads =
       opt.threads > 0 ? opt.threads : int(std::max(1u, std::min(2u, std::thread::hardware_concurrency())));
   state.runner.options.stallSeconds = opt.stallSeconds;
-  state.library = loadPartLibrary(findAssets());
-  addBuiltinEnclosures(state.library);
+  state.library.assetsDir = findAssets();
+  state.library.userDir = userComponentsDir(); // "My parts"
+  reloadLibrary(state);
   state.camera.setAngles(glm::radians(-60.0f), glm::radians(28.0f));
   openInitial(state, services, opt);
   if (!state.document) frameScene(state);
@@ -236,6 +275,7 @@ int runGui(const GuiOptions& opt) {
   state.camera.setViewport(first.workspace.w, first.workspace.h);
   if (state.document) frameScene(state);
   applyScript(state, opt);
+  if (!opt.editPart.empty()) openScriptedPart(state, opt.editPart, opt.select);
 
   state.autosaveClock.lastWrite =
       std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -245,7 +285,7 @@ int runGui(const GuiOptions& opt) {
   const auto shotStart = std::chrono::steady_clock::now();
   const char* trace = std::getenv("MW_GUI_TRACE");
   if (trace && !*trace) trace = nullptr;
-  WorkspaceInput input;
+  WorkspaceInput input, partInput; // the design's workspace, the part editor's
   int frame = 0;
   auto last = std::chrono::steady_clock::now();
   int exitCode = 0;
@@ -259,6 +299,10 @@ int runGui(const GuiOptions& opt) {
     else
       window.waitEvents(0.25);
     for (const std::string& p : window.takeDroppedPaths()) {
+      if (isKicadBoardPath(p)) {              // a board of the user's: into My parts
+        (void)importBoardToLibrary(state, p); // the summary or the error on the status line
+        continue;
+      }
       if (isMeshPath(p)) {
         PartInfo part;
         part.kind = PartKind::Enclosure;
@@ -296,9 +340,10 @@ int runGui(const GuiOptions& opt) {
     if (state.camera.viewport() != glm::vec2(layout.workspace.w, layout.workspace.h)) {
       state.camera.setViewport(layout.workspace.w, layout.workspace.h);
       updateGizmo(state);
+      updatePartGizmo(state);
     }
-    PanelContext ctx{state, services, layout, layer->fonts(), uiScale, glInfo, {}, std::nullopt,
-                     false, {},       {}};
+    PanelContext ctx{state, services, layout, layer->fonts(), uiScale, glInfo, {}, std::nullopt, false,
+                     {},    {},       {}};
     ctx.keyPresses = window.takeKeyPresses();
     drawToolPanel(ctx);
     drawPartsPanel(ctx);
@@ -309,6 +354,8 @@ int runGui(const GuiOptions& opt) {
     drawExportPanel(ctx);
     drawInsertionMapPanel(ctx);
     drawDialogs(ctx);
+    drawPartEditorOverlay(ctx);
+    drawPartEditorDialogs(ctx);
     collectShortcuts(ctx);
     for (Action a : ctx.actions) apply(state, services, a);
     if (ctx.drop && size_t(ctx.drop->part) < state.library.parts.size()) {
@@ -316,8 +363,7 @@ int runGui(const GuiOptions& opt) {
       dropPart(state, services, part, dropPoint(state, layout.workspace, ctx.drop->pos));
     }
     if (ctx.rescanLibrary) {
-      state.library = loadPartLibrary(state.library.assetsDir);
-      addBuiltinEnclosures(state.library);
+      reloadLibrary(state);
       state.setStatus("Parts library: " + std::to_string(state.library.parts.size()) + " parts");
     }
 
@@ -335,7 +381,10 @@ int runGui(const GuiOptions& opt) {
     ptr.wheel = io.MouseWheel;
     ptr.shift = io.KeyShift;
     ptr.captured = io.WantCaptureMouse || ImGui::GetDragDropPayload() != nullptr;
-    handlePointer(state, input, ptr, layout.workspace);
+    if (state.partEditor.open)
+      handlePartEditorPointer(state, partInput, ptr, layout.workspace);
+    else
+      handlePointer(state, input, ptr, layout.workspace);
 
     if (trace) writeTrace(trace, state, ctx, layout.workspace, frame);
     const auto pollStart = std::chrono::steady_clock::now();
@@ -367,8 +416,10 @@ int runGui(const GuiOptions& opt) {
     glClearColor(0.118f, 0.126f, 0.141f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT);
     const float pxScale = winSize.x > 0 ? float(fb.x) / winSize.x : 1.0f;
-    if (Status s = view->render(state, layout.workspace, pxScale, fb.y); !s) {
-      std::fprintf(stderr, "mountwise gui: %s\n", s.message().c_str());
+    {
+      PartSceneSwap swap(state); // the part editor's scene in the workspace while it is open
+      if (Status s = view->render(state, layout.workspace, pxScale, fb.y); !s)
+        std::fprintf(stderr, "mountwise gui: %s\n", s.message().c_str());
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fb.x, fb.y);

@@ -33,6 +33,8 @@ struct GuiOptions {
   int benchFrames = 0;        // > 0: time this many frames after `frames` warm-up ones, print, exit
   bool recover = true;        // offer a newer autosave for recovery (never in scripted runs)
   int threads = 0;            // optimizer chain threads; 0: min(2, hardware threads)
+  std::string editPart;       // open the part editor on this component file (a copy in the user
+                              // library unless it is in it), or on a .kicad_pcb imported there
 };
 
 // Returns the process exit code (0 ok, 1 no window or GL, 2 bad input).

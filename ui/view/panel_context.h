@@ -34,6 +34,7 @@ struct PanelContext {
   bool rescanLibrary = false;                        // the palette's Rescan button
   std::vector<std::pair<int, glm::vec2>> rowCentres; // palette rows drawn this frame (tests' trace)
   std::vector<std::pair<int, int>> keyPresses;       // (GLFW key, modifier bits) since the last frame
+  std::vector<std::pair<std::string, glm::vec2>> widgetCentres; // named buttons drawn (tests' trace)
 };
 
 // The name ImGui drag-and-drop uses for palette parts (payload: int index).

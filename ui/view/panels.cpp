@@ -3,8 +3,10 @@
 #include "ui/jobs/jobs.h"
 #include "ui/state/controller.h"
 #include "ui/state/editing.h"
+#include "ui/state/part_editor.h"
 #include "ui/view/icons.h"
 #include "ui/view/inspector.h"
+#include "ui/view/part_editor_panel.h"
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -130,6 +132,11 @@ void partRow(PanelContext& ctx, int index) {
     const Rect& ws = ctx.layout.workspace;
     ctx.drop = PartDrop{index, glm::vec2(ws.x + 0.5f * ws.w, ws.y + 0.5f * ws.h)};
   }
+  if (part.kind == PartKind::Component && ImGui::BeginPopupContextItem("##part_menu")) {
+    if (ImGui::MenuItem(part.user ? "Edit part..." : "Edit a copy in My parts..."))
+      (void)openPartEditor(ctx.state, part); // a refusal is on the status line
+    ImGui::EndPopup();
+  }
   if (ImGui::BeginDragDropSource()) {
     ImGui::SetDragDropPayload(kPartPayload, &index, sizeof index);
     const ImVec2 c = ImGui::GetCursorScreenPos();
@@ -148,7 +155,9 @@ void partRow(PanelContext& ctx, int index) {
                   part.portCount, part.portCount == 1 ? "" : "s", part.fastenerCount,
                   part.fastenerCount == 1 ? "" : "s", part.mount ? ", printed mount" : "");
     }
-    ImGui::TextDisabled("Drag into the workspace, or double-click");
+    ImGui::TextDisabled(part.kind == PartKind::Component
+                            ? "Drag into the workspace, or double-click; right-click to edit"
+                            : "Drag into the workspace, or double-click");
     ImGui::EndTooltip();
   }
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -231,8 +240,11 @@ void drawToolPanel(PanelContext& ctx) {
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("Edit")) {
-      const std::string undo = st.history.canUndo() ? "Undo " + st.history.undoLabel() : "Undo";
-      const std::string redo = st.history.canRedo() ? "Redo " + st.history.redoLabel() : "Redo";
+      const bool pe = st.partEditor.open; // Undo and Redo act on the part being edited
+      const std::string undoLabel = pe ? st.partEditor.history.undoLabel() : st.history.undoLabel();
+      const std::string redoLabel = pe ? st.partEditor.history.redoLabel() : st.history.redoLabel();
+      const std::string undo = undoLabel.empty() ? "Undo" : "Undo " + undoLabel;
+      const std::string redo = redoLabel.empty() ? "Redo" : "Redo " + redoLabel;
       menuItem(ctx, Action::Undo, undo.c_str());
       menuItem(ctx, Action::Redo, redo.c_str());
       ImGui::EndMenu();
@@ -257,6 +269,11 @@ void drawToolPanel(PanelContext& ctx) {
     ImGui::EndMenuBar();
   }
 
+  if (st.partEditor.open) { // the part editor takes the panel; the menus stay
+    drawPartEditorPanel(ctx);
+    ImGui::End();
+    return;
+  }
   sectionLabel("MANUAL DESIGN");
   toolButton(ctx, Action::ToolSelect);
   toolButton(ctx, Action::ToolMove);
@@ -304,12 +321,31 @@ void drawPartsPanel(PanelContext& ctx) {
         partRow(ctx, int(i));
   }
   ImGui::SetNextItemOpen(true, ImGuiCond_Once);
+  if (ImGui::CollapsingHeader("My parts")) { // the user's own, first: what they reach for most
+    if (ImGui::SmallButton("New Part")) (void)openNewPart(st); // a refusal is on the status line
+    noteWidget(ctx, "new_part");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("Make a part of your own in the part editor (saved in %s)", lib.userDir.c_str());
+    int mine = 0;
+    for (size_t i = 0; i < lib.parts.size(); ++i)
+      if (lib.parts[i].user && matchesFilter(lib.parts[i], filter)) {
+        partRow(ctx, int(i));
+        ++mine;
+      }
+    if (mine == 0) {
+      ImGui::PushTextWrapPos(0.0f);
+      ImGui::TextDisabled("None yet: New Part, Edit on a component (right-click), or drop a .kicad_pcb board "
+                          "on the window");
+      ImGui::PopTextWrapPos();
+    }
+  }
+  ImGui::SetNextItemOpen(true, ImGuiCond_Once);
   if (ImGui::CollapsingHeader("Components")) {
     if (components == 0) ImGui::TextDisabled("None in assets/components yet");
     std::string category;
     for (size_t i = 0; i < lib.parts.size(); ++i) {
       const PartInfo& p = lib.parts[i];
-      if (p.kind != PartKind::Component || !matchesFilter(p, filter)) continue;
+      if (p.kind != PartKind::Component || p.user || !matchesFilter(p, filter)) continue;
       if (p.category != category) { // parts are sorted by category: a heading per run
         category = p.category;
         ImGui::Spacing();
@@ -391,7 +427,7 @@ void drawWorkspaceOverlay(PanelContext& ctx) {
   const bool overWorkspace =
       ws.contains(mouse.x, mouse.y) && !ImGui::IsWindowHovered(ImGuiHoveredFlags_AnyWindow);
 
-  if (!st.scene.hasEnclosure()) {
+  if (!st.scene.hasEnclosure() && !st.partEditor.open) {
     const ImVec2 c(ws.x + 0.5f * ws.w, ws.y + 0.5f * ws.h);
     const float bw = std::min(440.0f * s, ws.w - 40.0f * s), bh = 132.0f * s;
     const ImVec2 a(c.x - 0.5f * bw, c.y - 0.5f * bh), b(c.x + 0.5f * bw, c.y + 0.5f * bh);
@@ -421,7 +457,7 @@ void drawWorkspaceOverlay(PanelContext& ctx) {
 
   // Why a red part is red: the checker's short reasons for the part under the pointer.
   if (!dragging && overWorkspace && st.hoveredItem >= 0 && size_t(st.hoveredItem) < st.scene.items.size() &&
-      st.document && !st.anim.active) {
+      st.document && !st.anim.active && !st.partEditor.open) {
     const int owner = st.scene.items[size_t(st.hoveredItem)].owner;
     if (owner >= 0) {
       const auto issues = st.analysis.issuesOf(owner);
@@ -589,7 +625,7 @@ void drawDialogs(PanelContext& ctx) {
 void collectShortcuts(PanelContext& ctx) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantTextInput || ctx.state.prompt.isOpen() || ctx.state.confirmDiscard != Action::Count ||
-      ctx.state.recovery.open)
+      ctx.state.recovery.open || ctx.state.partEditor.confirmClose)
     return;
   for (const auto& [key, mods] : ctx.keyPresses) {
     const bool ctrl = (mods & 0x0002) != 0, shift = (mods & 0x0001) != 0; // GLFW_MOD_CONTROL, GLFW_MOD_SHIFT
