@@ -383,12 +383,6 @@ void drawStatusBar(PanelContext& ctx) {
   ImGui::Begin("Status", nullptr,
                kPanelFlags | ImGuiWindowFlags_NoScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
   const float h = ImGui::GetWindowHeight(), lh = ImGui::GetTextLineHeight();
-  ImGui::SetCursorPosY(0.5f * (h - lh));
-  if (st.statusIsError)
-    ImGui::TextColored(kError, "%s", st.status.c_str());
-  else
-    ImGui::TextUnformatted(st.status.c_str());
-
   const char* tool = st.tool == Tool::Select ? "Select" : st.tool == Tool::Move ? "Move" : "Rotate";
   std::string right = std::string("Tool: ") + tool;
   if (st.automatic != AutoState::Idle)
@@ -407,6 +401,18 @@ void drawStatusBar(PanelContext& ctx) {
                 st.library.count(PartKind::Enclosure), st.library.count(PartKind::Component));
   right += parts;
   const float w = ImGui::CalcTextSize(right.c_str()).x;
+  // A long message (an import summary) is cut where the right part starts; hovering shows it all.
+  const ImVec2 wp = ImGui::GetWindowPos();
+  ImGui::PushClipRect(wp, ImVec2(wp.x + ImGui::GetWindowWidth() - w - 30.0f * ctx.uiScale, wp.y + h), true);
+  ImGui::SetCursorPosY(0.5f * (h - lh));
+  if (st.statusIsError)
+    ImGui::TextColored(kError, "%s", st.status.c_str());
+  else
+    ImGui::TextUnformatted(st.status.c_str());
+  ImGui::PopClipRect();
+  if (ImGui::IsItemHovered() &&
+      ImGui::GetItemRectSize().x > ImGui::GetWindowWidth() - w - 40.0f * ctx.uiScale)
+    ImGui::SetTooltip("%s", st.status.c_str());
   ImGui::SameLine(
       std::max(ImGui::GetWindowWidth() - w - 10.0f * ctx.uiScale, ImGui::GetCursorPosX() + 20.0f));
   ImGui::SetCursorPosY(0.5f * (h - lh));

@@ -172,7 +172,11 @@ void itemLists(PanelContext& ctx) {
       selectPartItem(st, PartSelection{PartItem::Fastener, int(i)});
     if (bad) ImGui::PopStyleColor();
   }
-  if (c.fasteners.empty()) ImGui::TextDisabled("None: with a mount, the part rests on a cradle");
+  if (c.fasteners.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextDisabled("None: with a printed mount, the part rests on a cradle");
+    ImGui::PopTextWrapPos();
+  }
 }
 
 void selectedBox(PanelContext& ctx, int i) {
