@@ -21,7 +21,10 @@ file(GLOB MW_CORE_TEST_SOURCES CONFIGURE_DEPENDS core/io/*_test.cpp core/model/*
 add_executable(mw_core_tests ${MW_CORE_TEST_SOURCES})
 target_link_libraries(mw_core_tests PRIVATE mw_test_main mw_core)
 target_compile_definitions(mw_core_tests PRIVATE ${MW_TEST_DEFS})
-add_test(NAME core COMMAND mw_core_tests)
+add_test(NAME core COMMAND mw_core_tests "~[agreement]")
+# The comparisons with ../shared/tools/verify_design.py: skipped (exit 77) where it or numpy is absent.
+add_test(NAME check_agreement COMMAND mw_core_tests "[agreement]")
+set_tests_properties(check_agreement PROPERTIES SKIP_RETURN_CODE 77)
 
 if(TARGET mw_export AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/export)
   file(GLOB MW_EXPORT_TEST_SOURCES CONFIGURE_DEPENDS core/export/*_test.cpp)
@@ -45,6 +48,24 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountw
 # The bad-input corpus (issue 7) through every command that is built.
 add_test(NAME bad_input COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountwise>
          MW_ASSETS_DIR=${MW_ASSETS_DIR} bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_bad_input.sh)
+
+# Issue 16 item 7: each library part alone in a big box gets a valid design and no warning.
+add_test(NAME library_alone COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountwise>
+         MW_ASSETS_DIR=${MW_ASSETS_DIR} MW_PYTHON=${MW_PYTHON}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_library_alone.sh)
+set_tests_properties(library_alone PROPERTIES SKIP_RETURN_CODE 77)
+
+# The asset library against the spec and its conventions; skipped (77) without numpy.
+if(MW_PYTHON)
+  set(MW_ASSETS_PYTHON ${MW_PYTHON})
+else()
+  set(MW_ASSETS_PYTHON python3)
+endif()
+add_test(NAME assets COMMAND ${MW_ASSETS_PYTHON} ${MW_ROOT}/tools/validate_assets.py ${MW_ASSETS_DIR})
+set_tests_properties(assets PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME assets_validator COMMAND ${MW_ASSETS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_assets_test.py
+         ${MW_ASSETS_DIR})
+set_tests_properties(assets_validator PROPERTIES SKIP_RETURN_CODE 77)
 
 # Formatting (.clang-format, docs/style.md); skipped (exit 77) only where clang-format is missing.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh)
