@@ -53,7 +53,7 @@ void openInitial(AppState& st, const DocumentServices& sv, const GuiOptions& opt
   const bool mayAsk = opt.recover && opt.screenshotPath.empty() && opt.benchFrames == 0;
   std::string path = opt.devicePath;
   const bool example = path.empty() && !opt.empty;
-  if (example) path = st.library.assetsDir + "/devices/example-n8.device.json";
+  if (example) path = st.library.assetsDir + "/devices/example.device.json";
   if (path.empty()) {
     offerRecovery(st, mayAsk); // unsaved work from last time
     return;
