@@ -452,7 +452,7 @@ Result<Enclosure> enclosureFromMesh(const std::string& path, const MeshImportOpt
                             std::to_string(opt.maxHullVertices));
   if (!(opt.maxVolumeLoss >= 0 && opt.maxVolumeLoss <= 1))
     return Status::badInput(where + "the largest volume loss must be a fraction in [0, 1], not " +
-                            num(opt.maxVolumeLoss));
+                            formatNumber(opt.maxVolumeLoss, 4));
   MeshFormat format;
   auto pts = readPoints(path, opt, format);
   if (!pts) return pts.status();
@@ -496,11 +496,11 @@ Result<Enclosure> enclosureFromMesh(const std::string& path, const MeshImportOpt
                               simple.message());
     const double loss = hull->volume > 0 ? 1 - simple->volume / hull->volume : 0;
     if (loss > opt.maxVolumeLoss)
-      return Status::badInput(where + "simplifying its convex hull from " +
-                              count(hull->vertices.size(), "vertex") + " to " +
-                              std::to_string(simple->vertices.size()) + " loses " + num(100 * loss) +
-                              "% of its volume, more than " + num(100 * opt.maxVolumeLoss) +
-                              "%: allow more hull vertices (mountwise import --max-hull-vertices N)");
+      return Status::badInput(
+          where + "simplifying its convex hull from " + count(hull->vertices.size(), "vertex") + " to " +
+          std::to_string(simple->vertices.size()) + " loses " + formatNumber(100 * loss, 4) +
+          "% of its volume, more than " + formatNumber(100 * opt.maxVolumeLoss, 4) +
+          "%: allow more hull vertices (mountwise import --max-hull-vertices N)");
     hull = std::move(simple);
   }
   rep.keptHullVertices = hull->vertices.size();

@@ -1,5 +1,6 @@
 #include "core/io/openmesh_reader.h"
 
+#include "core/base/format.h"
 #include "core/io/mesh_triangles.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -24,12 +25,9 @@ namespace {
 
 Status bad(const std::string& msg) { return Status::badInput(msg); }
 
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.4g", v);
-  return b;
+std::string fmtPoint(const Vec3& p) {
+  return "(" + formatNumber(p.x(), 4) + ", " + formatNumber(p.y(), 4) + ", " + formatNumber(p.z(), 4) + ")";
 }
-std::string fmtPoint(const Vec3& p) { return "(" + num(p.x()) + ", " + num(p.y()) + ", " + num(p.z()) + ")"; }
 std::string count(uint64_t n, const std::string& word) {
   if (n == 1) return "1 " + word;
   return std::to_string(n) + " " + (word == "vertex" ? "vertices" : word + "s");

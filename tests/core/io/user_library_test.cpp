@@ -62,8 +62,11 @@ Component samplePart(const std::string& id) {
   c.id = id;
   c.name = "My sensor board";
   c.category = "board";
-  c.boxes.push_back({Aabb(Vec3(-20, -15, 0), Vec3(20, 15, 1.6)), BoxRole::Body});
-  c.boxes.push_back({Aabb(Vec3(18, -4, 1.6), Vec3(23, 4, 4.6)), BoxRole::Port});
+  ComponentBox board, socket;
+  board.box = Aabb(Vec3(-20, -15, 0), Vec3(20, 15, 1.6));
+  socket.box = Aabb(Vec3(18, -4, 1.6), Vec3(23, 4, 4.6));
+  socket.role = BoxRole::Port;
+  c.boxes = {board, socket};
   Fastener f;
   f.head = Vec3(-16, -11, 1.6);
   f.length = 8;
