@@ -71,7 +71,7 @@ if command -v xvfb-run >/dev/null 2>&1; then
   # The bundled example from the installed assets; the GUI says nothing on stderr when all is found.
   if err=$(cd "$T" && env -i "${CLEAN[@]}" LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a -s "-screen 0 1280x800x24" "$BIN" gui --size 1200x760 --frames 4 --screenshot "$T/shot.png" \
     2>&1 >"$T/gui.out") && [ -z "$err" ] && [ -s "$T/shot.png" ]; then
-    read -r w h sd _ <<<"$(python3 "$HERE/../ui/png_stats.py" "$T/shot.png" 0.2 0.02 0.8 0.95)"
+    read -r w h sd _ <<<"$(python3 "$HERE/../ui/view/png_stats.py" "$T/shot.png" 0.2 0.02 0.8 0.95)"
     if [ "$w" = 1200 ] && python3 -c "import sys; sys.exit(0 if $sd >= 15 else 1)"; then
       ok "gui --screenshot of the bundled example (${w}x${h}, grey stddev $sd, $(stat -c %s "$T/shot.png") bytes)"
       shot=done

@@ -24,7 +24,7 @@ for f in $files; do
   render/*) continue ;;
   esac
   case "$f" in
-  ui/view/*) ;;
+  ui/view/* | tests/render/*) ;; # render's own tests may include what they test
   *) report "GL/GLFW/ImGui outside ui/view and render" "$f" "$(grep -nE "$gl_headers" "$f")" ;;
   esac
   case "$f" in

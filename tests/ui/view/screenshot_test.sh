@@ -43,10 +43,14 @@ check() { # NAME MIN_STDDEV MIN_RED MAX_RED
 
 shoot empty --empty && check empty 8 0 0.004
 shoot crusher "$MW_ASSETS_DIR/devices/crusher.json" && check crusher 15 0.002 1
-shoot example && check example 15 0 0.003
+# The window's own example (no file given): the distance meter, a valid design (no red).
+shoot default && check default 15 0 0.003
+# The eight-part example the shots below move and select parts of (part00..part07).
+EX="$MW_ASSETS_DIR/devices/example-n8.device.json"
+shoot example "$EX" && check example 15 0 0.003
 # part07 pushed into part05: both (and whatever else it hits) turn red.
-shoot conflict --move "part07:4.8,20,15" && check conflict 15 0.004 1
-shoot animation --animate 0.5 && check animation 15 0 0.01
+shoot conflict "$EX" --move "part07:4.8,20,15" && check conflict 15 0.004 1
+shoot animation "$EX" --animate 0.5 && check animation 15 0 0.01
 # At t = 0.5 fewer parts are in than in the assembled example: the pictures must differ.
 if [ -f "$OUT/animation.png" ] && [ -f "$OUT/example.png" ] && cmp -s "$OUT/animation.png" "$OUT/example.png"; then
   echo "FAIL animation: identical to the assembled view"; fails=$((fails + 1))
@@ -66,7 +70,7 @@ want() {
 WS="0.2 0.02 0.8 0.95"
 # The insertion map of part05 (part07 goes in before it): its panel at the workspace's lower right
 # shows free (green) and part-blocked (red) cells; the sphere adds green around the part.
-shoot insertion-map --select part05 --insertion-map && {
+shoot insertion-map "$EX" --select part05 --insertion-map && {
   want insertion-map "0.55 0.63 0.8 0.85" "green >= 0.02 and red >= 0.005 and sd >= 15"
   want insertion-map "$WS" "green >= 0.005"; }
 # A valid device whose LiPo cell has no mount and no screws: it rattles (yellow); the example has
@@ -87,7 +91,7 @@ if grep -q "needs CGAL" <<<"$export_usage"; then
   echo "skip export-preview: this build has no CGAL"
 else
   rm -rf "$OUT/export-stl"
-  shoot export-preview --export-preview "$OUT/export-stl" && {
+  shoot export-preview "$EX" --export-preview "$OUT/export-stl" && {
     want export-preview "$WS" "print_ >= 0.03 and sd >= 15 and red <= 0.003"
     for f in enclosure.stl lid_0.stl; do
       if [ -s "$OUT/export-stl/$f" ]; then echo "ok   export-preview: wrote $f"
