@@ -22,7 +22,7 @@ const char* directionStatusName(DirectionStatus s) {
 }
 
 DirectionVerdict directionVerdict(const SweepHits& h, const std::vector<char>& present) {
-  if (h.wall) return {DirectionStatus::Wall, -1};
+  if (h.wall) return {DirectionStatus::Wall, -1, h.wallIndex};
   if (h.mountOwner >= 0) return {DirectionStatus::Mount, h.mountOwner};
   if (auto b = h.presentBlockers(present); !b.empty()) return {DirectionStatus::Part, b.front()};
   return {};
@@ -109,6 +109,7 @@ InsertionMap insertionDirectionMap(const InsertionWorld& W, int component, const
       const DirectionVerdict v = directionVerdict(W.approach(component, c.direction, false), present);
       c.status = v.status;
       c.blocker = v.blocker;
+      c.wall = v.wall;
     }
   }
   // Clearance: breadth-first grid distance from the blocked cells (wrapping in beta; the rows at

@@ -31,6 +31,7 @@ const char* directionStatusName(DirectionStatus s);
 struct DirectionVerdict {
   DirectionStatus status = DirectionStatus::Free;
   int blocker = -1; // the mount's owner or the part (-1: none)
+  int wall = -1;    // Wall: index into Enclosure::walls() (a keep-out wall K+ included); -1 otherwise
 };
 DirectionVerdict directionVerdict(const SweepHits& hits, const std::vector<char>& present);
 
@@ -39,6 +40,7 @@ struct DirectionCell {
   double alpha = 0.0, beta = 0.0; // radians
   DirectionStatus status = DirectionStatus::Free;
   int blocker = -1;
+  int wall = -1;     // Wall: index into Enclosure::walls(), so that a keep-out wall K+ can be named
   int clearance = 0; // grid steps to the nearest non-free cell (free cells; 0 otherwise)
 };
 

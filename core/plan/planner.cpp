@@ -212,7 +212,7 @@ private:
   }
 
   std::string fixedWhat(const SweepHits& h) const {
-    if (h.wall) return "a solid wall";
+    if (h.wall) return h.wallIndex >= 0 ? wallName(dev_.enclosure, h.wallIndex) : "a solid wall";
     if (h.mountOwner >= 0) return "the mount of " + dev_.components[size_t(h.mountOwner)].id;
     if (h.ownScrew) return "another of its own screws";
     return "?";
