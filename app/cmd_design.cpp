@@ -137,9 +137,15 @@ int cmdDesign(int argc, char** argv, int first) {
                  tty ? "\n" : "", report.valid() ? "valid design" : "no valid design", snap->elapsed,
                  (unsigned long long)design.stats.evaluations, snap->progress.planMovesFound,
                  snap->progress.planMoves, out->c_str());
-    if (!report.valid())
-      for (size_t i = 0; i < report.issues.size() && i < 5; ++i)
-        std::fprintf(stderr, "  %s\n", report.issues[i].message.c_str());
+    if (!report.valid()) {
+      // Every buried or blocked access port is named (rule 6: a design that is not usable), then
+      // the first few other issues.
+      int others = 0;
+      for (const auto& i : report.issues)
+        if (i.kind == IssueKind::Access) std::fprintf(stderr, "  %s\n", i.message.c_str());
+      for (const auto& i : report.issues)
+        if (i.kind != IssueKind::Access && others++ < 5) std::fprintf(stderr, "  %s\n", i.message.c_str());
+    }
   }
   if (report.valid()) return kExitValid;
   return kExitTimeLimit;

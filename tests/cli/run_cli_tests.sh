@@ -133,6 +133,28 @@ expect "check --json access" 1 '"kind": "access", "component": "b", "other": nul
 expect "check part in keep-out wall" 1 "keep-out: b \(box 0\) enters keep-out 0's wall" -- \
   "$MOUNTWISE" check "$A/keepout-l.device.json" "$T/inwall.json"
 
+# Automatic never buries a port: b's port turned to face the floor from 5 mm up with a reach of
+# 0.5 mm cannot be reached by a valid design, so design ends at its time limit (exit 3), and every
+# access issue `check` finds in what it wrote is named in design's own message.
+"${MW_PYTHON:-python3}" - "$A" "$T" <<'PY'
+import json, sys
+a, t = sys.argv[1], sys.argv[2]
+d = json.load(open(a + "/access-port.device.json"))
+port = next(c for c in d["components"] if c["id"] == "b")["boxes"][1]
+port["min"], port["max"] = [15, -4, 5], [19, 4, 8]
+port["access"] = {"dir": [0, 0, -1], "clearance": 1.0, "reach": 0.5}
+json.dump(d, open(t + "/floorport.device.json", "w"))
+PY
+expect "design: no valid design with a port that cannot be reached" 3 "^no valid design" -- \
+  "$MOUNTWISE" design "$T/floorport.device.json" -o "$T/floorport.design.json" --time-limit 2 --seed 1
+said=$("$MOUNTWISE" design "$T/floorport.device.json" -o "$T/floorport.design.json" --time-limit 2 --seed 1 2>&1)
+missing=0
+while IFS= read -r line; do
+  [ -z "$line" ] && continue
+  grep -qF -- "$line" <<<"$said" || { echo "FAIL design does not name: $line"; missing=1; }
+done < <("$MOUNTWISE" check "$T/floorport.device.json" "$T/floorport.design.json" | grep "access:" | sed 's/^ *//')
+[ $missing = 0 ] && pass=$((pass + 1)) || fails=$((fails + 1))
+
 # Agreement with the shared checker where it exists.
 V="${MW_SHARED_DIR:-}/tools/verify_design.py"
 PY="${MW_PYTHON:-}"
