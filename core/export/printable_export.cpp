@@ -3,8 +3,10 @@
 // core/export/cgal_booleans.cpp. See docs/export.md.
 #include "core/export/printable_export.h"
 
+#include "core/base/format.h"
 #include "core/check/checker.h"
 #include "core/export/mesh_booleans.h"
+#include "core/export/support_gussets.h"
 #include "core/geometry/signed_distance.h"
 #include "core/io/file_io.h"
 #include "core/model/placed_geometry.h"
@@ -181,13 +183,12 @@ void planSteps(BodyPlan& p, bool batch) {
       p.steps.push_back(BoolStep{op, std::move(batches[i].mesh), w});
     }
   };
+  p.steps.clear();
   addBatches(p.body.hollow, BoolOp::Difference, "the inside of " + p.body.name);
+  addBatches(p.body.walls, BoolOp::Union, "the keep-out walls of " + p.body.name);
+  addBatches(p.body.opened, BoolOp::Difference, "the access openings of " + p.body.name);
   addBatches(p.body.added, BoolOp::Union, "the mounts and bosses of " + p.body.name);
   addBatches(p.body.removed, BoolOp::Difference, "the holes and openings of " + p.body.name);
-}
-
-Mat3 rotationTaking(const Vec3& from, const Vec3& to) {
-  return Eigen::Quaterniond::FromTwoVectors(from, to).toRotationMatrix();
 }
 
 // Solves [a; b; c] x = r for the point where three planes meet; false when they do not.
@@ -243,6 +244,9 @@ Result<std::vector<const Placement*>> checkedPlacements(const Device& device, co
     return Status::badInput("export: the pilot factor must be in (0, 1)");
   if (!(opt.portClearance >= 0)) return Status::badInput("export: the port clearance must not be negative");
   if (opt.holeSegments < 6) return Status::badInput("export: holes need at least 6 segments");
+  if (!(opt.accessMargin >= 0)) return Status::badInput("export: the access margin must not be negative");
+  if (!(opt.gussetMaxOverhangDeg > 0 && opt.gussetMaxOverhangDeg < 90))
+    return Status::badInput("export: the gusset angle must be in (0, 90) degrees");
   return placed;
 }
 
@@ -281,8 +285,16 @@ Result<BodyPlan> enclosureBody(const ExportContext& x) {
   encl.body.name = "enclosure";
   encl.body.start = ExportOperand{"the hull", x.enc.hull(), -1};
   encl.body.hollow.push_back(ExportOperand{"the inner volume, open at the lids", *hollow, -1});
-  if (x.enc.mainLid() >= 0)
-    encl.body.printRotation = rotationTaking(x.faces[size_t(x.enc.mainLid())].normal, Vec3(0, 0, 1));
+  // The printed solid is the hull minus every K, minus the inner volume less every K+ (spec): the
+  // shell, plus each K+ within the hull, minus each K (after the mounts, so that none pokes into K).
+  const auto& ks = x.enc.keepouts();
+  for (size_t q = 0; q < ks.size(); ++q) {
+    Halfspaces h = planesOf(ks[q].wall);
+    h.add(x.hullH);
+    if (auto w = solidOf(h))
+      encl.body.walls.push_back(ExportOperand{"the wall of keep-out " + std::to_string(q), *w, -1});
+    encl.body.removed.push_back(ExportOperand{"keep-out " + std::to_string(q), ks[q].hull, -1});
+  }
   return encl;
 }
 
@@ -317,7 +329,10 @@ LidPlates lidPlates(const ExportContext& x, const std::vector<int>& lidFace,
     BodyPlan lp;
     lp.body.name = "lid_" + std::to_string(i);
     lp.body.start = ExportOperand{"the plate of lids[" + std::to_string(i) + "]", *slab, -1};
-    lp.body.printRotation = rotationTaking(face.normal, Vec3(0, 0, -1));
+    for (size_t q = 0; q < x.enc.keepouts().size(); ++q)
+      if (overlapVolume(x.enc.keepouts()[q].hull, *slab) > 1e-6)
+        lp.body.removed.push_back(
+            ExportOperand{"keep-out " + std::to_string(q), x.enc.keepouts()[q].hull, -1});
     out.plans.push_back(std::move(lp));
     out.lidOfPlan.push_back(int(i));
   }
@@ -422,6 +437,34 @@ std::vector<ExportOperand> portOpenings(const ExportContext& x) {
   return openings;
 }
 
+// ---- Access openings (spec rule 6): each access corridor, B (the port box grown by the access
+// clearance across d) swept along d until it is outside the hull, grown across d by accessMargin,
+// from B's back face to past the hull's bounds. A valid design keeps every part, screw and mount piece
+// out of the corridor, so the cut takes only walls, lids and keep-out walls (and the bosses and
+// gussets of the export keep out of it).
+std::vector<ExportOperand> accessOpenings(const ExportContext& x) {
+  std::vector<ExportOperand> out;
+  for (const PlacedComponent& pc : x.parts) {
+    const Component& comp = x.device.components[size_t(pc.component)];
+    for (const PlacedAccess& a : pc.access) {
+      const int axis = std::abs(a.dir.x()) > 0.5 ? 0 : std::abs(a.dir.y()) > 0.5 ? 1 : 2;
+      Aabb o = a.grown.inflated(x.opt.accessMargin);
+      o.lo[axis] = a.grown.lo[axis];
+      o.hi[axis] = a.grown.hi[axis];
+      if (a.dir[axis] > 0)
+        o.hi[axis] = std::max(o.hi[axis], x.hb.hi[axis] + 2.0);
+      else
+        o.lo[axis] = std::min(o.lo[axis], x.hb.lo[axis] - 2.0);
+      auto s = solidOf(boxPlanes(o));
+      if (!s) continue;
+      out.push_back(ExportOperand{"access opening for " + quoted(x.device, pc.component) + " " +
+                                      comp.boxLabel(size_t(a.box)),
+                                  std::move(*s), pc.component});
+    }
+  }
+  return out;
+}
+
 // ---- Lid bosses: in each corner of a lid opening between two solid walls, a column hanging
 // from the rim, as long as the parts, their paths and their screws leave room for.
 
@@ -472,27 +515,15 @@ std::vector<RimCorner> rimCorners(const ExportContext& x, int f, double top) {
   return corners;
 }
 
-// Nothing placed (a part's boxes, its path's sweeps, its screws' sweeps) overlaps the boss.
-bool bossIsClear(const ExportContext& x, const Shape& boss) {
-  for (const PlacedComponent& pc : x.parts) {
-    for (size_t b = 0; b < pc.boxes.size(); ++b)
-      if (overlapsBeyond(boss, pc.boxShape(b), 0.05)) return false;
-    for (const auto& sw : pc.sweeps)
-      if (overlapsBeyond(boss, sw, 0.05)) return false;
-    for (const auto& pf : pc.fasteners)
-      if (overlapsBeyond(boss, pf.sweep, 0.05)) return false;
-  }
-  return true;
-}
-
 // A boss at one corner with its screw holes: the longest of bossLengths that is clear.
 struct CornerBoss {
   ConvexHull boss, pilot, through; // the column, its pilot hole, the lid's through hole
   double length = 0.0, pilotDepth = 0.0;
 };
 
-std::optional<CornerBoss> fitCornerBoss(const ExportContext& x, const RimCorner& k, const Vec3& n,
-                                        double top) {
+std::optional<CornerBoss> fitCornerBoss(const ExportContext& x,
+                                        const exportdetail::PrintedClearance& clearance, const RimCorner& k,
+                                        const Vec3& n, double top) {
   const double bite = std::min(1.0, 0.5 * x.t);
   const double w = x.opt.bossWidth;
   for (double L : x.opt.bossLengths) {
@@ -506,8 +537,7 @@ std::optional<CornerBoss> fitCornerBoss(const ExportContext& x, const RimCorner&
     Vec3 hint = k.axisTop - 0.5 * L * n;
     auto boss = solidOf(h, &hint);
     if (!boss) continue;
-    auto poly = Polytope::fromPoints(boss->vertices);
-    if (!poly || !bossIsClear(x, Shape::makePolytope(*poly))) continue;
+    if (!clearance.clear(*boss, -1)) continue; // parts, paths, screws, access corridors, keep-outs
     const double pilotDepth = L - 1.0;
     auto pilot = roundPrism(k.axisTop + 1.0 * n, k.axisTop - pilotDepth * n,
                             x.opt.pilotFactor * x.opt.lidScrewRadius, x.opt.holeSegments);
@@ -519,8 +549,8 @@ std::optional<CornerBoss> fitCornerBoss(const ExportContext& x, const RimCorner&
   return std::nullopt;
 }
 
-void addLidBosses(const ExportContext& x, const std::vector<int>& lidFace, LidPlates& lids, BodyPlan& encl,
-                  ExportResult& res) {
+void addLidBosses(const ExportContext& x, const exportdetail::PrintedClearance& clearance,
+                  const std::vector<int>& lidFace, LidPlates& lids, BodyPlan& encl, ExportResult& res) {
   for (size_t li = 0; li < lids.plans.size(); ++li) {
     const int lidIdx = lids.lidOfPlan[li];
     const int f = lidFace[size_t(lidIdx)];
@@ -528,7 +558,7 @@ void addLidBosses(const ExportContext& x, const std::vector<int>& lidFace, LidPl
     const double top = x.faces[size_t(f)].offset - x.t; // the rim: where the lid rests
     int made = 0;
     for (const RimCorner& k : rimCorners(x, f, top)) {
-      auto b = fitCornerBoss(x, k, n, top);
+      auto b = fitCornerBoss(x, clearance, k, n, top);
       if (!b) continue;
       std::string tag = "lid_" + std::to_string(lidIdx) + " screw " + std::to_string(made + 1);
       encl.body.added.push_back(ExportOperand{"boss for " + tag, std::move(b->boss), -1});
@@ -544,41 +574,149 @@ void addLidBosses(const ExportContext& x, const std::vector<int>& lidFace, LidPl
 }
 
 // ---- The booleans: each body's steps in order, cancellable between steps, then rounded to the
-// STL's floats.
-Status evaluateBodies(std::vector<BodyPlan>& plans, const ExportOptions& opt, ExportResult& res) {
-  size_t total = 0;
-  for (auto& p : plans) {
-    planSteps(p, opt.batchDisjoint);
-    total += p.steps.size();
+// STL's floats. Progress runs over [from, to] of the whole export.
+struct ProgressSpan {
+  const ExportOptions& opt;
+  double from = 0.0, to = 1.0;
+  size_t total = 0, done = 0;
+  void report(const std::string& stage) const {
+    if (opt.progress) opt.progress(from + (to - from) * (total ? double(done) / double(total) : 1.0), stage);
   }
-  size_t done = 0;
-  auto report = [&](const std::string& stage) {
-    if (opt.progress) opt.progress(total ? double(done) / double(total) : 1.0, stage);
-  };
-  for (auto& p : plans) {
-    if (opt.cancel && !opt.cancel->checkpoint())
-      return Status::error(ErrorKind::Cancelled, "export cancelled");
-    report("building " + p.body.name);
-    auto mesh = exportdetail::evaluateBooleans(operandMesh(p.body.start.solid), p.steps, [&](size_t i) {
-      ++done;
-      report(p.steps[i].what);
-      return !(opt.cancel && !opt.cancel->checkpoint());
-    });
-    if (!mesh) return mesh.status();
-    res.booleanOps += p.steps.size();
-    p.body.mesh = roundToFloat(mesh.value());
-    p.body.volume = p.body.mesh.volume();
-    p.body.pieces = p.body.mesh.connectedPieces();
-    if (p.body.mesh.empty())
-      return Status::error(ErrorKind::Internal, "export: " + p.body.name + " came out empty");
-    if (p.body.pieces > 1)
-      res.warnings.push_back(
-          p.body.name + " has " + std::to_string(p.body.pieces) +
-          " separate pieces: a mount piece does not reach a wall, or a cut splits the body");
-    res.bodies.push_back(std::move(p.body));
-  }
-  report("done");
+};
+
+Status evaluateBody(BodyPlan& p, ProgressSpan& span, ExportResult& res) {
+  const ExportOptions& opt = span.opt;
+  if (opt.cancel && !opt.cancel->checkpoint()) return Status::error(ErrorKind::Cancelled, "export cancelled");
+  span.report("building " + p.body.name);
+  auto mesh = exportdetail::evaluateBooleans(operandMesh(p.body.start.solid), p.steps, [&](size_t i) {
+    ++span.done;
+    span.report(p.steps[i].what);
+    return !(opt.cancel && !opt.cancel->checkpoint());
+  });
+  if (!mesh) return mesh.status();
+  res.booleanOps += p.steps.size();
+  p.body.mesh = roundToFloat(mesh.value());
+  p.body.volume = p.body.mesh.volume();
+  p.body.pieces = p.body.mesh.connectedPieces();
+  if (p.body.mesh.empty())
+    return Status::error(ErrorKind::Internal, "export: " + p.body.name + " came out empty");
   return Status::ok();
+}
+
+Status evaluateBodies(std::vector<BodyPlan*>& plans, ProgressSpan span, ExportResult& res) {
+  for (auto* p : plans) {
+    planSteps(*p, span.opt.batchDisjoint);
+    span.total += p->steps.size();
+  }
+  for (auto* p : plans)
+    if (Status s = evaluateBody(*p, span, res); !s) return s;
+  return Status::ok();
+}
+
+// ---- Print orientation (issue 14): the candidates of a body, natural ones first (the enclosure
+// open side up, a lid outer face down), then the six axis directions.
+std::vector<PrintOrientation> orientationCandidates(const ExportContext& x, const std::vector<int>& lidFace,
+                                                    int lid) {
+  std::vector<PrintOrientation> c;
+  auto add = [&](const Vec3& down, const std::string& label) {
+    for (const auto& o : c)
+      if (o.down.dot(down) > 1.0 - 1e-9) return;
+    c.push_back(PrintOrientation{down, label, {}});
+  };
+  if (lid >= 0) {
+    const Vec3 n = x.faces[size_t(lidFace[size_t(lid)])].normal;
+    add(n, "outer face down");
+    add(-n, "outer face up");
+  } else {
+    for (size_t i = 0; i < lidFace.size(); ++i)
+      if (lidFace[i] >= 0)
+        add(-x.faces[size_t(lidFace[i])].normal, "open side up (lid_" + std::to_string(i) + " up)");
+    for (size_t i = 0; i < lidFace.size(); ++i)
+      if (lidFace[i] >= 0) add(x.faces[size_t(lidFace[i])].normal, "lid_" + std::to_string(i) + " side down");
+  }
+  return withAxisCandidates(std::move(c));
+}
+
+// The support area of `mesh` in orientation `down`, by the added operand it lies on (the centroid of
+// each triangle that needs support on the operand's boundary); what lies on none is the body's own.
+struct SupportShare {
+  std::vector<double> byAdded;
+  double own = 0.0;
+};
+
+SupportShare supportByOperand(const TriangleMesh& mesh, const Vec3& down,
+                              const std::vector<ExportOperand>& added, const OverhangOptions& opt) {
+  SupportShare share;
+  share.byAdded.assign(added.size(), 0.0);
+  const double lowest = lowestAlong(mesh, down);
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    if (!needsSupport(mesh, t, down, lowest, opt)) continue;
+    const auto& tri = mesh.triangles[t];
+    const Vec3 c =
+        (mesh.vertices[size_t(tri[0])] + mesh.vertices[size_t(tri[1])] + mesh.vertices[size_t(tri[2])]) / 3.0;
+    const double area = triangleArea(mesh, t);
+    bool owned = false;
+    for (size_t j = 0; j < added.size() && !owned; ++j) {
+      const ConvexHull& h = added[j].solid;
+      double excess = -kInf;
+      for (size_t k = 0; k < h.planeNormals.size(); ++k)
+        excess = std::max(excess, h.planeNormals[k].dot(c) - h.planeOffsets[k]);
+      if (std::abs(excess) < 1e-3) {
+        share.byAdded[j] += area;
+        owned = true;
+      }
+    }
+    if (!owned) share.own += area;
+  }
+  return share;
+}
+
+void choosePrintOrientation(const ExportContext& x, const std::vector<int>& lidFace, int lid, ExportBody& b) {
+  b.print.candidates = orientationCandidates(x, lidFace, lid);
+  size_t k = chooseOrientation(b.mesh, b.print.candidates, x.opt.orientation);
+  b.print.chosen = b.print.candidates[k];
+  b.print.supportBefore = b.print.chosen.area.support;
+}
+
+// Gussets under the added operands that need support in the chosen orientation. True when any was
+// made (the body must be built again).
+bool addGussets(const ExportContext& x, const exportdetail::PrintedClearance& clearance, BodyPlan& p,
+                std::vector<std::string>& why) {
+  const Vec3 down = p.body.print.chosen.down;
+  SupportShare share = supportByOperand(p.body.mesh, down, p.body.added, x.opt.orientation.overhang);
+  exportdetail::GussetOptions gopt;
+  gopt.maxOverhangDeg = x.opt.gussetMaxOverhangDeg;
+  why.assign(p.body.added.size(), "");
+  bool any = false;
+  for (size_t j = 0; j < p.body.added.size(); ++j) {
+    if (share.byAdded[j] < 0.01) continue;
+    ExportOperand& op = p.body.added[j];
+    auto g = exportdetail::gussetUnder(op.solid, down, x.device, clearance, op.component, why[j], gopt);
+    if (!g) continue;
+    op.solid = std::move(*g);
+    op.what += " with a gusset";
+    op.gusset = true;
+    ++p.body.print.gussets;
+    any = true;
+  }
+  return any;
+}
+
+void measureFinal(const ExportContext& x, const std::vector<std::string>& why, ExportBody& b) {
+  for (auto& c : b.print.candidates) c.area = overhangArea(b.mesh, c.down, x.opt.orientation.overhang);
+  for (const auto& c : b.print.candidates)
+    if (c.down.dot(b.print.chosen.down) > 1.0 - 1e-9) b.print.chosen = c;
+  if (b.print.gussets == 0) b.print.supportBefore = b.print.chosen.area.support;
+  SupportShare share = supportByOperand(b.mesh, b.print.chosen.down, b.added, x.opt.orientation.overhang);
+  b.print.remaining.clear();
+  for (size_t j = 0; j < b.added.size(); ++j)
+    if (share.byAdded[j] >= 0.01)
+      b.print.remaining.push_back(SupportNeed{
+          b.added[j].what, share.byAdded[j], j < why.size() && !why[j].empty() ? why[j] : "no gusset tried"});
+  if (share.own >= 0.01)
+    b.print.remaining.push_back(
+        SupportNeed{"the body's own surfaces (hole and opening tops, ceilings)", share.own, ""});
+  b.printRotation = printRotation(b.print.chosen.down);
 }
 
 } // namespace
@@ -598,44 +736,94 @@ Result<ExportResult> buildPrintable(const Device& device, const Design& design, 
   BodyPlan& encl = enclosure.value();
   LidPlates lids = lidPlates(x, lidFace, res.warnings);
   x.parts = placedParts(device, placed.value());
+  const exportdetail::PrintedClearance clearance(device, x.parts);
 
   addMountPieces(x, design, encl, res.warnings);
   addPilotHoles(x, encl);
   std::vector<ExportOperand> openings = portOpenings(x);
-  addLidBosses(x, lidFace, lids, encl, res);
+  addLidBosses(x, clearance, lidFace, lids, encl, res);
   // Openings go into every body they cut (a port by a lid edge cuts the lid and the wall).
   for (auto& o : openings) {
     if (overlapVolume(o.solid, enc.hull()) > 1e-6) encl.body.removed.push_back(o);
     for (auto& lp : lids.plans)
       if (overlapVolume(o.solid, lp.body.start.solid) > 1e-6) lp.body.removed.push_back(o);
   }
+  for (auto& o : accessOpenings(x)) {
+    if (overlapVolume(o.solid, enc.hull()) > 1e-6) encl.body.opened.push_back(o);
+    for (auto& lp : lids.plans)
+      if (overlapVolume(o.solid, lp.body.start.solid) > 1e-6) lp.body.opened.push_back(o);
+  }
   for (auto& c : lids.cutters) encl.body.removed.push_back(std::move(c));
 
-  std::vector<BodyPlan> plans;
-  plans.push_back(std::move(encl));
-  for (auto& lp : lids.plans) plans.push_back(std::move(lp));
-  if (Status s = evaluateBodies(plans, opt, res); !s) return s;
+  // Extension point (issue 15): mount kinds that are not fused into the enclosure (a clip printed
+  // apart, a panel part held by a nut through a wall) would add their own bodies here, or cuts in
+  // encl.body.removed; every body in `plans` is built, oriented, reported and written alike.
+  std::vector<BodyPlan*> plans{&encl};
+  std::vector<int> lidOf{-1};
+  for (size_t i = 0; i < lids.plans.size(); ++i) {
+    plans.push_back(&lids.plans[i]);
+    lidOf.push_back(lids.lidOfPlan[i]);
+  }
+  const bool gussets = opt.gussets;
+  if (Status s = evaluateBodies(plans, ProgressSpan{opt, 0.0, gussets ? 0.7 : 1.0}, res); !s) return s;
+  for (size_t i = 0; i < plans.size(); ++i) choosePrintOrientation(x, lidFace, lidOf[i], plans[i]->body);
+
+  // Gussets where a mount piece or a boss would need support, then those bodies once more.
+  std::vector<std::vector<std::string>> why(plans.size());
+  std::vector<BodyPlan*> again;
+  if (gussets)
+    for (size_t i = 0; i < plans.size(); ++i)
+      if (addGussets(x, clearance, *plans[i], why[i])) again.push_back(plans[i]);
+  if (Status s = evaluateBodies(again, ProgressSpan{opt, gussets ? 0.7 : 1.0, 1.0}, res); !s) return s;
+  if (opt.progress) opt.progress(1.0, "done");
+
+  for (size_t i = 0; i < plans.size(); ++i) {
+    ExportBody& b = plans[i]->body;
+    measureFinal(x, why[i], b);
+    if (b.pieces > 1)
+      res.warnings.push_back(
+          b.name + " has " + std::to_string(b.pieces) +
+          " separate pieces: a mount piece does not reach a wall, or a cut splits the body");
+    res.bodies.push_back(std::move(b));
+  }
+  if (opt.checkAccessRays) {
+    std::vector<const TriangleMesh*> meshes;
+    for (const auto& b : res.bodies) meshes.push_back(&b.mesh);
+    res.access = castAccessRays(device, design, meshes);
+    for (const auto& a : res.access)
+      if (a.blocked > 0)
+        res.warnings.push_back(a.port + ": " + std::to_string(a.blocked) + " of " + std::to_string(a.rays) +
+                               " rays from the port face hit the print (its access path is not open)");
+  }
   res.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return res;
 }
 
-Status writePrintable(ExportResult& result, const std::string& dir, const ExportOptions& opt) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) return Status::error(ErrorKind::Io, "cannot create '" + dir + "': " + ec.message());
-  if (!std::filesystem::is_directory(dir, ec))
-    return Status::error(ErrorKind::Io, "'" + dir + "' is not a directory");
-  result.files.clear();
+Design designWithGussets(const Design& design, const ExportResult& result) {
+  Design out = design;
+  for (const auto& b : result.bodies)
+    for (const auto& op : b.added) {
+      if (!op.gusset || op.component < 0) continue;
+      auto poly = Polytope::fromPoints(op.solid.vertices);
+      if (!poly) continue;
+      if (out.mounts.size() <= size_t(op.component)) out.mounts.resize(size_t(op.component) + 1);
+      MountPiece piece;
+      piece.solid = std::move(poly).value();
+      out.mounts[size_t(op.component)].pieces.push_back(std::move(piece));
+    }
+  return out;
+}
+
+namespace {
+
+// The 3MF layout: every body turned for printing (its chosen orientation, the long side along y),
+// resting on the bed, in rows from the bed's front left corner, 10 mm apart.
+std::vector<ThreeMfObject> layOut(const std::vector<ExportBody>& bodies, const ExportOptions& opt,
+                                  std::vector<std::string>& warnings) {
+  const double gap = 10.0;
   std::vector<ThreeMfObject> objects;
-  double cursor = 0.0;
-  for (const auto& b : result.bodies) {
-    std::string path = (std::filesystem::path(dir) / (b.name + ".stl")).string();
-    Status st = writeBinaryStl(path, b.mesh, "Mountwise " + b.name + ", binary STL, millimetres");
-    if (!st) return st;
-    result.files.push_back(path);
-    if (!opt.write3mf) continue;
-    // The 3MF holds every body turned for printing (the enclosure open side up, each lid outer
-    // face down, the long side along y) and set side by side along x, 10 mm apart.
+  double x = gap, y = gap, rowDepth = 0.0;
+  for (const auto& b : bodies) {
     ThreeMfObject o;
     o.name = b.name;
     o.mesh = b.mesh;
@@ -645,15 +833,43 @@ Status writePrintable(ExportResult& result, const std::string& dir, const Export
     if (rb.size().x() > rb.size().y())
       turn = Eigen::AngleAxisd(kPi / 2, Vec3::UnitZ()).toRotationMatrix() * turn;
     for (auto& v : o.mesh.vertices) v = turn * v;
-    Aabb bb = o.mesh.bounds();
-    Vec3 shift(10.0 + cursor - bb.lo.x(), 10.0 - bb.lo.y(), -bb.lo.z());
+    const Aabb bb = o.mesh.bounds();
+    const Vec3 size = bb.size();
+    if (x > gap && x + size.x() > opt.bedX) { // next row
+      x = gap;
+      y += rowDepth + gap;
+      rowDepth = 0.0;
+    }
+    if (x + size.x() > opt.bedX || y + size.y() > opt.bedY)
+      warnings.push_back(b.name + " does not fit on the " + formatMm(opt.bedX) + " x " + formatMm(opt.bedY) +
+                         " bed beside the others; move it to a plate of its own in the slicer");
+    const Vec3 shift(x - bb.lo.x(), y - bb.lo.y(), -bb.lo.z());
     for (auto& v : o.mesh.vertices) v += shift;
-    cursor += bb.size().x() + 10.0;
+    x += size.x() + gap;
+    rowDepth = std::max(rowDepth, size.y());
     objects.push_back(std::move(o));
+  }
+  return objects;
+}
+
+} // namespace
+
+Status writePrintable(ExportResult& result, const std::string& dir, const ExportOptions& opt) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) return Status::error(ErrorKind::Io, "cannot create '" + dir + "': " + ec.message());
+  if (!std::filesystem::is_directory(dir, ec))
+    return Status::error(ErrorKind::Io, "'" + dir + "' is not a directory");
+  result.files.clear();
+  for (const auto& b : result.bodies) {
+    std::string path = (std::filesystem::path(dir) / (b.name + ".stl")).string();
+    Status st = writeBinaryStl(path, b.mesh, "Mountwise " + b.name + ", binary STL, millimetres");
+    if (!st) return st;
+    result.files.push_back(path);
   }
   if (opt.write3mf) {
     std::string path = (std::filesystem::path(dir) / "print.3mf").string();
-    Status st = writeFileAtomic(path, threeMf(objects));
+    Status st = writeFileAtomic(path, threeMf(layOut(result.bodies, opt, result.warnings)));
     if (!st) return st;
     result.files.push_back(path);
   }

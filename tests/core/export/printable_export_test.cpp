@@ -8,6 +8,7 @@
 #include "core/check/checker.h"
 #include "core/io/device_io.h"
 #include "core/io/json.h"
+#include "core/model/placed_geometry.h"
 #include "core/optim/cancel_token.h"
 
 #include <catch2/catch.hpp>
@@ -19,7 +20,9 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <random>
 #include <sstream>
+#include <sys/wait.h>
 
 using namespace mw;
 using namespace mw::test;
@@ -278,17 +281,24 @@ Accounting account(const ExportBody& b) {
   return acc;
 }
 
-// ---- admesh (Debian's), when installed -------------------------------------------------------
+// ---- admesh (Debian's), when installed, always under a timeout -------------------------------
 
-bool haveAdmesh() { return std::system("command -v admesh > /dev/null 2>&1") == 0; }
+bool haveAdmesh() {
+  return std::system("command -v admesh > /dev/null 2>&1 && command -v timeout > /dev/null 2>&1") == 0;
+}
 
-// admesh's statistics for a file, by label ("Edges fixed" -> 0).
-std::map<std::string, double> admeshStats(const std::string& stl) {
+// admesh's statistics for a file, by label ("Edges fixed" -> 0); empty when admesh did not return
+// within the timeout (Debian's admesh 0.98 has been seen to hang on a valid closed U-shaped prism,
+// ../shared/README.md).
+std::map<std::string, double> admeshStats(const std::string& stl, bool& timedOut) {
   std::string log = stl + ".admesh.txt";
-  std::string cmd = "admesh '" + stl + "' > '" + log + "' 2>&1";
-  REQUIRE(std::system(cmd.c_str()) == 0);
-  std::ifstream in(log);
+  std::string cmd = "timeout 60 admesh '" + stl + "' > '" + log + "' 2>&1";
+  int rc = std::system(cmd.c_str());
+  timedOut = WIFEXITED(rc) && WEXITSTATUS(rc) == 124;
   std::map<std::string, double> stats;
+  if (timedOut) return stats;
+  REQUIRE(rc == 0);
+  std::ifstream in(log);
   std::string line;
   auto grab = [&](const std::string& label) {
     size_t at = line.find(label);
@@ -302,6 +312,51 @@ std::map<std::string, double> admeshStats(const std::string& stl) {
                           "Facets reversed", "Backwards edges", "Number of parts", "Normals fixed"})
       grab(l);
   return stats;
+}
+
+// Our own edge check, independent of CGAL and admesh: every directed edge appears exactly once and
+// its reverse exactly once (closed, consistently oriented, edge-manifold), no degenerate triangle,
+// and no vertex whose triangles form more than one fan.
+std::string edgeManifoldProblem(const TriangleMesh& m) {
+  std::map<std::pair<int, int>, int> directed;
+  for (const auto& t : m.triangles) {
+    if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return "a degenerate triangle";
+    for (int e = 0; e < 3; ++e) ++directed[{t[size_t(e)], t[size_t((e + 1) % 3)]}];
+  }
+  for (const auto& [e, n] : directed) {
+    if (n != 1)
+      return "edge " + std::to_string(e.first) + "-" + std::to_string(e.second) + " is used " +
+             std::to_string(n) + " times in one direction";
+    auto r = directed.find({e.second, e.first});
+    if (r == directed.end() || r->second != 1)
+      return "edge " + std::to_string(e.first) + "-" + std::to_string(e.second) + " has no opposite edge";
+  }
+  // One fan per vertex: the triangles around v, linked through their shared edges, are connected.
+  std::vector<std::vector<size_t>> around(m.vertices.size());
+  for (size_t t = 0; t < m.triangles.size(); ++t)
+    for (int k : m.triangles[t]) around[size_t(k)].push_back(t);
+  for (size_t v = 0; v < around.size(); ++v) {
+    const auto& ts = around[v];
+    if (ts.empty()) continue;
+    // next[a] = the triangle across the edge (v, a) from the triangle holding (a, v)... walk the fan.
+    std::map<int, size_t> byOutgoing; // triangle holding the directed edge v -> a
+    for (size_t t : ts)
+      for (int e = 0; e < 3; ++e)
+        if (m.triangles[t][size_t(e)] == int(v)) byOutgoing[m.triangles[t][size_t((e + 1) % 3)]] = t;
+    size_t walked = 0, t = ts.front();
+    do {
+      // In t, the edge arriving at v comes from vertex `from`; the next triangle leaves v towards it.
+      int from = -1;
+      for (int e = 0; e < 3; ++e)
+        if (m.triangles[t][size_t((e + 1) % 3)] == int(v)) from = m.triangles[t][size_t(e)];
+      auto it = byOutgoing.find(from);
+      if (it == byOutgoing.end()) return "vertex " + std::to_string(v) + " has an open fan";
+      t = it->second;
+      ++walked;
+    } while (t != ts.front() && walked <= ts.size());
+    if (walked != ts.size()) return "vertex " + std::to_string(v) + " joins " + "more than one fan (pinched)";
+  }
+  return "";
 }
 
 std::string outDir(const std::string& name) {
@@ -318,6 +373,7 @@ void requirePrintable(const ExportResult& res, const std::string& dir) {
     auto back = readBinaryStl(stl);
     REQUIRE(back.isOk());
     REQUIRE(back->triangles.size() == b.mesh.triangles.size());
+    CHECK(edgeManifoldProblem(*back) == "");
     MeshCheck c = checkMesh(*back);
     INFO(c.problem);
     CHECK(c.manifold);
@@ -327,26 +383,169 @@ void requirePrintable(const ExportResult& res, const std::string& dir) {
     CHECK(c.boundsVolume);
     CHECK(c.pieces == 1);
     CHECK(c.ok());
-
-    Accounting acc = account(b);
-    INFO("shell " << acc.shell << " + added " << acc.added << " - removed " << acc.removed << " = "
-                  << acc.total() << " mm^3; the mesh holds " << c.volume);
-    CHECK(c.volume == Approx(acc.total()).epsilon(0.01));
     CHECK(b.volume == Approx(c.volume).epsilon(1e-4));
 
+    if (b.walls.empty() && b.opened.empty()) { // else: solidAgreement accounts for them
+      Accounting acc = account(b);
+      INFO("shell " << acc.shell << " + added " << acc.added << " - removed " << acc.removed << " = "
+                    << acc.total() << " mm^3; the mesh holds " << c.volume);
+      CHECK(c.volume == Approx(acc.total()).epsilon(0.01));
+    }
+
     if (haveAdmesh()) {
-      auto s = admeshStats(stl);
-      CHECK(s["Edges fixed"] == 0);
-      CHECK(s["Degenerate facets"] == 0);
-      CHECK(s["Facets removed"] == 0);
-      CHECK(s["Facets added"] == 0);
-      CHECK(s["Facets reversed"] == 0);
-      CHECK(s["Backwards edges"] == 0);
-      CHECK(s["Number of parts"] == 1);
+      bool timedOut = false;
+      auto s = admeshStats(stl, timedOut);
+      if (timedOut) {
+        WARN(
+            stl << ": admesh did not return within 60 s (Debian's admesh 0.98 is known to hang on some "
+                   "valid closed meshes, ../shared/README.md); the edge check and CGAL's checks above stand");
+      } else {
+        CHECK(s["Edges fixed"] == 0);
+        CHECK(s["Degenerate facets"] == 0);
+        CHECK(s["Facets removed"] == 0);
+        CHECK(s["Facets added"] == 0);
+        CHECK(s["Facets reversed"] == 0);
+        CHECK(s["Backwards edges"] == 0);
+        CHECK(s["Number of parts"] == 1);
+      }
     } else {
       WARN("admesh is not installed; its check is skipped (apt-get install admesh)");
     }
   }
+}
+
+// ---- The exported bodies against the printed solid the spec defines ----------------------------
+
+struct Convex {
+  std::vector<Vec3> n;
+  std::vector<double> d;
+  double excess(const Vec3& p) const {
+    double e = -kInf;
+    for (size_t k = 0; k < n.size(); ++k) e = std::max(e, n[k].dot(p) - d[k]);
+    return e;
+  }
+};
+
+Convex convexOf(const ConvexHull& h) { return Convex{h.planeNormals, h.planeOffsets}; }
+Convex convexOf(const Polytope& p) { return Convex{p.faceNormals, p.faceOffsets}; }
+
+struct Agreement {
+  size_t samples = 0, mismatches = 0;
+  size_t keepoutEmpty = 0, keepoutWallPrinted = 0, openedEmpty = 0, holesEmpty = 0, mountsPrinted = 0;
+  std::string firstMismatch;
+};
+
+// Random points (fixed seed) in and around the hull, and in and around each keep-out: away from
+// every surface (0.02 mm), the union of the read-back bodies must hold exactly
+//   ((P - opened) + added) - holes,   P = (hull - every K) - (inner - every K+)   (the spec)
+// where opened are the access openings, added the mount pieces, bosses and gussets, and holes the
+// pilot holes, port openings and lid screw holes, each taken from the body the point belongs to (a
+// lid's plate, else the enclosure: a lid's through hole reaches into the boss under it). So the
+// keep-outs are empty (also of mounts), the hull's wall is open where a keep-out crosses it, K+ is
+// printed, and nothing else is.
+struct BodyOperands {
+  Convex start;
+  bool lid = false;
+  std::vector<Convex> opened, added, holes;
+};
+
+Agreement solidAgreement(const Device& dev, const ExportResult& res, const std::vector<TriangleMesh>& meshes,
+                         size_t count) {
+  const Enclosure& enc = dev.enclosure;
+  Convex hull = convexOf(enc.hull()), inner = convexOf(enc.inner());
+  std::vector<Convex> K, Kp;
+  for (const auto& k : enc.keepouts()) {
+    K.push_back(convexOf(k.hull));
+    Kp.push_back(convexOf(k.wall));
+  }
+  std::vector<BodyOperands> bodies;
+  std::vector<Convex> all, other; // every operand (for the surface margin); other: the spec's own
+  for (const auto& b : res.bodies) {
+    BodyOperands bo;
+    bo.start = convexOf(b.start.solid);
+    bo.lid = b.name.rfind("lid_", 0) == 0;
+    for (const auto& o : b.opened) bo.opened.push_back(convexOf(o.solid));
+    for (const auto& o : b.added) bo.added.push_back(convexOf(o.solid));
+    for (const auto& o : b.removed) {
+      bool spec = o.what.rfind("keep-out ", 0) == 0 || o.what.rfind("the room of lids", 0) == 0;
+      (spec ? other : bo.holes).push_back(convexOf(o.solid));
+    }
+    other.push_back(bo.start);
+    for (const auto& o : b.hollow) other.push_back(convexOf(o.solid));
+    for (const auto& o : b.walls) other.push_back(convexOf(o.solid));
+    for (const auto* list : {&bo.opened, &bo.added, &bo.holes})
+      all.insert(all.end(), list->begin(), list->end());
+    bodies.push_back(std::move(bo));
+  }
+  all.insert(all.end(), other.begin(), other.end());
+  std::vector<const TriangleMesh*> ptrs;
+  for (const auto& m : meshes) ptrs.push_back(&m);
+  MeshProbe probe(ptrs);
+  auto any = [](const std::vector<Convex>& cs, const Vec3& p) {
+    for (const auto& c : cs)
+      if (c.excess(p) < 0) return true;
+    return false;
+  };
+  auto nearAny = [](const std::vector<Convex>& cs, const Vec3& p) {
+    for (const auto& c : cs)
+      if (std::abs(c.excess(p)) < 0.02) return true;
+    return false;
+  };
+  std::vector<Aabb> regions{enc.bounds().inflated(3.0)};
+  for (const auto& k : enc.keepouts()) {
+    Aabb kb = k.wall.bounds;
+    const Aabb around = enc.bounds().inflated(3.0);
+    kb.lo = kb.lo.cwiseMax(around.lo);
+    kb.hi = kb.hi.cwiseMin(around.hi);
+    regions.push_back(kb);
+  }
+  std::mt19937_64 rng(12345);
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  Agreement a;
+  for (size_t i = 0; i < count; ++i) {
+    const Aabb& r = regions[i % regions.size()];
+    Vec3 p(r.lo.x() + u01(rng) * r.size().x(), r.lo.y() + u01(rng) * r.size().y(),
+           r.lo.z() + u01(rng) * r.size().z());
+    if (std::abs(hull.excess(p)) < 0.02 || std::abs(inner.excess(p)) < 0.02 || nearAny(K, p) ||
+        nearAny(Kp, p) || nearAny(all, p))
+      continue;
+    const BodyOperands* owner = &bodies.front(); // the enclosure, unless p is in a lid's plate
+    for (const auto& bo : bodies)
+      if (bo.lid && bo.start.excess(p) < 0) owner = &bo;
+    const bool inK = any(K, p), inKp = any(Kp, p);
+    const bool printed = hull.excess(p) < 0 && !inK && !(inner.excess(p) < 0 && !inKp);
+    const bool inOpened = any(owner->opened, p), inAdded = any(owner->added, p),
+               inHole = any(owner->holes, p);
+    const bool expected = ((printed && !inOpened) || inAdded) && !inHole && !inK;
+    const bool got = probe.inside(p);
+    ++a.samples;
+    if (got != expected) {
+      if (a.mismatches++ == 0) {
+        std::ostringstream os;
+        os << "at (" << p.transpose() << "): the print " << (got ? "has" : "lacks") << " material; spec "
+           << printed << ", opened " << inOpened << ", added " << inAdded << ", hole " << inHole << ", K "
+           << inK << " (in " << (owner->lid ? "a lid" : "the enclosure") << ")";
+        a.firstMismatch = os.str();
+      }
+      continue;
+    }
+    if (inK && hull.excess(p) < 0) ++a.keepoutEmpty;
+    if (inKp && !inK && printed && !inOpened && !inHole) ++a.keepoutWallPrinted;
+    if (inOpened && !inAdded && hull.excess(p) < 0) ++a.openedEmpty;
+    if (inHole && hull.excess(p) < 0) ++a.holesEmpty;
+    if (inAdded && !inHole && !inK) ++a.mountsPrinted;
+  }
+  return a;
+}
+
+std::vector<TriangleMesh> readBack(const ExportResult& res, const std::string& dir) {
+  std::vector<TriangleMesh> out;
+  for (const auto& b : res.bodies) {
+    auto m = readBinaryStl(dir + "/" + b.name + ".stl");
+    REQUIRE(m.isOk());
+    out.push_back(std::move(m).value());
+  }
+  return out;
 }
 
 ExportResult exportOk(const Device& dev, const Design& des, const std::string& dir, ExportOptions opt = {}) {
@@ -675,4 +874,417 @@ TEST_CASE("the export job runs on a worker, reports progress and can be cancelle
     ExportJob job(dev, des, ""); // destroyed while running: cancels and joins
     job.start();
   }
+}
+
+// ---- Access openings (issue 11) ---------------------------------------------------------------
+
+namespace {
+
+struct Example {
+  std::string name, device, design; // device and design paths
+};
+
+Design loadDesign(const Example& e, const Device& dev) {
+  auto d = readDesignFile(e.design, dev);
+  if (!d) FAIL(e.design << ": " << d.message());
+  return std::move(d).value();
+}
+
+// The examples with access ports and a stored design the checker accepts.
+std::vector<Example> accessExamples() {
+  std::vector<Example> out = {
+      {"distance-meter", assetPath("devices/example.device.json"), assetPath("devices/example.design.json")},
+      {"access-port", assetPath("devices/access-port.device.json"),
+       assetPath("devices/access-port.design.json")}};
+  for (const char* robot : {"crusher-access", "chirpy-access", "clumsy-access"}) {
+    std::string design = sourcePath(std::string("tests/core/export/data/") + robot + ".design.json");
+    if (exists(design)) out.push_back({robot, assetPath(std::string("devices/") + robot + ".json"), design});
+  }
+  return out;
+}
+
+} // namespace
+
+TEST_CASE("access openings: no ray from a port face outward hits the exported STL", "[export][access]") {
+  for (const Example& e : accessExamples()) {
+    INFO(e.name);
+    auto dev = readDeviceFile(e.device);
+    REQUIRE(dev.isOk());
+    Design des = loadDesign(e, *dev);
+    CheckReport rep = checkDesign(*dev, des);
+    INFO((rep.issues.empty() ? std::string() : rep.issues.front().message));
+    REQUIRE(rep.valid());
+    std::string dir = outDir("access-" + e.name);
+    ExportResult res = exportOk(*dev, des, dir);
+    requirePrintable(res, dir);
+    std::vector<TriangleMesh> back = readBack(res, dir);
+    std::vector<const TriangleMesh*> ptrs;
+    for (const auto& m : back) ptrs.push_back(&m);
+    auto rays = castAccessRays(*dev, des, ptrs);
+    size_t ports = 0;
+    for (const auto& c : dev->components)
+      for (const auto& b : c.boxes) ports += b.access.has_value();
+    REQUIRE(rays.size() == ports);
+    int cast = 0, blocked = 0, insideHull = 0;
+    for (const auto& r : rays) {
+      INFO(r.port << ": " << r.blocked << " of " << r.rays << " rays blocked");
+      CHECK(r.rays >= 25);
+      CHECK(r.blocked == 0);
+      cast += r.rays;
+      blocked += r.blocked;
+      insideHull += r.insideHull;
+    }
+    // The closed hull blocks every ray that starts inside it (a port face may stand out of the hull
+    // already): the test can fail.
+    TriangleMesh hull = meshOf(dev->enclosure.hull());
+    int closedBlocked = 0;
+    for (const auto& r : castAccessRays(*dev, des, {&hull})) closedBlocked += r.blocked;
+    CHECK(closedBlocked >= insideHull); // a ray from outside may still cross a slanted face
+    CHECK(insideHull > 0);
+    // The access corridors themselves (spec rule 6b: B swept along d until outside the hull) cross
+    // no triangle of the print, so each is empty of material (part of it lies outside); the closed
+    // hull is crossed by every corridor that starts inside it.
+    int corridors = 0, crossedHull = 0, crossedPrint = 0;
+    for (const auto& p : des.placements) {
+      if (!dev->components[size_t(p.component)].hasAccess()) continue;
+      PlacedComponent pc;
+      placeComponent(*dev, p.component, p.position, p.rotation, {p.position}, ComponentMount{}, pc);
+      for (const PlacedAccess& acc : pc.access) {
+        Aabb corridor = acc.corridor.bounds();
+        corridor.lo += Vec3::Constant(1e-3); // open by a micron: a face the cut shares is not a crossing
+        corridor.hi -= Vec3::Constant(1e-3);
+        INFO(dev->components[size_t(p.component)].id << " box " << acc.box);
+        const int crossing = trianglesCrossing(ptrs, corridor);
+        CHECK(crossing == 0);
+        crossedPrint += crossing > 0;
+        ++corridors;
+        crossedHull += trianglesCrossing({&hull}, corridor) > 0;
+      }
+    }
+    CHECK(corridors == int(ports));
+    CHECK(crossedHull > 0);
+    // The export's own count agrees with the read-back files.
+    int own = 0;
+    for (const auto& r : res.access) own += r.blocked;
+    CHECK(own == 0);
+    Agreement a = solidAgreement(*dev, res, back, 60000);
+    INFO(a.firstMismatch);
+    CHECK(a.mismatches == 0);
+    CHECK(a.openedEmpty > 0);
+    std::printf(
+        "access %-15s %zu ports, %d rays cast, %d blocked (closed hull: %d blocked); corridors crossing the "
+        "print: %d of %d (the closed hull: %d); solid: %zu samples, %zu mismatches\n",
+        e.name.c_str(), ports, cast, blocked, closedBlocked, crossedPrint, corridors, crossedHull, a.samples,
+        a.mismatches);
+  }
+}
+
+// ---- Keep-outs (issue 12) --------------------------------------------------------------------
+
+TEST_CASE("keep-outs: the bodies are the printed solid of the spec, closed and manifold",
+          "[export][keepout]") {
+  std::vector<Example> cases = {
+      {"keepout-l", assetPath("devices/keepout-l.device.json"), assetPath("devices/keepout-l.design.json")},
+      {"ushape-n8", assetPath("devices/ushape-n8.json"),
+       sourcePath("tests/core/export/data/ushape-n8.design.json")}};
+  for (const Example& e : cases) {
+    INFO(e.name);
+    auto dev = readDeviceFile(e.device);
+    REQUIRE(dev.isOk());
+    REQUIRE(!dev->enclosure.keepouts().empty());
+    Design des = loadDesign(e, *dev);
+    REQUIRE(checkDesign(*dev, des).valid());
+    std::string dir = outDir("keepout-" + e.name);
+    ExportResult res = exportOk(*dev, des, dir);
+    for (const auto& w : res.warnings) WARN(w);
+    requirePrintable(res, dir);
+    const ExportBody& encl = body(res, "enclosure");
+    CHECK(encl.walls.size() == dev->enclosure.keepouts().size());
+    CHECK(countRemoved(encl, "keep-out ") == dev->enclosure.keepouts().size());
+    Agreement a = solidAgreement(*dev, res, readBack(res, dir), 150000);
+    INFO(a.firstMismatch);
+    CHECK(a.mismatches == 0);
+    CHECK(a.keepoutEmpty > 100);       // K within the hull: empty, its hull walls open
+    CHECK(a.keepoutWallPrinted > 100); // K+ within the inner volume: printed
+    CHECK(a.holesEmpty > 0);
+    CHECK(a.mountsPrinted > 0);
+    std::printf(
+        "keep-out %-10s solid: %zu samples, %zu mismatches; %zu in K (empty), %zu in K+ walls (printed)\n",
+        e.name.c_str(), a.samples, a.mismatches, a.keepoutEmpty, a.keepoutWallPrinted);
+  }
+}
+
+namespace {
+
+// The enclosure of `from` (a box hull with box keep-outs) holding one small cell and nothing else to
+// print (no mount, no screws, no access, no lid bosses), and a design with the cell in a corner of
+// the inner volume: the bodies are then the spec's printed solid alone.
+struct BareEnclosure {
+  Device device;
+  Design design;
+};
+
+std::string pointsJson(const std::vector<Vec3>& pts) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "[";
+  for (size_t i = 0; i < pts.size(); ++i)
+    os << (i ? "," : "") << "[" << pts[i].x() << "," << pts[i].y() << "," << pts[i].z() << "]";
+  os << "]";
+  return os.str();
+}
+
+Aabb hullBounds(const ConvexHull& h) {
+  Aabb b;
+  for (const auto& v : h.vertices) b.extend(v);
+  return b;
+}
+
+BareEnclosure bareEnclosure(const Device& from) {
+  const Enclosure& e = from.enclosure;
+  std::ostringstream dev;
+  dev.precision(17);
+  dev << R"({"format": "device/1", "name": "bare", "enclosure": {"hull": )" << pointsJson(e.hullPoints())
+      << R"(, "wall_thickness": )" << e.wallThickness() << R"(, "lids": [[0, 0, 1]], "keepouts": [)";
+  for (size_t q = 0; q < e.keepouts().size(); ++q)
+    dev << (q ? "," : "") << R"({"hull": )" << pointsJson(e.keepouts()[q].points) << "}";
+  dev << R"(]}, "margin": 1, "components": [{"id": "cell", "boxes": [{"min": [-5, -5, 0], "max": [5, 5, 10]}],
+           "mount": false, "rotations": "none"}]})";
+  BareEnclosure b{deviceFromJson(dev.str()), Design{}};
+  const Aabb in = hullBounds(b.device.enclosure.inner());
+  const Vec3 at(in.lo.x() + 8, in.lo.y() + 8, in.lo.z());
+  const Vec3 above(at.x(), at.y(), b.device.enclosure.bounds().hi.z() + 5);
+  std::ostringstream des;
+  des.precision(17);
+  des << R"({"format": "design/1", "device": "bare", "placements": [{"id": "cell", "position": )"
+      << "[" << at.x() << "," << at.y() << "," << at.z() << "]"
+      << R"(, "rotation": [[1,0,0],[0,1,0],[0,0,1]], "path": )" << pointsJson({above, at})
+      << R"(}], "mounts": []})";
+  auto v = json::parse(des.str());
+  REQUIRE(v.isOk());
+  auto d = parseDesign(*v, b.device);
+  if (!d) FAIL(d.message());
+  b.design = std::move(d).value();
+  return b;
+}
+
+double boxVolume(const Aabb& a, const Aabb& b) { // of their intersection
+  Vec3 lo = a.lo.cwiseMax(b.lo), hi = a.hi.cwiseMin(b.hi);
+  return (hi - lo).cwiseMax(Vec3::Zero()).prod();
+}
+
+} // namespace
+
+TEST_CASE("keep-outs: the printed volume is the spec's, analytically (L and U shapes)", "[export][keepout]") {
+  for (const char* file : {"keepout-l.device.json", "ushape-n8.json"}) {
+    INFO(file);
+    BareEnclosure b = bareEnclosure(assetDevice(file));
+    const Enclosure& enc = b.device.enclosure;
+    CheckReport rep = checkDesign(b.device, b.design);
+    INFO((rep.issues.empty() ? std::string() : rep.issues.front().message));
+    REQUIRE(rep.valid());
+    // Box hull, box keep-outs: hull - K - (inner - K+) has the volume
+    //   V(H) - V(H n K) - V(I) + V(I n K+)   (K within K+, the inner volume within the hull)
+    const Aabb H = enc.bounds(), I = hullBounds(enc.inner());
+    REQUIRE(enc.hull().volume == Approx(H.size().prod()).epsilon(1e-12));
+    double analytic = H.size().prod() - I.size().prod();
+    for (const auto& k : enc.keepouts()) {
+      REQUIRE(k.hull.volume == Approx(k.solid.bounds.size().prod()).epsilon(1e-12));
+      analytic += -boxVolume(H, k.solid.bounds) + boxVolume(I, k.wall.bounds);
+    }
+    ExportOptions opt;
+    opt.bossLengths.clear(); // no lid bosses: nothing but the spec's solid
+    opt.gussets = false;
+    std::string dir = outDir(std::string("analytic-") + file);
+    ExportResult res = exportOk(b.device, b.design, dir, opt);
+    REQUIRE(res.lidScrews.empty());
+    requirePrintable(res, dir); // closed, manifold, one piece each, admesh fixes nothing
+    double exported = 0.0;
+    for (const auto& m : readBack(res, dir)) exported += m.volume();
+    std::printf("analytic %-22s printed volume %.1f mm^3, exported (enclosure + lids, read back) %.1f mm^3, "
+                "rel. error %.2e\n",
+                file, analytic, exported, std::abs(exported - analytic) / analytic);
+    CHECK(exported == Approx(analytic).epsilon(1e-5)); // the STL's floats
+    Agreement a = solidAgreement(b.device, res, readBack(res, dir), 60000);
+    INFO(a.firstMismatch);
+    CHECK(a.mismatches == 0);
+    CHECK(a.keepoutEmpty > 100);
+    CHECK(a.keepoutWallPrinted > 100);
+  }
+}
+
+TEST_CASE("the bodies of plain designs are the printed solid too", "[export]") {
+  Device dev = assetDevice("example-n8.device.json");
+  Design des = assetDesign("example-n8.design.json", dev);
+  std::string dir = outDir("agree-example-n8");
+  ExportResult res = exportOk(dev, des, dir);
+  Agreement a = solidAgreement(dev, res, readBack(res, dir), 60000);
+  INFO(a.firstMismatch);
+  CHECK(a.mismatches == 0);
+  CHECK(a.mountsPrinted > 0);
+  CHECK(a.holesEmpty > 0);
+}
+
+// ---- Printability and the 3MF (issue 14) -----------------------------------------------------
+
+TEST_CASE("printability: the least-support orientation, gussets that pass the checker", "[export][print]") {
+  std::vector<Example> cases = {
+      {"example-n8", assetPath("devices/example-n8.device.json"),
+       assetPath("devices/example-n8.design.json")},
+      {"distance-meter", assetPath("devices/example.device.json"), assetPath("devices/example.design.json")},
+      {"keepout-l", assetPath("devices/keepout-l.device.json"), assetPath("devices/keepout-l.design.json")},
+      {"ushape-n8", assetPath("devices/ushape-n8.json"),
+       sourcePath("tests/core/export/data/ushape-n8.design.json")}};
+  size_t gussets = 0;
+  for (const Example& e : cases) {
+    INFO(e.name);
+    auto dev = readDeviceFile(e.device);
+    REQUIRE(dev.isOk());
+    Design des = loadDesign(e, *dev);
+    ExportOptions plain;
+    plain.gussets = false;
+    auto before = buildPrintable(*dev, des, plain);
+    REQUIRE(before.isOk());
+    std::string dir = outDir("print-" + e.name);
+    ExportResult res = exportOk(*dev, des, dir);
+    requirePrintable(res, dir);
+    REQUIRE(res.bodies.size() == before->bodies.size());
+    for (size_t i = 0; i < res.bodies.size(); ++i) {
+      const ExportBody& b = res.bodies[i];
+      const BodyPrintability& p = b.print;
+      INFO(b.name << ": " << p.chosen.label << ", " << p.chosen.area.support << " mm^2 (before "
+                  << p.supportBefore << ")");
+      REQUIRE(p.candidates.size() >= 6);
+      // Without gussets the chosen orientation needs no more support than any candidate (tie margin).
+      const BodyPrintability& q = before->bodies[i].print;
+      for (const auto& c : q.candidates)
+        CHECK(q.chosen.area.support <= c.area.support + std::max(1.0, 0.01 * c.area.support));
+      CHECK(q.chosen.down.dot(p.chosen.down) > 0.999); // the same orientation with gussets
+      CHECK(p.supportBefore == Approx(q.chosen.area.support).margin(1e-6));
+      CHECK(p.chosen.area.support <= p.supportBefore + 1e-6);
+      // It is what the file holds, turned to the bed.
+      auto back = readBinaryStl(dir + "/" + b.name + ".stl");
+      REQUIRE(back.isOk());
+      CHECK(overhangArea(*back, p.chosen.down).support == Approx(p.chosen.area.support).margin(0.01));
+      CHECK((b.printRotation * p.chosen.down - Vec3(0, 0, -1)).norm() < 1e-9);
+      double remaining = 0;
+      for (const auto& r : p.remaining) remaining += r.area;
+      CHECK(remaining == Approx(p.chosen.area.support).margin(0.01));
+      if (b.name == "enclosure" && dev->enclosure.mainLid() >= 0) // open side up, on its floor
+        CHECK(p.chosen.down.dot(dev->enclosure.faces()[size_t(dev->enclosure.mainLid())].normal) < -0.999);
+      if (b.name.rfind("lid_", 0) == 0) CHECK(p.chosen.area.support == Approx(0.0).margin(1e-6));
+      gussets += size_t(p.gussets);
+    }
+    // The gussets, taken as mount pieces of the design, keep it valid (ours and the shared checker).
+    Design with = designWithGussets(des, res);
+    CheckReport rep = checkDesign(*dev, with);
+    INFO((rep.issues.empty() ? std::string() : rep.issues.front().message));
+    CHECK(rep.valid());
+    int shared = sharedVerdict(*dev, with, "gussets_" + e.name);
+    if (shared < 0)
+      WARN("the shared checker is absent; the gussets are judged by ours only");
+    else
+      CHECK(shared == 0);
+    std::printf("print %-15s", e.name.c_str());
+    for (const auto& b : res.bodies)
+      std::printf("  %s: %.1f -> %.1f mm^2 (%d gussets)", b.name.c_str(), b.print.supportBefore,
+                  b.print.chosen.area.support, b.print.gussets);
+    std::printf("\n");
+  }
+  CHECK(gussets > 0);
+}
+
+namespace {
+
+// The 3MF's model part, read back from the stored zip: per object its name and vertices.
+struct ThreeMfContent {
+  std::vector<std::string> names;
+  std::vector<std::vector<Vec3>> vertices;
+};
+
+ThreeMfContent readThreeMf(const std::string& path) {
+  std::ifstream z(path, std::ios::binary);
+  std::string zip((std::istreambuf_iterator<char>(z)), std::istreambuf_iterator<char>());
+  ThreeMfContent c;
+  size_t at = zip.find("<resources>");
+  REQUIRE(at != std::string::npos);
+  while ((at = zip.find("<object ", at)) != std::string::npos) {
+    size_t n = zip.find("name=\"", at) + 6;
+    c.names.push_back(zip.substr(n, zip.find('"', n) - n));
+    c.vertices.emplace_back();
+    size_t end = zip.find("</object>", at);
+    for (size_t v = zip.find("<vertex ", at); v < end; v = zip.find("<vertex ", v + 1)) {
+      Vec3 p;
+      for (int k = 0; k < 3; ++k) {
+        size_t q = zip.find(std::string(" ") + char('x' + k) + "=\"", v) + 4;
+        p[k] = std::atof(zip.c_str() + q);
+      }
+      c.vertices.back().push_back(p);
+    }
+    at = end;
+  }
+  return c;
+}
+
+} // namespace
+
+TEST_CASE("print.3mf: one named object per body, turned for printing, side by side on the bed",
+          "[export][3mf]") {
+  Device dev = assetDevice("example.device.json"); // the distance meter: an enclosure and two lids
+  Design des = assetDesign("example.design.json", dev);
+  std::string dir = outDir("3mf");
+  ExportResult res = exportOk(dev, des, dir);
+  ThreeMfContent c = readThreeMf(dir + "/print.3mf");
+  REQUIRE(c.names.size() == res.bodies.size());
+  ExportOptions opt;
+  std::vector<Aabb> boxes;
+  for (size_t i = 0; i < c.names.size(); ++i) {
+    INFO(c.names[i]);
+    CHECK(c.names[i] == res.bodies[i].name);
+    Aabb b;
+    for (const auto& v : c.vertices[i]) b.extend(v);
+    CHECK(b.lo.z() == Approx(0.0).margin(1e-6)); // on the bed
+    CHECK(b.lo.x() >= 0.0);
+    CHECK(b.lo.y() >= 0.0);
+    CHECK(b.hi.x() <= opt.bedX);
+    CHECK(b.hi.y() <= opt.bedY);
+    // In its print orientation: the same support area as the report, measured with down = -z.
+    TriangleMesh m;
+    m.vertices = c.vertices[i];
+    m.triangles = res.bodies[i].mesh.triangles;
+    CHECK(overhangArea(m, Vec3(0, 0, -1)).support ==
+          Approx(res.bodies[i].print.chosen.area.support).margin(0.5));
+    for (const auto& o : boxes) CHECK(o.gap(b) > 0.0); // apart
+    boxes.push_back(b);
+  }
+  if (std::system("command -v prusa-slicer > /dev/null 2>&1 && command -v timeout > /dev/null 2>&1 && "
+                  "command -v unzip > /dev/null 2>&1") != 0) {
+    WARN("prusa-slicer (or unzip) is not installed; PrusaSlicer's reading of print.3mf is not checked");
+    return;
+  }
+  // PrusaSlicer reads it and saves it again as its own 3MF, positions kept: one object per body, with
+  // the body's name, and its mesh repair found nothing to fix.
+  std::string again = dir + "/prusa.3mf", log = dir + "/prusa.log", config = dir + "/prusa.config";
+  int rc = std::system(("timeout 120 prusa-slicer --export-3mf --dont-arrange --output '" + again + "' '" +
+                        dir + "/print.3mf' > '" + log + "' 2>&1 && unzip -p '" + again +
+                        "' Metadata/Slic3r_PE_model.config > '" + config + "'")
+                           .c_str());
+  std::ifstream l(config);
+  std::string text((std::istreambuf_iterator<char>(l)), std::istreambuf_iterator<char>());
+  INFO(text.substr(0, 3000));
+  REQUIRE(rc == 0);
+  size_t objects = 0;
+  for (size_t at = text.find("<object "); at != std::string::npos; at = text.find("<object ", at + 1))
+    ++objects;
+  CHECK(objects == res.bodies.size());
+  for (const auto& b : res.bodies)
+    CHECK(text.find("key=\"name\" value=\"" + b.name + "\"") != std::string::npos);
+  size_t clean = 0, stats = 0;
+  for (size_t at = text.find("edges_fixed=\""); at != std::string::npos;
+       at = text.find("edges_fixed=\"", at + 1)) {
+    ++stats;
+    clean += text.compare(at, 15, "edges_fixed=\"0\"") == 0;
+  }
+  CHECK(stats == res.bodies.size());
+  CHECK(clean == stats);
 }
