@@ -2,7 +2,9 @@
 // booleans) on the example design and on designs of crusher and chirpy, median over repeats.
 // Baseline in the same run: one boolean per operand instead of one per group of disjoint operands
 // (ExportOptions::batchDisjoint = false); the ratio is baseline / batched. The file writing
-// (STL + 3MF) is timed once.
+// (STL + 3MF) is timed once. Then, per body, the printability report (issue 14): the support area in
+// the chosen print orientation without gussets (ExportOptions::gussets = false, the baseline) and with
+// them, and the access rays cast from every port face (issue 11), with the time the gusset pass adds.
 //
 //   export_bench [repeats=5] [--design DEVICE=DESIGN.json ...] [--out DIR]
 //
@@ -111,11 +113,26 @@ int main(int argc, char** argv) {
     std::string name, device, design; // design: "" = run the optimizer
   };
   const std::string assets = MW_ASSETS_DIR;
+  const std::string data = assets + "/../tests/core/export/data"; // designs stored for the export tests
   std::vector<Case> cases = {
       {"example-n8", assets + "/devices/example-n8.device.json", assets + "/devices/example-n8.design.json"},
       {"crusher", assets + "/devices/crusher.json", ""},
       {"chirpy", assets + "/devices/chirpy.json", ""},
+      {"example", assets + "/devices/example.device.json", assets + "/devices/example.design.json"},
+      {"access-port", assets + "/devices/access-port.device.json", assets + "/devices/access-port.design.json"},
+      {"keepout-l", assets + "/devices/keepout-l.device.json", assets + "/devices/keepout-l.design.json"},
+      {"ushape-n8", assets + "/devices/ushape-n8.json", data + "/ushape-n8.design.json"},
+      {"crusher-access", assets + "/devices/crusher-access.json", data + "/crusher-access.design.json"},
+      {"chirpy-access", assets + "/devices/chirpy-access.json", data + "/chirpy-access.design.json"},
   };
+  struct PrintRow {
+    std::string device, body, orientation;
+    double before = 0, after = 0;
+    int gussets = 0;
+    std::string remaining;
+  };
+  std::vector<PrintRow> printRows;
+  std::vector<std::string> accessRows;
   std::printf("export_bench: median of %d repeats; wall and thread-CPU seconds of buildPrintable\n", repeats);
   std::printf("%-11s %-18s %5s %6s %8s %8s  %8s %8s %6s  %7s  %s\n", "device", "design", "ops", "tris",
               "wall s", "cpu s", "1-by-1 s", "cpu s", "ratio", "write s", "bodies (mm^3)");
@@ -135,7 +152,7 @@ int main(int argc, char** argv) {
         return 2;
       }
       des = std::move(d).value();
-      origin = c.design == assets + "/devices/example-n8.design.json" ? "stored" : "file";
+      origin = c.design.rfind(assets, 0) == 0 ? "stored" : "file";
     } else {
       double s = 0;
       if (!designHere(*dev, des, s)) {
@@ -153,6 +170,30 @@ int main(int argc, char** argv) {
     ExportResult res;
     Timing tb = timeExport(*dev, des, batched, repeats, &res);
     Timing ts = timeExport(*dev, des, single, std::max(1, repeats / 2), nullptr);
+    ExportOptions plain = batched; // no gussets: one pass of booleans per body
+    plain.gussets = false;
+    Timing tp = timeExport(*dev, des, plain, repeats, nullptr);
+    for (const auto& b : res.bodies) {
+      PrintRow r{c.name, b.name, b.print.chosen.label, b.print.supportBefore, b.print.chosen.area.support,
+                 b.print.gussets, ""};
+      for (const auto& n : b.print.remaining) {
+        char buf[160];
+        std::snprintf(buf, sizeof buf, "%s%.1f under %s", r.remaining.empty() ? "" : "; ", n.area, n.what.c_str());
+        r.remaining += buf;
+      }
+      printRows.push_back(r);
+    }
+    {
+      int rays = 0, blocked = 0;
+      for (const auto& a : res.access) {
+        rays += a.rays;
+        blocked += a.blocked;
+      }
+      char buf[200];
+      std::snprintf(buf, sizeof buf, "%-15s %5zu %7d %7d   %8.3f %8.3f %6.2fx", c.name.c_str(), res.access.size(), rays,
+                    blocked, tp.cpu, tb.cpu, tb.cpu / std::max(tp.cpu, 1e-9));
+      accessRows.push_back(buf);
+    }
     size_t tris = 0;
     std::string bodies;
     for (const auto& b : res.bodies) {
@@ -174,5 +215,16 @@ int main(int argc, char** argv) {
                 ts.cpu / std::max(tb.cpu, 1e-9), write, bodies.c_str());
     std::fflush(stdout);
   }
+  std::printf("\nprintability: support area (mm^2, faces steeper than 45 deg from vertical, off the bed) in the "
+              "chosen orientation,\nwithout gussets (baseline) and with them\n");
+  std::printf("%-15s %-10s %-28s %10s %10s %8s  %s\n", "device", "body", "orientation", "before", "after", "gussets",
+              "still needing support");
+  for (const auto& r : printRows)
+    std::printf("%-15s %-10s %-28s %10.1f %10.1f %8d  %s\n", r.device.c_str(), r.body.c_str(), r.orientation.c_str(),
+                r.before, r.after, r.gussets, r.remaining.c_str());
+  std::printf("\naccess rays (from every port face outward, through the exported bodies) and the cost of the "
+              "gusset pass\n%-15s %5s %7s %7s   %8s %8s %7s\n",
+              "device", "ports", "rays", "blocked", "cpu s", "+gussets", "ratio");
+  for (const auto& r : accessRows) std::printf("%s\n", r.c_str());
   return 0;
 }

@@ -105,11 +105,15 @@ bool ExportRunner::poll() {
       o.warnings = r->warnings;
       o.seconds = r->seconds;
       std::vector<std::pair<std::string, std::string>> stl;
-      for (const auto& b : r->bodies)
+      std::vector<BodyPrintability> print;
+      for (const auto& b : r->bodies) {
         stl.emplace_back(b.name, (std::filesystem::path(m.directory) / (b.name + ".stl")).string());
+        print.push_back(b.print);
+      }
       m.job.reset();
-      m.readBack.start([o = std::move(o), stl = std::move(stl)](const CancelToken& token) mutable {
-        for (const auto& [name, path] : stl) {
+      m.readBack.start([o = std::move(o), stl = std::move(stl), print = std::move(print)](const CancelToken& token) mutable {
+        for (size_t i = 0; i < stl.size(); ++i) {
+          const auto& [name, path] = stl[i];
           if (token.cancelled()) {
             o.ok = false;
             o.message = "Export cancelled";
@@ -122,6 +126,10 @@ bool ExportRunner::poll() {
             return o;
           }
           o.bodies.push_back(std::move(body).value());
+          o.bodies.back().printOrientation = print[i].chosen.label;
+          o.bodies.back().supportArea = print[i].chosen.area.support;
+          o.bodies.back().supportBefore = print[i].supportBefore;
+          o.bodies.back().gussets = print[i].gussets;
         }
         return o;
       });

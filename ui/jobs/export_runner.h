@@ -28,6 +28,11 @@ struct PreviewBody {
   std::vector<std::array<int, 3>> triangles; // winding as in the file (outward)
   double volume = 0.0;                       // mm^3
   int pieces = 0;                            // edge-connected pieces
+  // Printability (issue 14), from the export: the print orientation chosen for print.3mf, the area
+  // that needs support there, and what it was before the export's gussets.
+  std::string printOrientation;
+  double supportArea = 0.0, supportBefore = 0.0; // mm^2
+  int gussets = 0;
 };
 
 struct ExportOutcome {

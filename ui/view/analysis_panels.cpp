@@ -118,7 +118,7 @@ void drawExportPanel(PanelContext& ctx) {
   ExportPreview& p = st.preview;
   ImGui::Begin("Export preview", nullptr, kOverlayFlags);
   ImGui::Text("Written to %s", p.directory.c_str());
-  if (ImGui::BeginTable("##bodies", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+  if (ImGui::BeginTable("##bodies", 6, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
     for (const auto& b : p.bodies) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
@@ -132,9 +132,20 @@ void drawExportPanel(PanelContext& ctx) {
         ImGui::TextDisabled("one piece");
       else
         ImGui::TextColored(kOrangeText, "%d pieces", b.pieces);
+      // Printability (issue 14): the print orientation of print.3mf and the support it needs.
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("%s", b.printOrientation.c_str());
+      ImGui::TableNextColumn();
+      if (b.supportArea < 0.05)
+        ImGui::TextDisabled("no support");
+      else
+        ImGui::TextColored(kOrangeText, "support %.0f mm2", b.supportArea);
+      if (b.gussets > 0 && ImGui::IsItemHovered())
+        ImGui::SetTooltip("%d gusset(s) took it down from %.0f mm2", b.gussets, b.supportBefore);
     }
     ImGui::EndTable();
   }
+  ImGui::TextDisabled("Support: faces steeper than 45 deg from vertical, in each body's print orientation.");
   if (!p.warnings.empty()) {
     ImGui::PushTextWrapPos(480.0f * s);
     for (const auto& w : p.warnings) ImGui::TextColored(kOrangeText, "%s", w.c_str());

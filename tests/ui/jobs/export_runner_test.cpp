@@ -51,6 +51,10 @@ TEST_CASE("Export STL runs on a worker, writes the files and shows them; an edit
   CHECK(s->preview.bodies[1].name == "lid_0");
   CHECK(s->preview.bodies[0].pieces == 1);
   CHECK(s->preview.bodies[0].volume > 0);
+  // The printability report reaches the panel: the enclosure prints open side up.
+  CHECK(s->preview.bodies[0].printOrientation.rfind("open side up", 0) == 0);
+  CHECK(s->preview.bodies[0].supportArea <= s->preview.bodies[0].supportBefore + 1e-9);
+  CHECK(s->preview.bodies[1].printOrientation == "outer face down");
   CHECK(test::exists(dir + "/out/enclosure.stl"));
   CHECK(test::exists(dir + "/out/lid_0.stl"));
   int printed = 0, glass = 0, parts = 0;
