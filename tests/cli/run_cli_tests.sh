@@ -133,6 +133,20 @@ expect "check --json access" 1 '"kind": "access", "component": "b", "other": nul
 expect "check part in keep-out wall" 1 "keep-out: b \(box 0\) enters keep-out 0's wall" -- \
   "$MOUNTWISE" check "$A/keepout-l.device.json" "$T/inwall.json"
 
+# export (issues 11, 12, 14): the printability report, the access openings' rays, a keep-out device.
+if "$MOUNTWISE" export 2>&1 | grep -q "needs CGAL"; then
+  echo "SKIP export: this build has no mw_export"
+else
+  expect "export distance meter: printability" 0 "^  enclosure +open side up .* support +[0-9.]+ mm\^2" -- \
+    "$MOUNTWISE" export "$A/example.device.json" "$A/example.design.json" --out "$T/exp-meter"
+  expect "export distance meter: access rays" 0 "^access: 9 port\(s\) open to the outside, [0-9]+ rays cast from the port faces, 0 blocked" -- \
+    "$MOUNTWISE" export "$A/example.device.json" "$A/example.design.json" --out "$T/exp-meter"
+  expect "export keep-out L" 0 "wrote .*/print.3mf" -- \
+    "$MOUNTWISE" export "$A/keepout-l.device.json" "$A/keepout-l.design.json" --out "$T/exp-l"
+  expect "export bad access margin" 2 "--access-margin" -- \
+    "$MOUNTWISE" export "$A/keepout-l.device.json" "$A/keepout-l.design.json" --out "$T/exp-l" --access-margin -1
+fi
+
 # Agreement with the shared checker where it exists.
 V="${MW_SHARED_DIR:-}/tools/verify_design.py"
 PY="${MW_PYTHON:-}"
