@@ -1,7 +1,7 @@
 // `mountwise export DEVICE DESIGN --out DIR [--force] [--no-3mf] [--no-gussets] [--clearance MM]
-// [--access-margin MM] [--pilot F] [--gusset-design FILE] [--quiet]`: enclosure.stl, lid_K.stl and print.3mf (core/export,
-// docs/export.md), with the printability report and the access rays. Exit 0 when written;
-// exit 2 with one message for bad input (including a design that `check` rejects, unless
+// [--access-margin MM] [--pilot F] [--gusset-design FILE] [--quiet]`: enclosure.stl, lid_K.stl and print.3mf
+// (core/export, docs/export.md), with the printability report and the access rays. Exit 0 when written; exit
+// 2 with one message for bad input (including a design that `check` rejects, unless
 // --force) and for a failed boolean.
 #include "app/cli_args.h"
 
@@ -33,7 +33,8 @@ void printPrintability(const ExportResult& res) {
               "of print.3mf):\n");
   for (const auto& b : res.bodies) {
     const BodyPrintability& p = b.print;
-    std::printf("  %-10s %-28s support %8.1f mm^2", b.name.c_str(), p.chosen.label.c_str(), p.chosen.area.support);
+    std::printf("  %-10s %-28s support %8.1f mm^2", b.name.c_str(), p.chosen.label.c_str(),
+                p.chosen.area.support);
     if (p.gussets > 0) std::printf("  (%.1f mm^2 before %d gusset(s))", p.supportBefore, p.gussets);
     std::printf("\n");
     for (const auto& r : p.remaining)

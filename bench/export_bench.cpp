@@ -119,7 +119,8 @@ int main(int argc, char** argv) {
       {"crusher", assets + "/devices/crusher.json", ""},
       {"chirpy", assets + "/devices/chirpy.json", ""},
       {"example", assets + "/devices/example.device.json", assets + "/devices/example.design.json"},
-      {"access-port", assets + "/devices/access-port.device.json", assets + "/devices/access-port.design.json"},
+      {"access-port", assets + "/devices/access-port.device.json",
+       assets + "/devices/access-port.design.json"},
       {"keepout-l", assets + "/devices/keepout-l.device.json", assets + "/devices/keepout-l.design.json"},
       {"ushape-n8", assets + "/devices/ushape-n8.json", data + "/ushape-n8.design.json"},
       {"crusher-access", assets + "/devices/crusher-access.json", data + "/crusher-access.design.json"},
@@ -174,11 +175,13 @@ int main(int argc, char** argv) {
     plain.gussets = false;
     Timing tp = timeExport(*dev, des, plain, repeats, nullptr);
     for (const auto& b : res.bodies) {
-      PrintRow r{c.name, b.name, b.print.chosen.label, b.print.supportBefore, b.print.chosen.area.support,
-                 b.print.gussets, ""};
+      PrintRow r{
+          c.name,          b.name, b.print.chosen.label, b.print.supportBefore, b.print.chosen.area.support,
+          b.print.gussets, ""};
       for (const auto& n : b.print.remaining) {
         char buf[160];
-        std::snprintf(buf, sizeof buf, "%s%.1f under %s", r.remaining.empty() ? "" : "; ", n.area, n.what.c_str());
+        std::snprintf(buf, sizeof buf, "%s%.1f under %s", r.remaining.empty() ? "" : "; ", n.area,
+                      n.what.c_str());
         r.remaining += buf;
       }
       printRows.push_back(r);
@@ -190,8 +193,8 @@ int main(int argc, char** argv) {
         blocked += a.blocked;
       }
       char buf[200];
-      std::snprintf(buf, sizeof buf, "%-15s %5zu %7d %7d   %8.3f %8.3f %6.2fx", c.name.c_str(), res.access.size(), rays,
-                    blocked, tp.cpu, tb.cpu, tb.cpu / std::max(tp.cpu, 1e-9));
+      std::snprintf(buf, sizeof buf, "%-15s %5zu %7d %7d   %8.3f %8.3f %6.2fx", c.name.c_str(),
+                    res.access.size(), rays, blocked, tp.cpu, tb.cpu, tb.cpu / std::max(tp.cpu, 1e-9));
       accessRows.push_back(buf);
     }
     size_t tris = 0;
@@ -215,13 +218,14 @@ int main(int argc, char** argv) {
                 ts.cpu / std::max(tb.cpu, 1e-9), write, bodies.c_str());
     std::fflush(stdout);
   }
-  std::printf("\nprintability: support area (mm^2, faces steeper than 45 deg from vertical, off the bed) in the "
-              "chosen orientation,\nwithout gussets (baseline) and with them\n");
-  std::printf("%-15s %-10s %-28s %10s %10s %8s  %s\n", "device", "body", "orientation", "before", "after", "gussets",
-              "still needing support");
+  std::printf(
+      "\nprintability: support area (mm^2, faces steeper than 45 deg from vertical, off the bed) in the "
+      "chosen orientation,\nwithout gussets (baseline) and with them\n");
+  std::printf("%-15s %-10s %-28s %10s %10s %8s  %s\n", "device", "body", "orientation", "before", "after",
+              "gussets", "still needing support");
   for (const auto& r : printRows)
-    std::printf("%-15s %-10s %-28s %10.1f %10.1f %8d  %s\n", r.device.c_str(), r.body.c_str(), r.orientation.c_str(),
-                r.before, r.after, r.gussets, r.remaining.c_str());
+    std::printf("%-15s %-10s %-28s %10.1f %10.1f %8d  %s\n", r.device.c_str(), r.body.c_str(),
+                r.orientation.c_str(), r.before, r.after, r.gussets, r.remaining.c_str());
   std::printf("\naccess rays (from every port face outward, through the exported bodies) and the cost of the "
               "gusset pass\n%-15s %5s %7s %7s   %8s %8s %7s\n",
               "device", "ports", "rays", "blocked", "cpu s", "+gussets", "ratio");

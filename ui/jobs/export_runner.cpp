@@ -111,7 +111,8 @@ bool ExportRunner::poll() {
         print.push_back(b.print);
       }
       m.job.reset();
-      m.readBack.start([o = std::move(o), stl = std::move(stl), print = std::move(print)](const CancelToken& token) mutable {
+      m.readBack.start([o = std::move(o), stl = std::move(stl),
+                        print = std::move(print)](const CancelToken& token) mutable {
         for (size_t i = 0; i < stl.size(); ++i) {
           const auto& [name, path] = stl[i];
           if (token.cancelled()) {
