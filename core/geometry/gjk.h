@@ -88,9 +88,18 @@ struct GjkCore {
   }
 };
 
+// The closest points GJK ends with: v = pa - pb is the point of A - B nearest the origin.
+struct GjkWitness {
+  Vec3 v = Vec3::Zero(), pa = Vec3::Zero(), pb = Vec3::Zero();
+  bool intersect = false;
+};
+
 // Distance between the cores a and b (0 when they intersect). When the lower bound proves the
 // distance is at least `cap`, stops early and returns that bound (a value >= cap). `towardB`, when
 // given, is a guess of the direction from a to b (a separating axis), to start from.
 double gjkCoreDistance(const GjkCore& a, const GjkCore& b, double cap, const Vec3* towardB = nullptr);
+
+// The same without a cap, with the closest points (for the derivative of the distance).
+double gjkCoreWitness(const GjkCore& a, const GjkCore& b, const Vec3* towardB, GjkWitness& out);
 
 } // namespace mw
