@@ -106,7 +106,14 @@ Result<Polytope> Polytope::fromPoints(const std::vector<Vec3>& points) {
 
 Polytope Polytope::fromAabb(const Aabb& box) {
   MW_ASSERT(!box.empty(), "fromAabb of an empty box");
+  // Mount building makes several of these per screw and candidate: no growth reallocations, and no
+  // box axes (a polytope equal to its bounds always takes the kernels' box path).
   Polytope p;
+  p.vertices.reserve(8);
+  p.faceNormals.reserve(6);
+  p.faceOffsets.reserve(6);
+  p.edgeDirs.reserve(3);
+  p.edges.reserve(12);
   for (int i = 0; i < 8; ++i)
     p.vertices.push_back(Vec3(i & 1 ? box.hi.x() : box.lo.x(), i & 2 ? box.hi.y() : box.lo.y(),
                               i & 4 ? box.hi.z() : box.lo.z()));
@@ -125,12 +132,12 @@ Polytope Polytope::fromAabb(const Aabb& box) {
   }
   p.bounds = box;
   p.isAabb = true;
-  p.cacheBoxAxes();
   return p;
 }
 
 void Polytope::cacheBoxAxes() {
   boxAxes.clear();
+  satTable.clear();
   boxAxesReady = false;
   if (vertices.empty() || edges.empty()) return;
   // (dir, k) is kept when the arc of an edge with that direction crosses (or touches) the great
@@ -155,6 +162,18 @@ void Polytope::cacheBoxAxes() {
       }
       boxAxes.push_back({u, 0.5 * (mn + mx), 0.5 * (mx - mn), int(i), k});
     }
+  const size_t nf = faceNormals.size(), na = boxAxes.size();
+  satTable.resize(4 * nf + 5 * na);
+  for (size_t f = 0; f < nf; ++f) {
+    for (int j = 0; j < 3; ++j) satTable[size_t(j) * nf + f] = faceNormals[f][j];
+    satTable[3 * nf + f] = faceOffsets[f] - faceNormals[f].dot(vertices[0]);
+  }
+  double* ax = satTable.data() + 4 * nf;
+  for (size_t i = 0; i < na; ++i) {
+    for (int j = 0; j < 3; ++j) ax[size_t(j) * na + i] = boxAxes[i].u[j];
+    ax[3 * na + i] = boxAxes[i].centre;
+    ax[4 * na + i] = boxAxes[i].halfWidth;
+  }
   boxAxesReady = true;
 }
 

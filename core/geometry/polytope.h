@@ -30,8 +30,8 @@ struct Polytope {
   // The axes edgeDirs[i] x e_k whose arcs cross the great circle normal to e_k: the only edge-edge
   // facets against any axis-aligned box (or box (+) segments, whose e_k edges cover that circle).
   // With the polytope's extent along each, centre relative to vertices[0] (translating every vertex,
-  // with faceOffsets and bounds, keeps it valid). Used when boxAxesReady (set by fromPoints / fromAabb /
-  // cacheBoxAxes(), and only with `edges`).
+  // with faceOffsets and bounds, keeps it valid). Used when boxAxesReady (set by fromPoints and
+  // cacheBoxAxes(), and only with `edges`; fromAabb leaves them out, as boxes take the box path).
   struct BoxAxis {
     Vec3 u;
     double centre, halfWidth;
@@ -39,12 +39,17 @@ struct Polytope {
   };
   std::vector<BoxAxis> boxAxes;
   bool boxAxesReady = false;
+  // The same planes and box axes as one structure-of-arrays block for the kernels' loops (they
+  // vectorise, and one block is one stream of cache lines): for F faces nx[F] ny[F] nz[F] and the
+  // offset relative to vertices[0], o - n . vertices[0]; then for A box axes ux[A] uy[A] uz[A]
+  // centre[A] halfWidth[A]. Relative, like the box axes, so that translating keeps it valid.
+  std::vector<double> satTable;
 
   // Convex hull of the points with its features. Fails on degenerate (flat) sets.
   static Result<Polytope> fromPoints(const std::vector<Vec3>& points);
   static Polytope fromAabb(const Aabb& box);
 
-  // Rebuilds boxAxes from vertices, faceNormals, edgeDirs and edges.
+  // Rebuilds boxAxes and satTable from vertices, faceNormals, faceOffsets, edgeDirs and edges.
   void cacheBoxAxes();
 
   double volume() const;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 
 namespace mw {
 namespace {
@@ -20,6 +21,75 @@ constexpr double kParallel2 = kParallelAxis2;
 // Gauss-map arc tests keep an edge pair when a product of its sign tests is below this: they err on
 // the side of testing an axis (a superfluous axis costs time, a missing one correctness).
 constexpr double kArcSlack = 1e-12;
+
+// Two doubles per operation (SSE2, NEON) through the GCC/Clang vector extension: the per-face and
+// per-axis loops below are maps over structure-of-arrays tables.
+typedef double V2 __attribute__((vector_size(16)));
+inline V2 load2(const double* p) {
+  V2 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store2(double* p, V2 v) { std::memcpy(p, &v, sizeof v); }
+inline V2 splat(double x) { return V2{x, x}; }
+typedef long long V2i __attribute__((vector_size(16)));
+inline V2 abs2(V2 v) { return (V2)((V2i)v & V2i{0x7fffffffffffffffLL, 0x7fffffffffffffffLL}); }
+inline V2 neg2(V2 v) { return v < 0 ? v : V2{0, 0}; }
+
+// gap[i] = n_i . d - |n_i| . h + min(0, n_i . g) - rel[i] for the unit vectors n_i = (x, y, z)[i]
+// (g null: no segment term); ng[i] = n_i . g when g is given.
+void supportGaps(const double* x, const double* y, const double* z, const double* rel, size_t n,
+                 const Vec3& d, const Vec3& h, const Vec3* g, double* gap, double* ng) {
+  size_t i = 0;
+  const V2 dx = splat(d.x()), dy = splat(d.y()), dz = splat(d.z()), hx = splat(h.x()), hy = splat(h.y()),
+           hz = splat(h.z());
+  if (g) {
+    const V2 gx = splat(g->x()), gy = splat(g->y()), gz = splat(g->z());
+    for (; i + 2 <= n; i += 2) {
+      const V2 a = load2(x + i), b = load2(y + i), c = load2(z + i);
+      const V2 s = a * gx + b * gy + c * gz;
+      store2(gap + i, a * dx + b * dy + c * dz - (abs2(a) * hx + abs2(b) * hy + abs2(c) * hz) + neg2(s) -
+                          load2(rel + i));
+      store2(ng + i, s);
+    }
+  } else {
+    for (; i + 2 <= n; i += 2) {
+      const V2 a = load2(x + i), b = load2(y + i), c = load2(z + i);
+      store2(gap + i,
+             a * dx + b * dy + c * dz - (abs2(a) * hx + abs2(b) * hy + abs2(c) * hz) - load2(rel + i));
+    }
+  }
+  for (; i < n; ++i) {
+    const double s = g ? x[i] * g->x() + y[i] * g->y() + z[i] * g->z() : 0.0;
+    gap[i] = x[i] * d.x() + y[i] * d.y() + z[i] * d.z() -
+             (std::abs(x[i]) * h.x() + std::abs(y[i]) * h.y() + std::abs(z[i]) * h.z()) + neg(s) - rel[i];
+    if (g) ng[i] = s;
+  }
+}
+
+// The largest of v[0..n) (n >= 1), without a branch per element.
+inline double maxOf(const double* v, size_t n) {
+  double m = v[0];
+  size_t i = 1;
+  if (n >= 4) {
+    V2 a = load2(v), b = load2(v + 2);
+    for (i = 4; i + 2 <= n; i += 2) {
+      const V2 x = load2(v + i);
+      a = a > x ? a : x;
+      std::swap(a, b);
+    }
+    a = a > b ? a : b;
+    m = std::max(a[0], a[1]);
+  }
+  for (; i < n; ++i) m = std::max(m, v[i]);
+  return m;
+}
+// The first index of the value m in v.
+inline size_t indexOf(const double* v, double m) {
+  size_t i = 0;
+  while (v[i] != m) ++i;
+  return i;
+}
 
 // ---------------------------------------------------------------- closed forms
 
@@ -320,83 +390,259 @@ private:
 };
 
 // A polytope P against a box-and-segment core Z (box, swept box, capsule core) with P's precomputed
-// box axes: every candidate axis in O(1) except the few edge x g ones, and no early exit on
-// separation, so that the winning axis can often give the distance without GJK.
+// box axes. Every candidate axis costs O(1) but Z's three e_k x g faces (P's extent over its
+// vertices): P's faces one-sided; the edge pairs e x e_k from P's table; and e x g from the edge
+// itself: that pair is a facet of P - Z only where the edge's arc on the Gauss map crosses the great
+// circle normal to g (Z's g edges cover that circle), and there the edge is P's support along the
+// facet normal.
+//
+// For a pair apart, an axis often gives the distance without GJK (witness()): a face and the
+// support point beyond it, or two edges whose closest points lie inside both. The axes are tried
+// cheapest first and the test ends at the first positive gap with such a witness (measured
+// slightly cheaper than finding the best axis first).
 class PolyZonoSat {
 public:
   PolyZonoSat(const Polytope& P, const GjkCore& z, double cap)
-      : P_(P), z_(z), cap_(cap), zh_(0.5 * (z.hi - z.lo)), zc_(0.5 * (z.lo + z.hi)) {}
+      : P_(P), z_(z), cap_(cap), zh_(0.5 * (z.hi - z.lo)), zc_(0.5 * (z.lo + z.hi)),
+        tol_(1e-12 * (1.0 + P.bounds.size().maxCoeff() + P.bounds.hi.cwiseAbs().maxCoeff())) {}
 
-  // The largest gap (exact -depth when <= 0); a value >= cap as soon as one reaches it.
+  // The largest gap found (exact -depth when <= 0), a value >= cap as soon as one reaches it, or
+  // the first positive gap with a witness (then exact()).
   double run() {
-    const Aabb bz = z_.bounds();
-    for (int k = 0; k < 3; ++k) {
-      if (record(bz.lo[k] - P_.bounds.hi[k], kAxisAbove + k)) return best_;
-      if (record(P_.bounds.lo[k] - bz.hi[k], kAxisBelow + k)) return best_;
-    }
-    // P's faces, one-sided: gap = min over Z of n . x - o. Only the largest is recorded: a pair
-    // overlapping needs them all anyway.
-    {
-      double worst = -kInf;
-      int wf = 0;
-      const size_t nf = P_.faceNormals.size();
-      for (size_t f = 0; f < nf; ++f) {
-        const Vec3& n = P_.faceNormals[f];
-        double gap = n.dot(zc_) - n.cwiseAbs().dot(zh_) - P_.faceOffsets[f];
-        if (z_.hasG) gap += neg(n.dot(z_.g));
-        if (gap > worst) worst = gap, wf = int(f);
-      }
-      if (record(worst, wf)) return best_;
-    }
-    if (z_.hasG) {
-      if (z_.hasAxes)
-        for (int k = 0; k < 3; ++k) // Z's own facets e_k x g
-          if (testRaw(Vec3::Unit(k).cross(z_.gUnit))) return best_;
-      if (segmentEdges()) return best_;
-    }
-    if (z_.hasAxes) {
-      const Vec3 d = zc_ - P_.vertices[0];
-      double worst = -kInf;
-      int wi = 0;
-      const size_t na = P_.boxAxes.size();
-      if (z_.hasG) { // the sweep moves Z's centre and half width by s / 2
-        const Vec3 hg = 0.5 * z_.g;
-        for (size_t i = 0; i < na; ++i) {
-          const Polytope::BoxAxis& ax = P_.boxAxes[i];
-          const double s = ax.u.dot(hg);
-          const double gap =
-              std::abs(ax.u.dot(d) + s - ax.centre) - ax.halfWidth - ax.u.cwiseAbs().dot(zh_) - std::abs(s);
-          if (gap > worst) worst = gap, wi = int(i);
-        }
-      } else {
-        for (size_t i = 0; i < na; ++i) {
-          const Polytope::BoxAxis& ax = P_.boxAxes[i];
-          const double gap = std::abs(ax.u.dot(d) - ax.centre) - ax.halfWidth - ax.u.cwiseAbs().dot(zh_);
-          if (gap > worst) worst = gap, wi = int(i);
-        }
-      }
-      if (record(worst, kBoxAxis - wi)) return best_;
-    }
+    bboxAxes() || faces() || (z_.hasG && segmentEdges()) || (z_.hasG && z_.hasAxes && zFaces()) ||
+        (z_.hasAxes && boxAxes());
     return best_;
   }
+  // best() is the distance between P and Z (only meaningful when it is > 0).
+  bool exact() const { return exact_; }
+  // The winning axis, a unit vector from P to Z.
+  const Vec3& towardZ() const { return n_; }
 
-  // For a separated pair: true when the winning axis is realised by a pair of points, so that best
-  // is the exact distance without GJK: a face of P and Z's support point beyond it, Z's face and a
-  // vertex of P, or an edge of each whose closest points are inside both.
-  bool bestIsDistance() const {
-    if (best_ <= 0 || tag_ == kOther) return false;
-    const double tol = 1e-12 * (1.0 + P_.bounds.size().maxCoeff() + P_.bounds.hi.cwiseAbs().maxCoeff());
-    if (tag_ <= kBoxAxis) return edgesMeet(P_.boxAxes[size_t(kBoxAxis - tag_)], tol);
-    if (tag_ >= 0) {
-      const Vec3& n = P_.faceNormals[size_t(tag_)];
-      Vec3 q(n.x() > 0 ? z_.lo.x() : z_.hi.x(), n.y() > 0 ? z_.lo.y() : z_.hi.y(),
-             n.z() > 0 ? z_.lo.z() : z_.hi.z());
-      if (z_.hasG && n.dot(z_.g) < 0) q += z_.g;
-      return P_.planeExcess(q - best_ * n) <= tol;
+private:
+  enum Kind : int { kNone, kBBox, kFace, kEdgeG, kZFace, kBoxAxis };
+
+  // Ends the test when the gap reaches cap, or at a positive gap with a witness.
+  bool record(double gap, const Vec3& n, Kind kind, int index) {
+    if (!(gap > best_)) return false;
+    best_ = gap, n_ = n, kind_ = kind, index_ = index;
+    if (gap >= cap_) return true;
+    if (gap > 0 && witness()) return exact_ = true;
+    return false;
+  }
+  // Two-sided: the gap of Z beyond P along u or -u.
+  bool record2(double zLo, double zHi, double pLo, double pHi, const Vec3& u, Kind kind, int index) {
+    const double above = zLo - pHi, below = pLo - zHi;
+    return above >= below ? record(above, u, kind, index) : record(below, -u, kind, index);
+  }
+
+  double zMin(const Vec3& u) const { // min over Z of u . x
+    double m = u.dot(zc_) - u.cwiseAbs().dot(zh_);
+    if (z_.hasG) m += neg(u.dot(z_.g));
+    return m;
+  }
+  Vec3 zSupport(const Vec3& d) const { // a point of Z extreme along d
+    Vec3 q(d.x() > 0 ? z_.hi.x() : z_.lo.x(), d.y() > 0 ? z_.hi.y() : z_.lo.y(),
+           d.z() > 0 ? z_.hi.z() : z_.lo.z());
+    if (z_.hasG && d.dot(z_.g) > 0) q += z_.g;
+    return q;
+  }
+  int pSupport(const Vec3& d) const {
+    const auto& v = P_.vertices;
+    int best = 0;
+    double bd = d.dot(v[0]);
+    for (size_t i = 1; i < v.size(); ++i) {
+      const double x = d.dot(v[i]);
+      if (x > bd) bd = x, best = int(i);
     }
-    // A bounding-box axis: Z's face normal to e_k against P's extreme vertices.
-    const bool above = tag_ >= kAxisAbove; // Z beyond P along +e_k (kAxisAbove + k)
-    const int k = tag_ - (above ? kAxisAbove : kAxisBelow);
+    return best;
+  }
+
+  // Face f's normal from the structure-of-arrays table (the lines the face loop has read).
+  Vec3 normal(size_t f) const {
+    const size_t nf = P_.faceNormals.size();
+    const double* t = P_.satTable.data();
+    return Vec3(t[f], t[nf + f], t[2 * nf + f]);
+  }
+  // Polytope::planeExcess from the same table.
+  double planeExcess(const Vec3& p) const {
+    const size_t nf = P_.faceNormals.size();
+    const double *nx = P_.satTable.data(), *ny = nx + nf, *nz = ny + nf, *rel = nz + nf;
+    const Vec3 d = p - P_.vertices[0];
+    double worst = -kInf;
+    for (size_t f = 0; f < nf; ++f)
+      worst = std::max(worst, nx[f] * d.x() + ny[f] * d.y() + nz[f] * d.z() - rel[f]);
+    return worst;
+  }
+
+  bool bboxAxes() {
+    const Aabb bz = z_.bounds();
+    for (int k = 0; k < 3; ++k)
+      if (record2(bz.lo[k], bz.hi[k], P_.bounds.lo[k], P_.bounds.hi[k], Vec3::Unit(k), kBBox, k)) return true;
+    return false;
+  }
+  // P's faces, one-sided: gap = min over Z of n . x - o, from the structure-of-arrays table (the
+  // loop vectorises); with a sweep, also n . g of each face for the arc tests of segmentEdges().
+  bool faces() {
+    const size_t nf = P_.faceNormals.size();
+    double* gap = scratch(2 * nf);
+    fg_ = gap + nf;
+    const double *nx = P_.satTable.data(), *ny = nx + nf, *nz = ny + nf, *rel = nz + nf;
+    supportGaps(nx, ny, nz, rel, nf, zc_ - P_.vertices[0], zh_, z_.hasG ? &z_.g : nullptr, gap, fg_);
+    const double worst = maxOf(gap, nf);
+    if (!(worst > best_)) return false;
+    if (worst <= 0) return best_ = worst, false; // which face matters only for a pair apart
+    const size_t wf = indexOf(gap, worst);
+    return record(worst, normal(wf), kFace, int(wf));
+  }
+
+  // On an edge whose face normals n0, n1 lie on both sides of the great circle normal to g
+  // (s_i = n_i . g of opposite signs), the arc crosses it at |s1| n0 + |s0| n1: normal to the edge
+  // and to g, oriented out of P, with the edge as P's support. Edges near parallel to g (both s_i
+  // near 0) are skipped as in kParallel2.
+  bool segmentEdges() {
+    const double* fg = fg_; // n . g per face, from faces()
+    const double gg = z_.g.squaredNorm(), slack = kArcSlack * gg, parallel = kParallel2 * gg;
+    const Polytope::Edge* edges = P_.edges.data();
+    const size_t ne = P_.edges.size(), nf = P_.faceNormals.size();
+    // The crossing edges first, without a branch per edge.
+    int buf[64];
+    std::vector<int> heap;
+    int* cross = buf;
+    if (ne > 64) heap.resize(ne), cross = heap.data();
+    size_t nc = 0;
+    for (size_t i = 0; i < ne; ++i) {
+      cross[nc] = int(i);
+      nc += fg[edges[i].face0] * fg[edges[i].face1] <= slack;
+    }
+    const double *nx = P_.satTable.data(), *ny = nx + nf, *nz = ny + nf;
+    const Vec3* verts = P_.vertices.data();
+    for (size_t j = 0; j < nc; ++j) {
+      const Polytope::Edge& e = edges[cross[j]];
+      const double a = std::abs(fg[e.face1]), b = std::abs(fg[e.face0]);
+      if (a * a + b * b <= parallel) continue;
+      double ux = a * nx[e.face0] + b * nx[e.face1], uy = a * ny[e.face0] + b * ny[e.face1],
+             uz = a * nz[e.face0] + b * nz[e.face1];
+      const double inv = 1.0 / std::sqrt(ux * ux + uy * uy + uz * uz);
+      ux *= inv, uy *= inv, uz *= inv;
+      // Z's minimum along u (u is normal to g) against the edge's value.
+      const Vec3& p0 = verts[e.v0];
+      const double gap = ux * (zc_.x() - p0.x()) + uy * (zc_.y() - p0.y()) + uz * (zc_.z() - p0.z()) -
+                         (std::abs(ux) * zh_.x() + std::abs(uy) * zh_.y() + std::abs(uz) * zh_.z());
+      if (gap > best_ && record(gap, Vec3(ux, uy, uz), kEdgeG, cross[j])) return true;
+    }
+    return false;
+  }
+  // Z's own facets e_k x g (both sides: Z is centrally symmetric).
+  bool zFaces() {
+    for (int k = 0; k < 3; ++k) {
+      const Vec3 c = Vec3::Unit(k).cross(z_.gUnit);
+      const double l2 = c.squaredNorm();
+      if (l2 <= kParallel2) continue;
+      const Vec3 u = c / std::sqrt(l2);
+      double p0 = kInf, p1 = -kInf;
+      for (const Vec3& v : P_.vertices) {
+        const double x = u.dot(v);
+        p0 = std::min(p0, x);
+        p1 = std::max(p1, x);
+      }
+      const double z0 = zMin(u), z1 = z0 + u.cwiseAbs().dot(z_.hi - z_.lo) + std::abs(u.dot(z_.g));
+      if (record2(z0, z1, p0, p1, u, kZFace, k)) return true;
+    }
+    return false;
+  }
+  // P's edge pairs with Z's box edges: |u . (zc - c)| - w - |u| . zh with P's centre c and half width
+  // w along u, Z's centre and half width moved by s / 2 along a sweep (s = u . g).
+  bool boxAxes() {
+    const size_t nf = P_.faceNormals.size(), na = P_.boxAxes.size();
+    if (na == 0) return false;
+    const double *ux = P_.satTable.data() + 4 * nf, *uy = ux + na, *uz = uy + na, *ce = uz + na,
+                 *hw = ce + na;
+    const Vec3 d = zc_ - P_.vertices[0];
+    double* gap = scratch(2 * na);
+    double* off = gap + na;
+    size_t i = 0;
+    const V2 dx = splat(d.x()), dy = splat(d.y()), dz = splat(d.z()), hx = splat(zh_.x()),
+             hy = splat(zh_.y()), hz = splat(zh_.z());
+    if (z_.hasG) {
+      const Vec3 hg = 0.5 * z_.g;
+      const V2 gx = splat(hg.x()), gy = splat(hg.y()), gz = splat(hg.z());
+      for (; i + 2 <= na; i += 2) {
+        const V2 a = load2(ux + i), b = load2(uy + i), c = load2(uz + i);
+        const V2 sv = a * gx + b * gy + c * gz, o = a * dx + b * dy + c * dz + sv - load2(ce + i);
+        store2(off + i, o);
+        store2(gap + i, abs2(o) - load2(hw + i) - (abs2(a) * hx + abs2(b) * hy + abs2(c) * hz) - abs2(sv));
+      }
+      for (; i < na; ++i) {
+        const double sv = ux[i] * hg.x() + uy[i] * hg.y() + uz[i] * hg.z();
+        off[i] = ux[i] * d.x() + uy[i] * d.y() + uz[i] * d.z() + sv - ce[i];
+        gap[i] = std::abs(off[i]) - hw[i] -
+                 (std::abs(ux[i]) * zh_.x() + std::abs(uy[i]) * zh_.y() + std::abs(uz[i]) * zh_.z()) -
+                 std::abs(sv);
+      }
+    } else {
+      for (; i + 2 <= na; i += 2) {
+        const V2 a = load2(ux + i), b = load2(uy + i), c = load2(uz + i);
+        const V2 o = a * dx + b * dy + c * dz - load2(ce + i);
+        store2(off + i, o);
+        store2(gap + i, abs2(o) - load2(hw + i) - (abs2(a) * hx + abs2(b) * hy + abs2(c) * hz));
+      }
+      for (; i < na; ++i) {
+        off[i] = ux[i] * d.x() + uy[i] * d.y() + uz[i] * d.z() - ce[i];
+        gap[i] = std::abs(off[i]) - hw[i] -
+                 (std::abs(ux[i]) * zh_.x() + std::abs(uy[i]) * zh_.y() + std::abs(uz[i]) * zh_.z());
+      }
+    }
+    const double worst = maxOf(gap, na);
+    if (!(worst > best_)) return false;
+    if (worst <= 0) return best_ = worst, false;
+    const size_t wi = indexOf(gap, worst);
+    const Vec3& u = P_.boxAxes[wi].u;
+    return record(worst, off[wi] >= 0 ? u : Vec3(-u), kBoxAxis, int(wi));
+  }
+
+  // For the best axis n_ (gap best_ > 0): true when a point pair best_ apart along n_ realises it,
+  // so that best_ is the distance (any axis's gap is a lower bound of it).
+  bool witness() const {
+    switch (kind_) {
+    case kFace: { // Z's support point beyond the face lands on the face
+      const Vec3 q = zSupport(-n_) - best_ * n_;
+      return planeExcess(q) <= tol_;
+    }
+    case kZFace: { // P's support vertex beyond Z's face lands on it
+      const Vec3 p = P_.vertices[size_t(pSupport(n_))] + best_ * n_;
+      return insideZ(p);
+    }
+    case kBBox:
+      return bboxWitness();
+    case kBoxAxis:
+      return edgesMeet(size_t(index_), Vec3::Unit(P_.boxAxes[size_t(index_)].k), false);
+    case kEdgeG:
+      return edgesMeet(size_t(index_), z_.gUnit, true);
+    case kNone:
+      break;
+    }
+    return false;
+  }
+  bool insideZ(const Vec3& p) const { // p in box (+) segment(g), within tol
+    double t0 = 0, t1 = 1;
+    for (int k = 0; k < 3; ++k) {
+      const double lo = p[k] - z_.hi[k] - tol_, hi = p[k] - z_.lo[k] + tol_; // lo <= t g_k <= hi
+      const double gk = z_.hasG ? z_.g[k] : 0.0;
+      if (gk == 0) {
+        if (lo > 0 || hi < 0) return false;
+        continue;
+      }
+      double a = lo / gk, b = hi / gk;
+      if (gk < 0) std::swap(a, b);
+      t0 = std::max(t0, a);
+      t1 = std::min(t1, b);
+    }
+    return t0 <= t1;
+  }
+  // A bounding-box axis: Z's face normal to e_k against P's extreme vertices.
+  bool bboxWitness() const {
+    const int k = index_;
+    const bool above = n_[k] > 0; // Z beyond P along +e_k
     Vec3 lo = z_.lo, hi = z_.hi;
     if (z_.hasG) {
       if (z_.g[k] == 0) return false;                     // that face is the box face swept: not a rectangle
@@ -405,105 +651,78 @@ public:
     const double ext = above ? P_.bounds.hi[k] : P_.bounds.lo[k];
     const int i = (k + 1) % 3, j = (k + 2) % 3;
     for (const Vec3& v : P_.vertices)
-      if (std::abs(v[k] - ext) <= tol && v[i] >= lo[i] && v[i] <= hi[i] && v[j] >= lo[j] && v[j] <= hi[j])
+      if (std::abs(v[k] - ext) <= tol_ && v[i] >= lo[i] - tol_ && v[i] <= hi[i] + tol_ &&
+          v[j] >= lo[j] - tol_ && v[j] <= hi[j] + tol_)
         return true;
     return false;
   }
-  // The winning axis, pointing from P to Z; zero when it is not known cheaply.
-  Vec3 towardZ() const {
-    if (tag_ >= 0) return P_.faceNormals[size_t(tag_)];
-    if (tag_ >= kAxisBelow && tag_ < kAxisBelow + 3) return -Vec3::Unit(tag_ - kAxisBelow);
-    if (tag_ >= kAxisAbove && tag_ < kAxisAbove + 3) return Vec3::Unit(tag_ - kAxisAbove);
-    return Vec3::Zero();
-  }
-
-private:
-  // tag >= 0: a face of P; kAxisAbove / kAxisBelow + k: bounding-box axis k with Z above / below P;
-  // kBoxAxis - i: P.boxAxes[i].
-  static constexpr int kOther = -1, kAxisAbove = -10, kAxisBelow = -20, kBoxAxis = -100;
-
-  // Edge-edge axis u = e x e_k: the distance is the gap when an edge of P extreme along u (towards
-  // Z) and Z's e_k edge extreme the other way have their closest points inside both.
-  bool edgesMeet(const Polytope::BoxAxis& ax, double tol) const {
-    const Vec3 d = zc_ - P_.vertices[0];
-    const double s = z_.hasG ? ax.u.dot(z_.g) : 0.0;
-    const Vec3 u = ax.u.dot(d) + 0.5 * s - ax.centre >= 0 ? ax.u : Vec3(-ax.u); // from P to Z
-    // Z's edge: the corner coordinates off axis k minimise u . x; ties make it a face: give up.
-    const int k = ax.k;
+  // Edge-edge axis n_ = e x f (f = e_k of Z's box, or g): the distance is the gap when an edge of P
+  // with direction e, extreme along n_, and Z's f edge extreme the other way have their closest
+  // points inside both. `index` is the box axis (f = e_k) or P's edge (f = g).
+  bool edgesMeet(size_t index, const Vec3& f, bool fIsG) const {
+    const Vec3& u = n_; // from P to Z
+    // Z's edge q + b f, b in [0, len]: the corner minimising u . x off f, unique unless u has a zero
+    // component there (then Z's support is a face).
     Vec3 q = z_.lo;
+    double len;
+    int k = -1;
+    if (!fIsG) {
+      k = f.x() != 0 ? 0 : f.y() != 0 ? 1 : 2;
+      len = z_.hi[k] - z_.lo[k];
+      if (z_.hasG) {
+        const double s = u.dot(z_.g);
+        if (std::abs(s) <= tol_) return false;
+        if (s < 0) q += z_.g;
+      }
+    } else {
+      len = z_.g.norm();
+    }
     for (int j = 0; j < 3; ++j) {
       if (j == k) continue;
-      if (u[j] == 0) return false;
-      q[j] = u[j] > 0 ? z_.lo[j] : z_.hi[j];
+      if (u[j] == 0 && z_.hi[j] > z_.lo[j]) return false;
+      q[j] += u[j] > 0 ? 0.0 : z_.hi[j] - z_.lo[j];
     }
-    if (z_.hasG) {
-      if (s == 0) return false;
-      if ((u.dot(z_.g) < 0)) q += z_.g;
-    }
-    const double t0 = q[k], t1 = q[k] + (z_.hi[k] - z_.lo[k]);
-    // P's edges with that direction at its maximum along u.
     const double top =
-        u.dot(P_.vertices[0]) + (u == ax.u ? ax.centre + ax.halfWidth : -ax.centre + ax.halfWidth);
-    const Vec3& e = P_.edgeDirs[size_t(ax.dir)];
-    for (const Polytope::Edge& pe : P_.edges) {
-      if (pe.dir != ax.dir) continue;
+        fIsG ? u.dot(P_.vertices[size_t(P_.edges[index].v0)]) : u.dot(P_.vertices[size_t(pSupport(u))]);
+    auto meets = [&](const Polytope::Edge& pe) {
       const Vec3 &p0 = P_.vertices[size_t(pe.v0)], &p1 = P_.vertices[size_t(pe.v1)];
-      if (u.dot(p0) < top - tol || u.dot(p1) < top - tol) continue;
-      // Closest points of the lines p0 + a e and q + b e_k (b measured from q[k] = 0).
-      Vec3 r = p0 - q;
-      r[k] += q[k];                           // q with its k coordinate at 0
-      const double c = e[k], den = 1 - c * c; // |e x e_k|^2 > 0 for a box axis
-      const double re = r.dot(e), rk = r[k];
-      const double a = (c * rk - re) / den, b = (rk - c * re) / den;
-      const double len = (p1 - p0).dot(e);
-      const double lo = std::min(0.0, len), hi = std::max(0.0, len);
-      if (a >= lo - tol && a <= hi + tol && b >= t0 - tol && b <= t1 + tol) return true;
-    }
+      if (u.dot(p0) < top - tol_ || u.dot(p1) < top - tol_) return false;
+      // Closest points of the lines p0 + a e (a in [0, 1]) and q + b f.
+      const Vec3 e = p1 - p0, r = p0 - q;
+      const double ee = e.squaredNorm(), ef = e.dot(f), ff = f.squaredNorm();
+      const double re = r.dot(e), rf = r.dot(f), den = ee * ff - ef * ef;
+      if (!(den > 0)) return false;
+      const double a = (ef * rf - ff * re) / den, b = (ee * rf - ef * re) / den;
+      const double ta = tol_ / std::sqrt(ee);
+      return a >= -ta && a <= 1 + ta && b >= -tol_ && b <= len + tol_;
+    };
+    if (fIsG) return meets(P_.edges[index]);
+    const int dir = P_.boxAxes[index].dir;
+    for (const Polytope::Edge& pe : P_.edges)
+      if (pe.dir == dir && meets(pe)) return true;
     return false;
   }
 
-  bool record(double gap, int tag) {
-    if (gap > best_) best_ = gap, tag_ = tag;
-    return gap >= cap_;
-  }
-  bool testRaw(const Vec3& c) {
-    const double l2 = c.squaredNorm();
-    if (l2 <= kParallel2) return false;
-    const Vec3 u = c / std::sqrt(l2);
-    double p0 = kInf, p1 = -kInf, z0, z1;
-    for (const Vec3& v : P_.vertices) {
-      const double x = u.dot(v);
-      p0 = std::min(p0, x);
-      p1 = std::max(p1, x);
-    }
-    z_.interval(u, z0, z1);
-    return record(std::max(z0 - p1, p0 - z1), kOther);
-  }
-  // e x g matters only for edges whose arc crosses the great circle normal to g (the arcs of Z's
-  // g edges cover that circle).
-  bool segmentEdges() {
-    uint64_t done[4] = {0, 0, 0, 0}; // directions already tested (the first 256)
-    for (const Polytope::Edge& e : P_.edges) {
-      const double s0 = P_.faceNormals[size_t(e.face0)].dot(z_.gUnit),
-                   s1 = P_.faceNormals[size_t(e.face1)].dot(z_.gUnit);
-      if (s0 * s1 > kArcSlack) continue;
-      if (e.dir < 256) {
-        uint64_t& w = done[e.dir >> 6];
-        const uint64_t bit = uint64_t(1) << (e.dir & 63);
-        if (w & bit) continue;
-        w |= bit;
-      }
-      if (testRaw(P_.edgeDirs[size_t(e.dir)].cross(z_.gUnit))) return true;
-    }
-    return false;
+  // Room for per-axis values: on the stack for the usual small polytopes.
+  double* scratch(size_t n) {
+    if (n <= sizeof(buf_) / sizeof(double)) return buf_;
+    heap_.resize(n);
+    return heap_.data();
   }
 
   const Polytope& P_;
   const GjkCore& z_;
   double cap_;
+  double buf_[128];
+  std::vector<double> heap_;
+  double* fg_ = nullptr;
   Vec3 zh_, zc_;
+  double tol_;
   double best_ = -kInf;
-  int tag_ = kOther;
+  Vec3 n_ = Vec3::Zero();
+  Kind kind_ = kNone;
+  int index_ = -1;
+  bool exact_ = false;
 };
 
 double generalSd(const GjkCore& a, const GjkCore& b, double cap) {
@@ -515,9 +734,9 @@ double generalSd(const GjkCore& a, const GjkCore& b, double cap) {
     const GjkCore& z = pz ? b : a;
     PolyZonoSat sat(*p.poly, z, coreCap);
     const double best = sat.run();
-    if (best <= 0 || best >= coreCap || sat.bestIsDistance()) return best - rr;
+    if (best <= 0 || best >= coreCap || sat.exact()) return best - rr;
     const Vec3 towardB = pz ? sat.towardZ() : Vec3(-sat.towardZ());
-    return std::max(gjkCoreDistance(a, b, coreCap, towardB.isZero(0) ? nullptr : &towardB), best) - rr;
+    return std::max(gjkCoreDistance(a, b, coreCap, &towardB), best) - rr;
   }
   Sat sat(a, b, coreCap);
   const int state = sat.run();

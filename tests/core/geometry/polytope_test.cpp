@@ -173,11 +173,27 @@ TEST_CASE("polytope edges join two faces and name their direction", "[polytope]"
       }
     }
     for (int n : perDir) CHECK(n == (p == &tet.value() ? 1 : 4)); // a box has 4 parallel edges per direction
-    CHECK(p->boxAxesReady);
+    // fromAabb leaves the box axes out: a box takes the kernels' box path.
+    CHECK(p->boxAxesReady == (p != &box));
   }
-  // The box axes of an axis-aligned box: none (every edge is parallel to an axis, e_k x e_k = 0, or
-  // its arc does not cross; e_x x e_y = e_z is a face normal already).
-  for (const Polytope::BoxAxis& a : box.boxAxes) CHECK(std::abs(a.u.cwiseAbs().maxCoeff() - 1) < 1e-12);
+  CHECK(box.boxAxes.empty());
+  CHECK(box.satTable.empty());
+  // The kernels' structure-of-arrays table holds the same planes (offsets relative to vertex 0) and
+  // box axes.
+  for (const Polytope* p : {&tet.value(), &c.value()}) {
+    const size_t nf = p->faceNormals.size(), na = p->boxAxes.size();
+    REQUIRE(p->satTable.size() == 4 * nf + 5 * na);
+    for (size_t f = 0; f < nf; ++f) {
+      for (int j = 0; j < 3; ++j) CHECK(p->satTable[size_t(j) * nf + f] == p->faceNormals[f][j]);
+      CHECK(p->satTable[3 * nf + f] == Approx(p->faceOffsets[f] - p->faceNormals[f].dot(p->vertices[0])));
+    }
+    const double* ax = p->satTable.data() + 4 * nf;
+    for (size_t i = 0; i < na; ++i) {
+      for (int j = 0; j < 3; ++j) CHECK(ax[size_t(j) * na + i] == p->boxAxes[i].u[j]);
+      CHECK(ax[3 * na + i] == p->boxAxes[i].centre);
+      CHECK(ax[4 * na + i] == p->boxAxes[i].halfWidth);
+    }
+  }
   // A tetrahedron: each box axis is a unit vector normal to its edge and to e_k, with the extent
   // of the vertices along it.
   for (const Polytope::BoxAxis& a : tet->boxAxes) {
