@@ -3,7 +3,7 @@
 namespace mw {
 
 ThreadPool::ThreadPool(int threads) {
-  for (int i = 1; i < threads; ++i) workers_.emplace_back([this, i] { workerLoop(i); });
+  for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { workerLoop(); });
 }
 
 ThreadPool::~ThreadPool() {
@@ -15,13 +15,13 @@ ThreadPool::~ThreadPool() {
   for (auto& t : workers_) t.join();
 }
 
-// Static assignment: thread s runs tasks s, s + T, s + 2T, ...
-void ThreadPool::runShare(int share) {
-  const int t = threads();
-  for (int i = share; i < count_; i += t) (*task_)(i);
+// Dynamic assignment: tasks differ in cost (the optimizer's chains do), so a fixed deal would leave
+// one thread waiting for the other.
+void ThreadPool::runTasks() {
+  for (int i = next_.fetch_add(1); i < count_; i = next_.fetch_add(1)) (*task_)(i);
 }
 
-void ThreadPool::workerLoop(int index) {
+void ThreadPool::workerLoop() {
   uint64_t seen = 0;
   while (true) {
     {
@@ -30,7 +30,7 @@ void ThreadPool::workerLoop(int index) {
       if (stop_) return;
       seen = generation_;
     }
-    runShare(index);
+    runTasks();
     {
       std::lock_guard<std::mutex> lock(m_);
       if (--pending_ == 0) done_.notify_all();
@@ -47,11 +47,12 @@ void ThreadPool::parallelFor(int count, const std::function<void(int)>& task) {
     std::lock_guard<std::mutex> lock(m_);
     task_ = &task;
     count_ = count;
+    next_.store(0);
     pending_ = int(workers_.size());
     ++generation_;
   }
   start_.notify_all();
-  runShare(0);
+  runTasks();
   std::unique_lock<std::mutex> lock(m_);
   done_.wait(lock, [&] { return pending_ == 0; });
   task_ = nullptr;

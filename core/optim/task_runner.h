@@ -3,6 +3,7 @@
 // runner schedules them, so a design depends only on the device, the seed and the options.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <functional>
 #include <mutex>
@@ -28,7 +29,8 @@ public:
   int threads() const override { return 1; }
 };
 
-// A fixed pool of worker threads plus the calling thread.
+// A fixed pool of worker threads plus the calling thread. Tasks are handed out in index order
+// to whichever thread is free (callers put the longest first), not dealt out in advance.
 class ThreadPool final : public TaskRunner {
 public:
   explicit ThreadPool(int threads);
@@ -40,14 +42,15 @@ public:
   int threads() const override { return int(workers_.size()) + 1; }
 
 private:
-  void workerLoop(int index);
-  void runShare(int share);
+  void workerLoop();
+  void runTasks();
 
   std::vector<std::thread> workers_;
   std::mutex m_;
   std::condition_variable start_, done_;
   const std::function<void(int)>* task_ = nullptr;
   int count_ = 0;
+  std::atomic<int> next_{0}; // the next task index to hand out
   uint64_t generation_ = 0;
   int pending_ = 0;
   bool stop_ = false;
