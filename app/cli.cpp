@@ -17,7 +17,7 @@ const char* kUsage =
     "                [--bench-frames N] [--no-recover]   (see docs/user-guide.md)\n"
     "  mountwise design DEVICE -o DESIGN [--seed N] [--time-limit S] [--threads K] [--method M]\n"
     "                   [--no-incremental] [--chains N] [--stall S] [--from DESIGN] [--cpu-clock]\n"
-    "                   [--plan-interval N] [--reproducible] [--quiet]\n"
+    "                   [--plan-interval N] [--block-iterations N] [--reproducible] [--quiet]\n"
     "  mountwise check DEVICE DESIGN [--json] [--tol MM] [--tool-access warn|error|off] [--rattle]\n"
     "  mountwise plan DEVICE DESIGN -o DESIGN2     order and paths for a fixed layout\n"
     "  mountwise export DEVICE DESIGN --out DIR    printable STL of enclosure, mounts and lids\n"

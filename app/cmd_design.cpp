@@ -35,7 +35,7 @@ bool parseCount(const std::string& s, long lo, long hi, long& out) {
 int cmdDesign(int argc, char** argv, int first) {
   Args a(argc, argv, first,
          {"-o", "--seed", "--time-limit", "--threads", "--method", "--chains", "--stall", "--from",
-          "--plan-interval"},
+          "--plan-interval", "--block-iterations"},
          {"--no-incremental", "--quiet", "--reproducible", "--cpu-clock"});
   if (!a.error.empty()) return badInput(a.error);
   if (a.positional.size() != 1) return badInput("design needs one DEVICE\n" + std::string(kUsage));
@@ -76,6 +76,11 @@ int cmdDesign(int argc, char** argv, int first) {
       return badInput("--plan-interval: expected an integer from 0 (off) to 1000000");
     job.optimizer.planInterval = int(n);
   }
+  if (const auto* s = a.get("--block-iterations")) {
+    if (!parseCount(*s, 1, 4096, n))
+      return badInput("--block-iterations: expected an integer from 1 to 4096");
+    job.optimizer.blockIterations = int(n);
+  }
   if (a.has("--no-incremental")) job.optimizer.incremental = false;
   job.cpuClock = a.has("--cpu-clock"); // benchmarks: seconds of CPU, not of a shared machine's wall
   const bool quiet = a.has("--quiet");
@@ -94,6 +99,8 @@ int cmdDesign(int argc, char** argv, int first) {
 
   std::signal(SIGINT, onInterrupt);
   std::signal(SIGTERM, onInterrupt);
+  // Only the final snapshot is read here: live ones would cost the worker time for nothing.
+  job.snapshotInterval = kInf;
   DesignJob runner(device, start, job);
   runner.start();
   const bool tty = ::isatty(2);
@@ -128,7 +135,8 @@ int cmdDesign(int argc, char** argv, int first) {
   design.stats.cost = snap->progress.bestCost;
   design.stats.seed = job.optimizer.seed;
   design.stats.evaluations = runner.evaluations();
-  design.stats.threads = job.threads;
+  // The design does not depend on the thread count (tests/cli): a reproducible file omits it.
+  design.stats.threads = reproducible ? 0 : job.threads;
   design.stats.method = searchMethodName(job.optimizer.method);
   Status w = writeDesignFile(*out, design, *device);
   if (!w) return badInput(w.message());

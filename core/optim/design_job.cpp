@@ -134,10 +134,10 @@ void DesignJob::run() {
   };
 
   optimizer_->setTimeBudget(opt_.timeLimit > 0 ? opt_.timeLimit : 1e9);
-  optimizer_->begin(start_);
+  optimizer_->begin(start_, runner.get());
   publish(JobState::Running, 0.0);
 
-  double lastSnapshot = 0.0, lastImprovement = 0.0;
+  double lastSnapshot = 0.0, lastProgress = 0.0, lastImprovement = 0.0;
   int bestStage = optimizer_->progress().stage;
   double bestCost = optimizer_->progress().bestCost;
   bool stallReported = false;
@@ -207,6 +207,9 @@ void DesignJob::run() {
     if (elapsed - lastSnapshot >= opt_.snapshotInterval) {
       lastSnapshot = elapsed;
       publish(JobState::Running, elapsed);
+    }
+    if (elapsed - lastProgress >= opt_.progressInterval) {
+      lastProgress = elapsed;
       JobEvent e;
       e.kind = JobEventKind::Progress;
       e.progress = p;

@@ -32,7 +32,9 @@ struct DesignJobOptions {
   bool cpuClock = false;         // measure elapsed time (and the limit) in process CPU seconds:
                                  // benchmarks on a shared machine; the UI and CLI use wall time
   double snapshotInterval = 0.1; // seconds between best-so-far snapshots (the design itself
-                                 // does not depend on it)
+                                 // does not depend on it); a snapshot places the parts of later
+                                 // stages too, which costs a few cost-model resets on the worker
+  double progressInterval = 0.1; // seconds between Progress events
 };
 
 enum class JobState { Idle, Running, Paused, Converged, TimeLimit, Cancelled, Failed };

@@ -4,6 +4,7 @@
 #include "core/plan/planner.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numeric>
 
@@ -62,6 +63,7 @@ struct Optimizer::Chain {
   double acceptance = 0.23; // running estimate of the position-move acceptance
   bool valid = false;
   PlacedComponent scratch;
+  double blockSeconds = 0.0; // wall time of its last block: only for the thread schedule
   // BFGS state (PtThenBfgs, BfgsOnly)
   std::vector<Var> bfgsVars;
   Eigen::MatrixXd bfgsH;
@@ -95,7 +97,7 @@ std::vector<double> Optimizer::swapRates() const {
   return r;
 }
 
-void Optimizer::begin(const DesignState& start) {
+void Optimizer::begin(const DesignState& start, TaskRunner* runner) {
   const int n = int(device_.components.size());
   const int N = std::max(1, opt_.chains);
   chains_.clear();
@@ -142,30 +144,39 @@ void Optimizer::begin(const DesignState& start) {
     progress_.stage = 1;
   }
   stageBase_ = base;
-  startStage(base);
+  schedule_.resize(size_t(N));
+  std::iota(schedule_.begin(), schedule_.end(), 0);
+  InlineRunner inl;
+  startStage(base, runner ? *runner : inl);
 }
 
-// Sets up every chain for the current active set (Algorithm 1, lines 1-10).
-void Optimizer::startStage(const DesignState& base) {
+// Sets up every chain for the current active set (Algorithm 1, lines 1-10). Each chain uses only
+// its own random stream, so the chains are set up in parallel.
+void Optimizer::startStage(const DesignState& base, TaskRunner& runner) {
   const int N = int(chains_.size());
   const bool incremental = opt_.incremental && opt_.method != SearchMethod::BfgsOnly;
   // The component this stage adds, if any.
   int added = -1;
   if (incremental && stageIndex_ >= 1 && stageIndex_ <= stageOrder_.size())
     added = stageOrder_[stageIndex_ - 1];
-  for (int k = 0; k < N; ++k) {
-    Chain& ch = *chains_[size_t(k)];
-    ch.state = base;
-    bool cold = incremental && k < N / 2;
-    if (cold && added >= 0) {
-      placeNewComponent(ch, added);
-    } else if (!cold) {
-      randomizeActive(ch);
-    }
-    ch.cache.reset(model_, ch.state, active_);
-    ch.valid = ch.cache.valid(opt_.validTolerance);
-    ch.bfgsVars.clear();
+  stageIterations_ = 0;
+  runner.parallelFor(N, [&](int k) { setUpChain(k, base, added); });
+}
+
+void Optimizer::setUpChain(int k, const DesignState& base, int added) {
+  const int N = int(chains_.size());
+  const bool incremental = opt_.incremental && opt_.method != SearchMethod::BfgsOnly;
+  Chain& ch = *chains_[size_t(k)];
+  ch.state = base;
+  bool cold = incremental && k < N / 2;
+  if (cold && added >= 0) {
+    placeNewComponent(ch, added);
+  } else if (!cold) {
+    randomizeActive(ch);
   }
+  ch.cache.reset(model_, ch.state, active_);
+  ch.valid = ch.cache.valid(opt_.validTolerance);
+  ch.bfgsVars.clear();
 }
 
 bool Optimizer::samplePosition(const ComponentState& cs, int c, Rng& rng, Vec3& out) const {
@@ -551,6 +562,28 @@ void Optimizer::chainStep(int k) {
   ch.valid = ch.cache.valid(opt_.validTolerance);
 }
 
+// Iterations of the next block: the largest power of two not above the stage's iteration count,
+// from 1 up to blockIterations. A stage that ends at iteration t has run at most max(2t, t + the
+// largest block) iterations in its chains.
+int Optimizer::blockLength() const {
+  const uint64_t cap = uint64_t(std::max(1, opt_.blockIterations));
+  uint64_t m = 1;
+  while (m * 2 <= stageIterations_ && m * 2 <= cap) m *= 2;
+  return int(std::min(m, cap));
+}
+
+// A chain's share of a block: up to `steps` iterations, stopping early when it turns valid (its
+// state is then the one the stage change or the checker gets).
+void Optimizer::chainBlock(int k, int steps) {
+  Chain& ch = *chains_[size_t(k)];
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int s = 0; s < steps; ++s) {
+    chainStep(k);
+    if (ch.valid) break;
+  }
+  ch.blockSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
 void Optimizer::swapChains() {
   const int N = int(chains_.size());
   if (N < 2) return;
@@ -625,16 +658,28 @@ bool Optimizer::iterate(TaskRunner& runner) {
     windowTried_.assign(swapTried_.size(), 0);
     windowAccepted_.assign(swapTried_.size(), 0);
   }
-  runner.parallelFor(int(chains_.size()), [this](int k) { chainStep(k); });
-  ++progress_.iterations;
+  const int steps = blockLength();
+  // Longest block first, so that the threads finish together (chains differ in cost: hot chains
+  // carry more overlaps). Only the timing depends on this order, never the result.
+  std::stable_sort(schedule_.begin(), schedule_.end(), [this](int a, int b) {
+    return chains_[size_t(a)]->blockSeconds > chains_[size_t(b)]->blockSeconds;
+  });
+  runner.parallelFor(int(chains_.size()), [this, steps](int i) { chainBlock(schedule_[size_t(i)], steps); });
+  const uint64_t before = progress_.iterations;
+  progress_.iterations += uint64_t(steps);
+  stageIterations_ += uint64_t(steps);
+  // Whether a multiple of `interval` was passed in this block.
+  auto due = [&](int interval) {
+    const uint64_t n = uint64_t(std::max(1, interval));
+    return progress_.iterations / n != before / n;
+  };
   if (usesTempering()) {
-    swapChains();
-    if (progress_.iterations % uint64_t(std::max(1, opt_.adaptInterval)) == 0) adaptTemperatures();
+    for (int s = 0; s < steps; ++s) swapChains(); // as many attempts as in lock step
+    if (due(opt_.adaptInterval)) adaptTemperatures();
   }
 
   const bool lastStage = stageIndex_ >= stageOrder_.size();
-  if (lastStage && opt_.planInterval > 0 && progress_.iterations % uint64_t(opt_.planInterval) == 0)
-    planMove();
+  if (lastStage && opt_.planInterval > 0 && due(opt_.planInterval)) planMove();
 
   uint64_t evals = 0;
   double best = kInf;
@@ -646,26 +691,28 @@ bool Optimizer::iterate(TaskRunner& runner) {
   progress_.bestCost = best;
 
   int v = -1;
-  for (size_t k = 0; k < chains_.size() && v < 0; ++k)
-    if (chains_[k]->valid) v = int(k);
-  if (v < 0) return false;
-  if (lastStage) {
+  for (size_t k = 0; k < chains_.size(); ++k) {
+    if (!chains_[k]->valid) continue;
+    if (!lastStage) {
+      v = int(k);
+      break;
+    }
     // The cost model's verdict is confirmed by the checker before we call the design valid.
-    Design d = realizeDesign(device_, chains_[size_t(v)]->state, opt_.cost.mount, opt_.cost.path);
+    Design d = realizeDesign(device_, chains_[k]->state, opt_.cost.mount, opt_.cost.path);
     if (checkDesign(device_, d).valid()) {
       converged_ = true;
       progress_.converged = true;
-      std::swap(chains_[0], chains_[size_t(v)]); // bestState() reads the valid chain
+      std::swap(chains_[0], chains_[k]); // bestState() reads the valid chain
       return true;
     }
-    chains_[size_t(v)]->valid = false;
-    return false;
+    chains_[k]->valid = false;
   }
+  if (v < 0) return false;
   stageBase_ = chains_[size_t(v)]->state;
   ++stageIndex_;
   active_[size_t(stageOrder_[stageIndex_ - 1])] = 1;
   ++progress_.stage;
-  startStage(stageBase_);
+  startStage(stageBase_, runner);
   return false;
 }
 
@@ -732,6 +779,7 @@ void Optimizer::restartFrom(const DesignState& edited) {
   }
   converged_ = false;
   progress_.converged = false;
+  stageIterations_ = 0; // short blocks again: the edited state may be valid already
 }
 
 } // namespace mw

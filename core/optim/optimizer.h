@@ -52,6 +52,13 @@ struct OptimizerOptions {
   // only when the planner finds a full plan. Cheap next to the iterations it replaces: a plan
   // takes about a millisecond (docs/benchmarks.md). 0 turns it off.
   int planInterval = 200;
+  // Each chain runs a block of iterations on its own between the points where the chains meet
+  // (swaps, temperature updates, plan moves, stage changes), so that threads do not synchronise
+  // every cheap iteration. A stage's blocks grow 1, 1, 2, 4, ... up to this many iterations: a
+  // stage solved in its first iterations is not held up. A chain stops its block when it turns
+  // valid. The schedule depends on the iteration count only, never on the thread count, so the
+  // design does not depend on the threads. 1 gives the lock-step iteration of Algorithm 1.
+  int blockIterations = 16;
   uint64_t seed = 1;
   CostOptions cost;
 };
@@ -76,9 +83,12 @@ public:
 
   // Starts from `start` (locks applied; positions of locked parts kept). With incremental
   // design the locked parts form stage 0's partial design and the free parts come in by size.
-  void begin(const DesignState& start);
-  // One iteration: every chain steps (in parallel on `runner`), then a swap and the adaptation.
-  // Returns true when the design has converged (a valid full design was found).
+  // The chains are set up on `runner` when given (the result does not depend on it).
+  void begin(const DesignState& start, TaskRunner* runner = nullptr);
+  // One block (see OptimizerOptions::blockIterations): every chain runs the block's iterations (in
+  // parallel on `runner`), then as many swap attempts, the temperature update when due, and the
+  // stage change or convergence check. Returns true when the design has converged (a valid full
+  // design was found).
   bool iterate(TaskRunner& runner);
   // Seconds of wall time this optimizer may still use; PtThenBfgs plans its BFGS phase from it.
   void setTimeBudget(double seconds) { timeBudget_ = seconds; }
@@ -106,7 +116,10 @@ public:
 
 private:
   struct Chain;
-  void startStage(const DesignState& base);
+  void startStage(const DesignState& base, TaskRunner& runner);
+  void setUpChain(int k, const DesignState& base, int added);
+  int blockLength() const;
+  void chainBlock(int k, int steps);
   void chainStep(int k);
   void gradientStep(Chain& ch);
   bool proposeAndAccept(Chain& ch, double beta);
@@ -131,6 +144,8 @@ private:
   Rng master_;
   std::vector<int> stageOrder_; // free components, largest first
   size_t stageIndex_ = 0;
+  uint64_t stageIterations_ = 0; // iterations since the current stage started
+  std::vector<int> schedule_;    // chains in the order threads pick them up: longest block first
   std::vector<uint8_t> active_;
   DesignState stageBase_; // the valid design of the previous stage
   OptimizerProgress progress_;

@@ -59,6 +59,10 @@ if cmp -s "$T/d1.json" "$T/d2.json"; then pass=$((pass + 1)); else echo "FAIL de
 "$MOUNTWISE" design "$A/chirpy.json" -o "$T/t1.json" --seed 3 --threads 2 --reproducible --quiet --time-limit 600
 "$MOUNTWISE" design "$A/chirpy.json" -o "$T/t2.json" --seed 3 --threads 2 --reproducible --quiet --time-limit 600
 if cmp -s "$T/t1.json" "$T/t2.json"; then pass=$((pass + 1)); else echo "FAIL determinism (2 threads): different files"; fails=$((fails + 1)); fi
+# The design does not depend on the thread count either: 1 and 3 threads give the same file.
+"$MOUNTWISE" design "$A/chirpy.json" -o "$T/t3.json" --seed 3 --threads 1 --reproducible --quiet --time-limit 600
+"$MOUNTWISE" design "$A/chirpy.json" -o "$T/t4.json" --seed 3 --threads 3 --reproducible --quiet --time-limit 600
+if cmp -s "$T/t1.json" "$T/t3.json" && cmp -s "$T/t1.json" "$T/t4.json"; then pass=$((pass + 1)); else echo "FAIL determinism (1, 2, 3 threads): different files"; fails=$((fails + 1)); fi
 expect "design time limit" 3 "no valid design" -- "$MOUNTWISE" design "$A/chirpy.json" -o "$T/tl.json" --time-limit 0.01
 grep -q '"valid": false' "$T/tl.json" && pass=$((pass + 1)) || { echo "FAIL time limit: design not written as invalid"; fails=$((fails + 1)); }
 expect "design needs -o" 2 "needs -o" -- "$MOUNTWISE" design "$A/example-n8.device.json"
