@@ -7,6 +7,8 @@ Prints a table, writes a CSV and (with matplotlib) a PNG into --out.
   design_bench.py --mountwise build/app/mountwise suite  [--seeds 10] [--time-limit 120] [--variant ARGS]...
   design_bench.py ... table2  [--seeds 5]        # Table 2 ablations on crusher + incremental on clumsy
   design_bench.py ... sweep   [--time-limit 60]  # Fig. 12: largest fill ratio per part count
+  design_bench.py ... threads [--ns 16,24,32,40] [--fill 0.4] [--scene-seeds 1,2,3]
+                                                 # wall time to a valid design, 1 vs 2 threads
 """
 import argparse
 import csv
@@ -219,6 +221,105 @@ def cmd_sweep(args):
         print("matplotlib not found: no PNG written")
 
 
+def load_average():
+    try:
+        with open("/proc/loadavg") as f:
+            return " ".join(f.read().split()[:3])
+    except OSError:
+        return "?"
+
+
+def run_threads_once(args, device, threads, out):
+    """One `design --reproducible` run; wall, CPU and context switches of the child, verified validity."""
+    cmd = [args.mountwise, "design", device, "-o", out, "--seed", str(args.seed), "--time-limit",
+           str(args.time_limit), "--threads", str(threads), "--reproducible", "--quiet", *args.extra.split()]
+    t0 = time.monotonic()
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    _, status, ru = os.wait4(proc.pid, 0)  # this child's own usage (RUSAGE_CHILDREN keeps the max RSS)
+    proc.returncode = os.waitstatus_to_exitcode(status)
+    wall = time.monotonic() - t0
+    rc = proc.returncode
+    verified = False
+    if rc == 0 and os.path.exists(out):
+        v = subprocess.run([sys.executable, args.verifier, device, out], stdout=subprocess.PIPE,
+                           stderr=subprocess.STDOUT, text=True)
+        verified = v.returncode == 0
+        if not verified:
+            print(f"  !! {device} threads {threads}: mountwise said valid, the verifier disagrees:\n"
+                  f"{v.stdout[-800:]}", file=sys.stderr)
+    return {"exit": rc, "verified": verified, "wall": wall, "cpu": ru.ru_utime + ru.ru_stime, "sys": ru.ru_stime,
+            "csw": ru.ru_nvcsw + ru.ru_nivcsw, "maxrss_mb": ru.ru_maxrss / 1024.0}
+
+
+def cmd_threads(args):
+    """Wall time to a verified valid design with 1 and with 2 threads (issue 13: >= 1.7x on 2 cores).
+
+    Same device and seed for both; the designs must be byte-identical (the design does not depend on
+    the thread count). Each scene is run --repeats times per thread count, alternating, and the
+    median wall time is kept: on a shared machine other processes take cores at random moments.
+    """
+    gen = os.path.join(SHARED, "tools", "gen_device.py")
+    ns = [int(x) for x in args.ns.split(",")]
+    seeds = [int(x) for x in args.scene_seeds.split(",")]
+    counts = [int(x) for x in args.threads_list.split(",")]
+    rows = []
+    print(f"load average before: {load_average()}   (nproc {os.cpu_count()})", flush=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        for n in ns:
+            for scene in seeds:
+                dev = os.path.join(tmp, f"random-n{n}-f{int(round(args.fill * 100))}-s{scene}.json")
+                with open(dev, "w") as f:
+                    subprocess.run([sys.executable, gen, "random", "--n", str(n), "--fill", str(args.fill),
+                                    "--seed", str(scene)], stdout=f, check=True)
+                per = {t: [] for t in counts}
+                files = {}
+                for r in range(args.repeats):
+                    for t in counts:
+                        out = os.path.join(tmp, f"d-{n}-{scene}-{t}-{r}.json")
+                        res = run_threads_once(args, dev, t, out)
+                        per[t].append(res)
+                        if os.path.exists(out):
+                            with open(out, "rb") as f:
+                                files.setdefault(t, f.read())
+                row = {"n": n, "fill": args.fill, "scene_seed": scene, "seed": args.seed,
+                       "load_after": load_average()}
+                ok = True
+                for t in counts:
+                    rs = per[t]
+                    ok &= all(x["verified"] for x in rs)
+                    row[f"wall_{t}"] = round(statistics.median(x["wall"] for x in rs), 3)
+                    row[f"cpu_{t}"] = round(statistics.median(x["cpu"] for x in rs), 3)
+                    row[f"sys_{t}"] = round(statistics.median(x["sys"] for x in rs), 3)
+                    row[f"csw_{t}"] = int(statistics.median(x["csw"] for x in rs))
+                    row[f"rss_mb_{t}"] = round(max(x["maxrss_mb"] for x in rs), 1)
+                row["valid"] = ok
+                row["identical"] = len(set(files.values())) == 1 and len(files) == len(counts)
+                if len(counts) >= 2:
+                    a, b = counts[0], counts[1]
+                    row["speedup"] = round(row[f"wall_{a}"] / row[f"wall_{b}"], 3) if row[f"wall_{b}"] else None
+                rows.append(row)
+                print("  " + "  ".join(f"{k} {v}" for k, v in row.items()), flush=True)
+    print(f"load average after: {load_average()}")
+    valid = [r for r in rows if r["valid"]]
+    a, b = counts[0], counts[-1]
+    print(f"\n{'n':>4} {'scene':>5} {'valid':>5} {'same':>5} " +
+          " ".join(f"{'wall' + str(t):>8} {'cpu' + str(t):>8} {'csw' + str(t):>8}" for t in counts) + f" {'ratio':>6}")
+    for r in rows:
+        print(f"{r['n']:>4} {r['scene_seed']:>5} {str(r['valid']):>5} {str(r['identical']):>5} " +
+              " ".join(f"{r[f'wall_{t}']:>8.2f} {r[f'cpu_{t}']:>8.2f} {r[f'csw_{t}']:>8}" for t in counts) +
+              f" {fmt(r.get('speedup')):>6}")
+    for n in ns:
+        rs = [r for r in valid if r["n"] == n]
+        if rs:
+            print(f"n={n}: median wall {a} thread(s) {statistics.median(r[f'wall_{a}'] for r in rs):.2f} s, "
+                  f"{b} threads {statistics.median(r[f'wall_{b}'] for r in rs):.2f} s, median ratio "
+                  f"{statistics.median(r['speedup'] for r in rs):.2f} over {len(rs)} scenes")
+    if valid:
+        print(f"all: median ratio {statistics.median(r['speedup'] for r in valid):.2f} over {len(valid)} valid "
+              f"scenes; {sum(1 for r in rows if not r['identical'])} scenes with different designs per thread count")
+    write_csv(os.path.join(args.out, "threads_runs.csv"), rows)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--mountwise", default=os.path.join(ROOT, "build", "app", "mountwise"))
@@ -250,11 +351,20 @@ def main():
     w.add_argument("--time-limit", type=float, default=60)
     w.add_argument("--keep-going", action="store_true", help="try higher fills after a failure")
     w.add_argument("--method", default="pt")
+    h = sub.add_parser("threads")
+    h.add_argument("--ns", default="16,24,32,40")
+    h.add_argument("--fill", type=float, default=0.40)
+    h.add_argument("--scene-seeds", default="1,2,3", help="gen_device.py random seeds, one scene each")
+    h.add_argument("--seed", type=int, default=1, help="the design seed (the same for every thread count)")
+    h.add_argument("--threads-list", default="1,2")
+    h.add_argument("--repeats", type=int, default=1, help="runs per scene and thread count (median kept)")
+    h.add_argument("--time-limit", type=float, default=300)
+    h.add_argument("--extra", default="", help="extra design arguments, e.g. '--block-iterations 1'")
     args = ap.parse_args()
     if not os.path.exists(args.verifier):
         sys.exit(f"the shared checker {args.verifier} is missing: this benchmark needs it")
     os.makedirs(args.out, exist_ok=True)
-    {"suite": cmd_suite, "table2": cmd_table2, "sweep": cmd_sweep}[args.mode](args)
+    {"suite": cmd_suite, "table2": cmd_table2, "sweep": cmd_sweep, "threads": cmd_threads}[args.mode](args)
 
 
 if __name__ == "__main__":
