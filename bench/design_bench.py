@@ -9,6 +9,7 @@ Prints a table, writes a CSV and (with matplotlib) a PNG into --out.
   design_bench.py ... sweep   [--time-limit 60]  # Fig. 12: largest fill ratio per part count
   design_bench.py ... threads [--ns 16,24,32,40] [--fill 0.4] [--scene-seeds 1,2,3]
                                                  # wall time to a valid design, 1 vs 2 threads
+  design_bench.py ... shapes  [--n 8 --fill 0.2 --scenes 1]  # L and U scenes (keep-outs) beside convex twins
 """
 import argparse
 import csv
@@ -318,6 +319,28 @@ def cmd_threads(args):
         print(f"all: median ratio {statistics.median(r['speedup'] for r in valid):.2f} over {len(valid)} valid "
               f"scenes; {sum(1 for r in rows if not r['identical'])} scenes with different designs per thread count")
     write_csv(os.path.join(args.out, "threads_runs.csv"), rows)
+def cmd_shapes(args):
+    """Concave scenes (tools/gen_shapes.py: an L and a U made with a keep-out) beside the convex scene
+    of the same parts at the same usable fill ratio."""
+    gen = os.path.join(ROOT, "tools", "gen_shapes.py")
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        for scene in range(1, args.scenes + 1):
+            for shape in args.shapes.split(","):
+                dev = os.path.join(tmp, f"{shape}-n{args.n}-f{int(round(args.fill * 100))}-s{scene}.json")
+                with open(dev, "w") as f:
+                    subprocess.run([sys.executable, gen, shape, "--n", str(args.n), "--fill", str(args.fill),
+                                    "--seed", str(scene)], stdout=f, check=True)
+                for seed in range(1, args.seeds + 1):
+                    r = run_one(args, dev, args.method, seed, args.time_limit)
+                    print(f"  {r['device']} seed {seed}: exit {r['exit']} verified {r['verified']} "
+                          f"{r['seconds']:.2f} s", flush=True)
+                    rows.append(r)
+    summary = summarize(rows)
+    print_table(summary)
+    write_csv(os.path.join(args.out, "shapes_runs.csv"), rows)
+    write_csv(os.path.join(args.out, "shapes_summary.csv"), summary)
+    plot(os.path.join(args.out, "shapes.png"), "keep-outs: L and U beside convex (verified)", summary, "device")
 
 
 def main():
@@ -360,11 +383,23 @@ def main():
     h.add_argument("--repeats", type=int, default=1, help="runs per scene and thread count (median kept)")
     h.add_argument("--time-limit", type=float, default=300)
     h.add_argument("--extra", default="", help="extra design arguments, e.g. '--block-iterations 1'")
+    h = sub.add_parser("shapes")
+    h.add_argument("--n", type=int, default=8)
+    h.add_argument("--fill", type=float, default=0.2)
+    h.add_argument("--scenes", type=int, default=1, help="part sets (gen_shapes.py --seed)")
+    h.add_argument("--shapes", default="convex,L,U")
+    h.add_argument("--seeds", type=int, default=10, help="design seeds per scene")
+    h.add_argument("--time-limit", type=float, default=120)
+    h.add_argument("--method", default="pt")
     args = ap.parse_args()
     if not os.path.exists(args.verifier):
         sys.exit(f"the shared checker {args.verifier} is missing: this benchmark needs it")
     os.makedirs(args.out, exist_ok=True)
-    {"suite": cmd_suite, "table2": cmd_table2, "sweep": cmd_sweep, "threads": cmd_threads}[args.mode](args)
+    # Other work shares the machine: the load beside the figures says how much.
+    print("load average at start: %.2f %.2f %.2f" % os.getloadavg(), flush=True)
+    {"suite": cmd_suite, "table2": cmd_table2, "sweep": cmd_sweep, "shapes": cmd_shapes,
+     "threads": cmd_threads}[args.mode](args)
+    print("load average at end: %.2f %.2f %.2f" % os.getloadavg(), flush=True)
 
 
 if __name__ == "__main__":
