@@ -117,6 +117,25 @@ Result<Enclosure> parseEnclosure(const json::Value& v, const std::string& path) 
   return Enclosure::build(std::move(hull), thick, std::move(lids));
 }
 
+// The "balance" extension key (core/model/balance_goal.h).
+Result<BalanceGoal> parseBalance(const json::Value& v) {
+  if (!v.isObject()) return typeError("balance", "an object", v);
+  BalanceGoal g;
+  const json::Value* t;
+  MW_TRY(Field(v, "balance").need("target", t));
+  MW_TRY(readVec(*t, "balance.target", g.target));
+  if (const auto* a = v.find("axes")) {
+    MW_TRY(readVec(*a, "balance.axes", g.axes));
+    if ((g.axes.array() < 0).any()) return Status::badInput("balance.axes: weights must not be negative");
+    if (g.axes.maxCoeff() <= 0) return Status::badInput("balance.axes: at least one weight must be positive");
+  }
+  if (const auto* w = v.find("weight")) {
+    MW_TRY(readNumber(*w, "balance.weight", g.weight));
+    if (!(g.weight > 0)) return Status::badInput("balance.weight: must be positive");
+  }
+  return g;
+}
+
 std::string where(size_t i, const std::string& id) {
   return "components[" + std::to_string(i) + "] '" + id + "'";
 }
@@ -234,6 +253,12 @@ Result<Component> parseComponent(const json::Value& v, const std::string& path) 
       c.lock.rotation = idx;
     }
   }
+  if (const auto* m = v.find("mass_g")) {
+    double g;
+    MW_TRY(readNumber(*m, p + ": mass_g", g));
+    if (!(g > 0)) return Status::badInput(p + ": mass_g: must be a positive number of grams");
+    c.massGrams = g;
+  }
   if (const auto* n = v.find("name"); n && n->isString()) c.name = n->asString();
   if (const auto* n = v.find("category"); n && n->isString()) c.category = n->asString();
   if (const auto* n = v.find("source"); n && n->isString()) c.source = n->asString();
@@ -268,6 +293,11 @@ Result<Device> parseDevice(const json::Value& root) {
     if (!ids.insert(c->id).second)
       return Status::badInput("components[" + std::to_string(i) + "].id: duplicate id '" + c->id + "'");
     d.components.push_back(std::move(c).value());
+  }
+  if (const auto* b = root.find("balance")) {
+    auto g = parseBalance(*b);
+    if (!g) return g.status();
+    d.balance = *g;
   }
   (void)where;
   return d;
@@ -336,6 +366,7 @@ json::Value componentToJson(const Component& c) {
     if (c.lock.rotation) lo.set("rotation", matToJson(axisRotation(*c.lock.rotation).matrix()));
     o.set("lock", std::move(lo));
   }
+  if (c.massGrams) o.set("mass_g", *c.massGrams);
   return o;
 }
 
@@ -356,6 +387,13 @@ json::Value deviceToJson(const Device& d) {
   json::Value comps = json::Value::array();
   for (const auto& c : d.components) comps.push(componentToJson(c));
   o.set("components", std::move(comps));
+  if (d.balance) {
+    json::Value b = json::Value::object();
+    b.set("target", vecToJson(d.balance->target));
+    b.set("axes", vecToJson(d.balance->axes));
+    b.set("weight", d.balance->weight);
+    o.set("balance", std::move(b));
+  }
   return o;
 }
 
@@ -482,6 +520,11 @@ json::Value designToJson(const Design& design, const Device& device) {
   if (design.stats.evaluations) st.set("evaluations", design.stats.evaluations);
   if (design.stats.threads > 0) st.set("threads", design.stats.threads);
   if (!design.stats.method.empty()) st.set("method", design.stats.method);
+  if (design.stats.centerOfMass) {
+    st.set("center_of_mass", vecToJson(*design.stats.centerOfMass));
+    st.set("mass_g", design.stats.massGrams);
+  }
+  if (design.stats.balanceDistance) st.set("balance_distance", *design.stats.balanceDistance);
   o.set("stats", std::move(st));
   return o;
 }

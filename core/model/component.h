@@ -51,6 +51,9 @@ struct Component {
   std::optional<Slide> slide;
   RotationSet rotations = RotationSet::Axis24;
   Lock lock;
+  // "mass_g" (an extension key, grams, > 0); absent: core/analysis/center_of_mass.h estimates it
+  // from the body volume.
+  std::optional<double> massGrams;
 
   // Library metadata: optional in the interchange format (unknown keys there), kept by the app.
   std::string name;     // "Arduino Uno R3"

@@ -6,6 +6,7 @@
 #include "core/model/mount_builder.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,11 @@ struct DesignStats {
   uint64_t evaluations = 0;
   int threads = 1;
   std::string method;
+  // Extension keys (the format ignores unknown keys), written when set: the centre of mass
+  // (core/analysis/center_of_mass.h), its mass and the balance goal's weighted distance.
+  std::optional<Vec3> centerOfMass;
+  double massGrams = 0.0;
+  std::optional<double> balanceDistance;
 };
 
 struct Design {
