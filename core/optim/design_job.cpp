@@ -3,6 +3,7 @@
 #include "core/base/assert.h"
 
 #include <chrono>
+#include <cstdio>
 #include <ctime>
 
 namespace mw {
@@ -100,9 +101,15 @@ void DesignJob::post(JobEvent e) {
   events_.push_back(std::move(e));
 }
 
-void DesignJob::publish(JobState s, double elapsed) {
+std::optional<BalanceResult> DesignJob::balanceResult() const {
+  std::lock_guard<std::mutex> lock(m_);
+  return balance_;
+}
+
+void DesignJob::publish(JobState s, double elapsed, const DesignState* state, bool balancing) {
   auto snap = std::make_shared<JobSnapshot>();
-  snap->state = optimizer_->bestState();
+  snap->state = state ? *state : optimizer_->bestState();
+  snap->balancing = balancing;
   snap->progress = optimizer_->progress();
   snap->elapsed = elapsed;
   snap->jobState = s;
@@ -215,17 +222,53 @@ void DesignJob::run() {
     }
   }
 
+  DesignState final = optimizer_->bestState();
+  if (end == JobState::Converged && opt_.balance && device_->balance) refineBalanceOf(final, elapsed);
   {
     std::lock_guard<std::mutex> lock(m_);
-    result_ = optimizer_->bestState();
+    result_ = final;
     evaluations_ = optimizer_->progress().evaluations;
   }
-  publish(end, elapsed);
+  publish(end, elapsed, &final);
   state_.store(end);
   JobEvent e;
   e.kind = JobEventKind::Finished;
   e.jobState = end;
   e.progress = optimizer_->progress();
+  e.elapsed = elapsed;
+  post(std::move(e));
+}
+
+// The converged design's centre of mass toward the goal; `state` becomes the refined design.
+void DesignJob::refineBalanceOf(DesignState& state, double& elapsed) {
+  BalanceRefinerOptions bo = opt_.balanceOptions;
+  bo.cost = opt_.optimizer.cost;
+  bo.seed = opt_.optimizer.seed;
+  bo.validTolerance = opt_.optimizer.validTolerance;
+  const double start = elapsed;
+  publish(JobState::Running, elapsed, &state, true);
+  auto r = refineBalance(*device_, state, *device_->balance, bo, &token_, [&](const BalanceResult& b) {
+    publish(JobState::Running, start + b.seconds, &b.state, true);
+  });
+  JobEvent e;
+  e.kind = JobEventKind::Progress;
+  e.progress = optimizer_->progress();
+  if (!r) {
+    e.message = r.message();
+  } else {
+    state = r->state;
+    elapsed = start + r->seconds;
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "balance: goal distance %.2f mm, was %.2f mm (%d moves, %d accepted, %.1f s%s)",
+                  r->distance, r->startDistance, r->proposals, r->accepted, r->seconds,
+                  r->cancelled     ? ", stopped"
+                  : r->timeLimited ? ", time budget reached"
+                                   : "");
+    e.message = buf;
+    std::lock_guard<std::mutex> lock(m_);
+    balance_ = *r;
+  }
   e.elapsed = elapsed;
   post(std::move(e));
 }

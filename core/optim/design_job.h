@@ -10,6 +10,7 @@
 
 #include "core/model/design.h"
 #include "core/model/device.h"
+#include "core/optim/balance_refiner.h"
 #include "core/optim/cancel_token.h"
 #include "core/optim/optimizer.h"
 
@@ -33,6 +34,10 @@ struct DesignJobOptions {
                                  // benchmarks on a shared machine; the UI and CLI use wall time
   double snapshotInterval = 0.1; // seconds between best-so-far snapshots (the design itself
                                  // does not depend on it)
+  // After convergence, when the device has a balance goal: the centre-of-mass refiner. Its cost
+  // options, tolerance and seed are the optimizer's; a cancel during it keeps the refined design.
+  bool balance = true;
+  BalanceRefinerOptions balanceOptions;
 };
 
 enum class JobState { Idle, Running, Paused, Converged, TimeLimit, Cancelled, Failed };
@@ -44,6 +49,7 @@ struct JobSnapshot {
   OptimizerProgress progress;
   double elapsed = 0.0; // seconds of work (paused time excluded)
   JobState jobState = JobState::Running;
+  bool balancing = false; // the balance refiner is running on a converged design
 };
 
 enum class JobEventKind {
@@ -90,10 +96,13 @@ public:
   // After the end: the final state (valid when state() == Converged).
   DesignState result() const;
   uint64_t evaluations() const;
+  // After the end: what the balance refiner did, when it ran.
+  std::optional<BalanceResult> balanceResult() const;
 
 private:
   void run();
-  void publish(JobState s, double elapsed);
+  void publish(JobState s, double elapsed, const DesignState* state = nullptr, bool balancing = false);
+  void refineBalanceOf(DesignState& state, double& elapsed);
   void post(JobEvent e);
 
   std::shared_ptr<const Device> device_;
@@ -109,6 +118,7 @@ private:
   std::optional<DesignState> edit_;
   DesignState result_;
   uint64_t evaluations_ = 0;
+  std::optional<BalanceResult> balance_;
 };
 
 } // namespace mw
