@@ -18,6 +18,7 @@ const char* kUsage =
     "  mountwise design DEVICE -o DESIGN [--seed N] [--time-limit S] [--threads K] [--method M]\n"
     "                   [--no-incremental] [--chains N] [--stall S] [--from DESIGN] [--cpu-clock]\n"
     "                   [--plan-interval N] [--reproducible] [--quiet]\n"
+    "                   [--balance-moves N] [--balance-time S] [--no-balance]   (docs/balance.md)\n"
     "  mountwise check DEVICE DESIGN [--json] [--tol MM] [--tool-access warn|error|off] [--rattle]\n"
     "  mountwise plan DEVICE DESIGN -o DESIGN2     order and paths for a fixed layout\n"
     "  mountwise export DEVICE DESIGN --out DIR    printable STL of enclosure, mounts and lids\n"

@@ -1,5 +1,6 @@
 // `mountwise check DEVICE DESIGN [--json] [--tol MM]`: the same judgement as the GUI's red.
 #include "app/cli_args.h"
+#include "core/analysis/center_of_mass.h"
 #include "core/analysis/immobilization.h"
 #include "core/analysis/tool_access.h"
 #include "core/check/checker.h"
@@ -53,6 +54,8 @@ int cmdCheck(int argc, char** argv, int first) {
                            (p.canDrop ? "fall" : "rattle") + " (" + p.description + ")");
   }
   const bool valid = rep.valid() && !(toolMode == "error" && !warnings.empty());
+  const MassOptions massOpt;
+  const MassProperties mass = centerOfMass(*dev, *des, massOpt);
   if (a.has("--json")) {
     json::Value o = json::Value::object();
     o.set("valid", valid);
@@ -73,11 +76,33 @@ int cmdCheck(int argc, char** argv, int first) {
     for (const auto& m : warnings) w.push(json::Value(m));
     o.set("warnings", std::move(w));
     o.set("fill_ratio", rep.fillRatio);
+    json::Value m = json::Value::object();
+    m.set("position", vecToJson(mass.center));
+    m.set("mass_g", mass.mass);
+    m.set("parts_g", mass.partsMass);
+    m.set("screws_g", mass.fastenersMass);
+    m.set("mounts_g", mass.mountsMass);
+    m.set("enclosure_g", mass.enclosureMass);
+    json::Value est = json::Value::array();
+    for (int c : mass.estimated) est.push(json::Value(dev->components[size_t(c)].id));
+    m.set("estimated", std::move(est)); // parts without mass_g: body volume x estimate_density
+    m.set("estimate_density", massOpt.estimateDensity);
+    m.set("print_density", massOpt.printDensity);
+    o.set("center_of_mass", std::move(m));
+    if (dev->balance) {
+      json::Value b = json::Value::object();
+      b.set("target", vecToJson(dev->balance->target));
+      b.set("axes", vecToJson(dev->balance->axes));
+      b.set("weight", dev->balance->weight);
+      b.set("distance", *mass.balanceDistance);
+      o.set("balance", std::move(b));
+    }
     std::fputs(json::write(o, {0, 0}).c_str(), stdout);
   } else {
     for (const auto& i : rep.issues) std::printf("%s\n", i.message.c_str());
     for (const auto& m : warnings)
       std::printf("%s: %s\n", toolMode == "error" ? "error" : "warning", m.c_str());
+    std::printf("%s\n", massSummary(*dev, mass, massOpt).c_str());
     if (valid)
       std::printf("VALID: fill ratio %.3f (component boxes / inner volume)\n", rep.fillRatio);
     else

@@ -3,6 +3,7 @@
 // design so far was written with "valid": false; 2: bad input (or an impossible device), nothing
 // written.
 #include "app/cli_args.h"
+#include "core/analysis/center_of_mass.h"
 #include "core/check/checker.h"
 #include "core/io/device_io.h"
 #include "core/model/fit_check.h"
@@ -35,8 +36,8 @@ bool parseCount(const std::string& s, long lo, long hi, long& out) {
 int cmdDesign(int argc, char** argv, int first) {
   Args a(argc, argv, first,
          {"-o", "--seed", "--time-limit", "--threads", "--method", "--chains", "--stall", "--from",
-          "--plan-interval"},
-         {"--no-incremental", "--quiet", "--reproducible", "--cpu-clock"});
+          "--plan-interval", "--balance-moves", "--balance-time"},
+         {"--no-incremental", "--quiet", "--reproducible", "--cpu-clock", "--no-balance"});
   if (!a.error.empty()) return badInput(a.error);
   if (a.positional.size() != 1) return badInput("design needs one DEVICE\n" + std::string(kUsage));
   const std::string* out = a.get("-o");
@@ -76,6 +77,18 @@ int cmdDesign(int argc, char** argv, int first) {
       return badInput("--plan-interval: expected an integer from 0 (off) to 1000000");
     job.optimizer.planInterval = int(n);
   }
+  // The balance refiner runs after convergence when the device has a "balance" goal.
+  if (const auto* s = a.get("--balance-moves")) {
+    if (!parseCount(*s, 0, 100000000, n))
+      return badInput("--balance-moves: expected an integer from 0 (off) to 100000000");
+    job.balanceOptions.maxProposals = int(n);
+  }
+  if (const auto* s = a.get("--balance-time")) {
+    if (!parseNumber(*s, x) || !(x > 0))
+      return badInput("--balance-time: expected a positive number of seconds");
+    job.balanceOptions.timeBudget = x;
+  }
+  if (a.has("--no-balance") || job.balanceOptions.maxProposals == 0) job.balance = false;
   if (a.has("--no-incremental")) job.optimizer.incremental = false;
   job.cpuClock = a.has("--cpu-clock"); // benchmarks: seconds of CPU, not of a shared machine's wall
   const bool quiet = a.has("--quiet");
@@ -108,6 +121,8 @@ int cmdDesign(int argc, char** argv, int first) {
         for (int c : e.components) names += (names.empty() ? "" : ", ") + device->components[size_t(c)].id;
         std::fprintf(stderr, "%sstalled: %s; most cost in %s\n", tty ? "\n" : "", e.message.c_str(),
                      names.c_str());
+      } else if (e.kind == JobEventKind::Progress && !e.message.empty()) {
+        std::fprintf(stderr, "%s%s\n", tty ? "\n" : "", e.message.c_str());
       } else if (e.kind == JobEventKind::Progress && e.elapsed - lastLine >= (tty ? 0.1 : 1.0)) {
         lastLine = e.elapsed;
         std::fprintf(stderr, "%sstage %d/%d  best J %.4g  iterations %llu  %.1f s%s", tty ? "\r" : "",
@@ -117,6 +132,9 @@ int cmdDesign(int argc, char** argv, int first) {
     }
   }
   runner.wait();
+  for (const JobEvent& e : runner.drainEvents()) // the balance refiner's last word, if not seen yet
+    if (!quiet && e.kind == JobEventKind::Progress && !e.message.empty())
+      std::fprintf(stderr, "%s%s\n", tty ? "\n" : "", e.message.c_str());
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 
@@ -130,6 +148,10 @@ int cmdDesign(int argc, char** argv, int first) {
   design.stats.evaluations = runner.evaluations();
   design.stats.threads = job.threads;
   design.stats.method = searchMethodName(job.optimizer.method);
+  const MassProperties mass = centerOfMass(*device, design);
+  design.stats.centerOfMass = mass.center;
+  design.stats.massGrams = mass.mass;
+  design.stats.balanceDistance = mass.balanceDistance;
   Status w = writeDesignFile(*out, design, *device);
   if (!w) return badInput(w.message());
   if (!quiet) {
@@ -137,6 +159,7 @@ int cmdDesign(int argc, char** argv, int first) {
                  tty ? "\n" : "", report.valid() ? "valid design" : "no valid design", snap->elapsed,
                  (unsigned long long)design.stats.evaluations, snap->progress.planMovesFound,
                  snap->progress.planMoves, out->c_str());
+    std::fprintf(stderr, "%s\n", massSummary(*device, mass).c_str());
     if (!report.valid())
       for (size_t i = 0; i < report.issues.size() && i < 5; ++i)
         std::fprintf(stderr, "  %s\n", report.issues[i].message.c_str());
