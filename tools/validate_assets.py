@@ -38,6 +38,7 @@ CATEGORIES = {"board", "motor", "power", "sensor", "display", "input", "output",
 ROTATION_SETS = {"axis24", "z4", "none"}
 COMPONENT_KEYS = {"id", "boxes", "fasteners", "mount", "slide", "rotations", "lock"}
 METADATA_KEYS = {"name", "category", "source", "note"}
+EXTENSION_KEYS = {"mass_g"}  # grams (docs/balance.md); the format ignores it, the program reads it
 ENCLOSURE_KEYS = {"hull", "wall_thickness", "lids"}
 LID_COS = math.cos(math.radians(2.6))
 MAX_MAKER_FILL = 0.25
@@ -274,7 +275,7 @@ def parse_component(obj, where, probs, library):
         return None
     where = f"{where} '{cid}'"
     out["id"] = cid
-    allowed = COMPONENT_KEYS | METADATA_KEYS
+    allowed = COMPONENT_KEYS | METADATA_KEYS | EXTENSION_KEYS
     if library:
         report_unknown_keys(obj, allowed, where, probs,
                             f" (the program would silently drop it; allowed: {', '.join(sorted(allowed))})")
@@ -285,11 +286,17 @@ def parse_component(obj, where, probs, library):
             probs.add(where, f"'category' must be one of {', '.join(sorted(CATEGORIES))}")
         if "lock" in obj:
             probs.add(where, "library parts carry no 'lock' (locks belong to a device)")
+        if "mass_g" not in obj:
+            probs.add(where, "'mass_g' missing: library parts carry their datasheet mass in grams")
     else:
         for k in ("name", "category", "source", "note"):
             if k in obj and not isinstance(obj[k], str):
                 probs.add(where, f"'{k}' should be a string")
 
+    if "mass_g" in obj:
+        m = obj["mass_g"]
+        if isinstance(m, bool) or not isinstance(m, (int, float)) or not math.isfinite(m) or m <= 0:
+            probs.add(where, "'mass_g' must be a positive number of grams")
     boxes = obj.get("boxes")
     if not isinstance(boxes, list) or not boxes:
         probs.add(where, "'boxes' must be a non-empty array")
@@ -600,8 +607,8 @@ def fmt(v):
 
 def markdown_table(parts, raw):
     lines = ["| part | id | category | body (mm) | with ports (mm) | screws (hole span x by y, mm) | mount | "
-             "rotations | source |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "rotations | mass (g) | source |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     order = sorted(parts, key=lambda k: (raw[k]["category"], raw[k]["name"]))
     for k in order:
         c, r = parts[k], raw[k]
@@ -627,7 +634,7 @@ def markdown_table(parts, raw):
             mount += ", slide"
         src = r["source"].replace("|", "/")
         lines.append(f"| {r['name']} | `{k}` | {r['category']} | {body} | {size if ports else '-'} | {holes} | "
-                     f"{mount} | {c['rotations']} | {src} |")
+                     f"{mount} | {c['rotations']} | {fmt(r['mass_g']) if 'mass_g' in r else '-'} | {src} |")
     return "\n".join(lines)
 
 

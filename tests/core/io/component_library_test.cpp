@@ -79,6 +79,11 @@ TEST_CASE("every library component parses, with its metadata", "[library]") {
     REQUIRE(kCategories.count(c.category) == 1);
     REQUIRE(!c.source.empty());
     REQUIRE(c.bodyVolume() > 0.0);
+    // A datasheet mass (docs/components.md), and a plausible density for it: 0.3 to 4 g/cm^3 of
+    // body box (a board's box is mostly air; a gear motor is mostly metal).
+    REQUIRE(c.massGrams);
+    REQUIRE(*c.massGrams / (c.bodyVolume() * 1e-3) > 0.3);
+    REQUIRE(*c.massGrams / (c.bodyVolume() * 1e-3) < 4.0);
     REQUIRE(!c.lock.any());
     // Screws point down through their own part, and a screwed part has a mount for them.
     for (const auto& s : c.fasteners) {
