@@ -1,5 +1,7 @@
 #include "core/analysis/tool_access.h"
 
+#include "core/base/format.h"
+#include "core/check/blocking_rule.h"
 #include "core/geometry/signed_distance.h"
 #include "core/model/placed_geometry.h"
 
@@ -25,30 +27,32 @@ const char* toolAccessKindName(ToolAccessKind k) {
   return "?";
 }
 
-Polytope screwdriverSolid(const Vec3& head, const Vec3& dir, const ToolAccessOptions& opt) {
+double screwdriverRadius(double screwRadius) {
+  if (screwRadius <= 1.0 + 1e-9) return 1.5; // M1.6-M2: PH0
+  if (screwRadius <= 1.5 + 1e-9) return 2.5; // M2.5-M3: PH1
+  if (screwRadius <= 2.5 + 1e-9) return 3.0; // M3.5-M5: PH2
+  return 4.0;                                // M6 and up: PH3
+}
+
+double toolRadius(const ToolAccessOptions& opt, double screwRadius) {
+  return opt.radius > 0 ? opt.radius : screwdriverRadius(screwRadius);
+}
+
+Polytope screwdriverSolid(const Vec3& head, const Vec3& dir, double radius, const ToolAccessOptions& opt) {
+  MW_ASSERT(radius > 0, "screwdriver radius must be positive");
   const Vec3 d = dir.normalized();
   const Vec3 a = head - opt.standoff * d, b = a - opt.length * d;
   const int sides = std::max(3, opt.sides);
-  const double r = opt.radius / std::cos(kPi / sides);        // circumscribed
+  const double r = radius / std::cos(kPi / sides);            // circumscribed
   auto p = Polytope::fromPoints(prismPoints(b, a, r, sides)); // b to a runs along d: the ring basis is d's
   MW_ASSERT(p.isOk(), "screwdriver prism is degenerate");
   return std::move(p).value();
 }
 
-namespace {
-
-std::string mm(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f mm", v);
-  return buf;
-}
-
-} // namespace
-
 std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design& design,
                                              const ToolAccessOptions& opt) {
   std::vector<ToolAccessIssue> out;
-  if (!(opt.radius > 0) || !(opt.length > 0)) return out;
+  if (!(opt.radius >= 0) || !(opt.length > 0)) return out;
   const size_t n = device.components.size();
   const Enclosure& enc = device.enclosure;
   const double tol = opt.tolerance;
@@ -63,64 +67,60 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
     order.push_back(p.component);
   }
   auto id = [&](int c) { return device.components[size_t(c)].id; };
-  auto overlap = [&](const Shape& a, const Aabb& ab, const Shape& b, const Aabb& bb) {
-    if (ab.gap(bb) >= -tol || !overlapsBeyond(a, b, tol)) return 0.0;
-    return -signedDistance(a, b);
-  };
+  const ObstacleSet world(device, parts); // the blocking rule's obstacles (walls include keep-out walls)
 
   for (size_t i = 0; i < order.size(); ++i) {
     const int c = order[i];
     const PlacedComponent& P = parts[size_t(c)];
     for (size_t k = 0; k < P.fasteners.size(); ++k) {
       const PlacedFastener& f = P.fasteners[k];
-      const Polytope tool = screwdriverSolid(f.head, f.dir, opt);
+      const Polytope tool = screwdriverSolid(f.head, f.dir, toolRadius(opt, f.radius), opt);
       const Shape ts = Shape::makePolytope(tool);
       const Aabb tb = tool.bounds;
+      const Mover m = Mover::tool(c, int(k));
       const std::string who = "tool access: the screwdriver of " + id(c) + " screw " + std::to_string(k + 1);
       auto add = [&](ToolAccessKind kind, int other, double amount, const std::string& what) {
         out.push_back({c, int(k), kind, other, amount, who + " " + what});
       };
-      for (const auto& w : enc.walls()) {
-        double o = overlap(ts, tb, Shape::makePolytope(w.solid), w.solid.bounds);
-        if (o > 0) {
-          add(ToolAccessKind::Wall, -1, o,
-              "hits the wall of face " + std::to_string(w.face) + " by " + mm(o));
-          break;
+      bool wallSeen = false;
+      world.fixedBlockers(m, ts, tb, tol, [&](const Obstacle& o) {
+        const double d = -signedDistance(ts, o.shape);
+        if (o.kind == Obstacle::Kind::Wall) {
+          if (!wallSeen)
+            add(ToolAccessKind::Wall, -1, d, "hits " + wallName(enc, o.index) + " by " + formatMm(d));
+          wallSeen = true;
+        } else {
+          add(ToolAccessKind::Mount, o.owner, d, "hits the mount of " + id(o.owner) + " by " + formatMm(d));
         }
-      }
-      for (int o : order)
-        for (size_t q = 0; q < parts[size_t(o)].mount.pieces.size(); ++q) {
-          const auto& piece = parts[size_t(o)].mount.pieces[q];
-          double d = overlap(ts, tb, parts[size_t(o)].mountShape(q), piece.solid.bounds);
-          if (d > 0) add(ToolAccessKind::Mount, o, d, "hits the mount of " + id(o) + " by " + mm(d));
-        }
+        return true;
+      });
       // Components present: the earlier ones and the screw's own; screws already in.
       for (size_t j = 0; j <= i; ++j) {
         const int b = order[j];
-        const PlacedComponent& B = parts[size_t(b)];
         double worst = 0;
-        for (size_t q = 0; q < B.boxes.size(); ++q) {
-          // A screw whose head starts inside a box of its own part goes through that box by design:
-          // the box is an envelope (a board with its headers), and the real part is open above its
-          // mounting hole. Only the part's other boxes can be in the tool's way.
-          const Aabb& box = B.boxes[q];
-          if (b == c && ((f.head - box.lo).array() >= -tol).all() &&
-              ((box.hi - f.head).array() >= -tol).all())
-            continue;
-          worst = std::max(worst, overlap(ts, tb, B.boxShape(q), box));
-        }
+        std::vector<std::pair<int, double>> screws;
+        world.partBlockers(m, ts, tb, tol, b, [&](const Obstacle& o) {
+          if (o.kind == Obstacle::Kind::Box) {
+            // A screw whose head starts inside a box of its own part goes through that box by design:
+            // the box is an envelope (a board with its headers), and the real part is open above its
+            // mounting hole. Only the part's other boxes can be in the tool's way.
+            const Aabb& box = o.bounds;
+            if (b == c && ((f.head - box.lo).array() >= -tol).all() &&
+                ((box.hi - f.head).array() >= -tol).all())
+              return true;
+            worst = std::max(worst, -signedDistance(ts, o.shape));
+          } else {
+            screws.push_back({o.index, -signedDistance(ts, o.shape)});
+          }
+          return true;
+        });
         if (worst > 0)
           add(ToolAccessKind::Part, b, worst,
-              (b == c ? "hits its own part by " : "hits " + id(b) + " by ") + mm(worst));
-        const size_t nf = b == c ? k : B.fasteners.size();
-        for (size_t q = 0; q < nf; ++q) {
-          const Shape& fs = B.fasteners[q].capsule;
-          double d = overlap(ts, tb, fs, fs.bounds());
-          if (d > 0)
-            add(ToolAccessKind::Screw, b, d,
-                "hits " + (b == c ? std::string("its screw ") : id(b) + " screw ") + std::to_string(q + 1) +
-                    " by " + mm(d));
-        }
+              (b == c ? "hits its own part by " : "hits " + id(b) + " by ") + formatMm(worst));
+        for (const auto& [q, d] : screws)
+          add(ToolAccessKind::Screw, b, d,
+              "hits " + (b == c ? std::string("its screw ") : id(b) + " screw ") + std::to_string(q + 1) +
+                  " by " + formatMm(d));
       }
       if (opt.requireReachOutside) {
         const Vec3 end = f.head - (opt.standoff + opt.length) * f.dir.normalized();

@@ -29,6 +29,13 @@ expect() {
 expect "check valid example" 0 "^VALID" -- "$MOUNTWISE" check "$A/example-n8.device.json" "$A/example-n8.design.json"
 expect "check --json" 0 '"valid": true' -- "$MOUNTWISE" check "$A/example-n8.device.json" "$A/example-n8.design.json" --json
 
+# The stored design of the distance meter (library parts, access on their ports): valid, and no
+# part warns (tool access).
+expect "check stored distance meter" 0 "^VALID" -- "$MOUNTWISE" check "$A/example.device.json" "$A/example.design.json"
+if "$MOUNTWISE" check "$A/example.device.json" "$A/example.design.json" | grep -q "^warning"; then
+  echo "FAIL stored distance meter: check warns"; fails=$((fails + 1))
+else pass=$((pass + 1)); fi
+
 # An invalid design: the first placement moved onto the second.
 "${MW_PYTHON:-python3}" - "$A/example-n8.design.json" "$T/nudged.json" <<'PY'
 import json, sys
@@ -101,6 +108,31 @@ expect "import needs -o" 2 "needs -o" -- "$MOUNTWISE" import "$MESHES/box.stl"
 expect "import needs a mesh" 2 "needs one MESH" -- "$MOUNTWISE" import -o "$T/x.json"
 [ ! -e "$T/x.json" ] && pass=$((pass + 1)) || { echo "FAIL import: bad input wrote a device"; fails=$((fails + 1)); }
 
+# Access (spec rule 6) and keep-outs: the spec's examples are valid; broken copies say why, in a maker's words.
+expect "check access example" 0 "^VALID" -- "$MOUNTWISE" check "$A/access-port.device.json" "$A/access-port.design.json"
+expect "check keep-out example" 0 "^VALID" -- "$MOUNTWISE" check "$A/keepout-l.device.json" "$A/keepout-l.design.json"
+"${MW_PYTHON:-python3}" - "$A" "$T" <<'PY'
+import json, sys
+a, t = sys.argv[1], sys.argv[2]
+d = json.load(open(a + "/access-port.design.json"))
+b = next(p for p in d["placements"] if p["id"] == "b")
+b["rotation"] = [[-1, 0, 0], [0, -1, 0], [0, 0, 1]]   # the port turned to face the other part
+json.dump(d, open(t + "/buried.json", "w"))
+d = json.load(open(a + "/keepout-l.design.json"))
+b = next(p for p in d["placements"] if p["id"] == "b")
+b["position"][1] += 20
+b["path"] = [[q[0], q[1] + 20, q[2]] for q in b["path"]]
+json.dump(d, open(t + "/inwall.json", "w"))
+PY
+expect "check buried port" 1 "access: b: port box 1 is 64.0 mm inside the wall \(it may be 4\)" -- \
+  "$MOUNTWISE" check "$A/access-port.device.json" "$T/buried.json"
+expect "check blocked port" 1 "access: b: port box 1's access path is blocked by a" -- \
+  "$MOUNTWISE" check "$A/access-port.device.json" "$T/buried.json"
+expect "check --json access" 1 '"kind": "access", "component": "b", "other": null' -- \
+  "$MOUNTWISE" check "$A/access-port.device.json" "$T/buried.json" --json
+expect "check part in keep-out wall" 1 "keep-out: b \(box 0\) enters keep-out 0's wall" -- \
+  "$MOUNTWISE" check "$A/keepout-l.device.json" "$T/inwall.json"
+
 # Agreement with the shared checker where it exists.
 V="${MW_SHARED_DIR:-}/tools/verify_design.py"
 PY="${MW_PYTHON:-}"
@@ -111,8 +143,15 @@ if [ -f "$V" ] && [ -n "$PY" ]; then
   done
   "$PY" "$V" "$A/example-n8.device.json" "$T/nudged.json" >/dev/null 2>&1; want=$?
   expect "shared agrees on nudged" "$want" "" -- "$MOUNTWISE" check "$A/example-n8.device.json" "$T/nudged.json"
+  for f in buried inwall; do
+    dev=$([ $f = buried ] && echo access-port || echo keepout-l)
+    "$PY" "$V" "$A/$dev.device.json" "$T/$f.json" >/dev/null 2>&1; want=$?
+    expect "shared agrees on $f" "$want" "" -- "$MOUNTWISE" check "$A/$dev.device.json" "$T/$f.json"
+  done
   expect "shared accepts the designed example" 0 "VALID" -- "$PY" "$V" "$A/example-n8.device.json" "$T/d1.json"
   expect "shared accepts the 2-thread chirpy" 0 "VALID" -- "$PY" "$V" "$A/chirpy.json" "$T/t1.json"
+  # Rule 6 (access) included: the stored distance-meter design is one a maker can use.
+  expect "shared accepts the stored distance meter" 0 "^VALID" -- "$PY" "$V" "$A/example.device.json" "$A/example.design.json"
 else
   echo "SKIP shared-checker agreement: $V not found or no Python with numpy"
 fi
