@@ -1,5 +1,6 @@
 #include "ui/scene/scene_builder.h"
 
+#include "core/analysis/center_of_mass.h"
 #include "core/model/placed_geometry.h"
 #include "core/model/rotation.h"
 #include "ui/scene/part_icon.h"
@@ -53,6 +54,34 @@ Result<SceneItem> itemOfShape(const Shape& s, const glm::vec4& color) {
     return SceneItem::hullOf(s.poly->vertices, color);
   }
   return Status::badInput("unknown shape");
+}
+
+// Marker items: not pickable, owned by no part (the animation and the highlights leave them be).
+SceneItem markerBall(const Vec3& at, float radius, const glm::vec4& color) {
+  // A capsule needs a segment: a short vertical one makes a ball.
+  SceneItem it = SceneItem::capsule(toGlm(at - Vec3(0, 0, 0.25 * radius)),
+                                    toGlm(at + Vec3(0, 0, 0.25 * radius)), radius, color);
+  it.pickable = false;
+  return it;
+}
+
+// The centre of mass of the placed parts, screws, mounts and shell, with a plumb line to the inner
+// floor below it (whether it stands over the support is what a maker reads), and the goal.
+void addCenterOfMass(const Device& device, const Design& design, Scene& scene) {
+  const MassProperties m = centerOfMass(device, design);
+  if (m.mass <= 0) return;
+  double floor = m.center.z();
+  for (const auto& v : device.enclosure.inner().vertices) floor = std::min(floor, v.z());
+  const double size = 3.0; // mm: a ball the size of a screw head, seen through the glass
+  scene.items.push_back(markerBall(m.center, float(size), centerOfMassColor()));
+  if (m.center.z() - floor > size) {
+    SceneItem line = SceneItem::capsule(toGlm(m.center), toGlm(Vec3(m.center.x(), m.center.y(), floor)),
+                                        float(0.2 * size), centerOfMassColor());
+    line.pickable = false;
+    scene.items.push_back(std::move(line));
+  }
+  if (device.balance)
+    scene.items.push_back(markerBall(device.balance->target, float(0.7 * size), balanceGoalColor()));
 }
 
 // One Sweep item per swept shape the report names, with what it runs into.
@@ -123,6 +152,8 @@ glm::vec4 mountColor() { return {0.86f, 0.80f, 0.66f, 1.0f}; }
 glm::vec4 enclosureColor() { return {0.62f, 0.78f, 0.92f, 0.22f}; }
 glm::vec4 printColor() { return {0.93f, 0.90f, 0.84f, 1.0f}; }
 glm::vec4 sweepColor() { return {0.95f, 0.16f, 0.12f, 0.26f}; }
+glm::vec4 centerOfMassColor() { return {0.88f, 0.18f, 0.82f, 1.0f}; }
+glm::vec4 balanceGoalColor() { return {0.20f, 0.78f, 0.36f, 1.0f}; }
 
 void addExportPreview(const Device& device, const std::vector<PreviewBody>& bodies, bool showParts,
                       Scene& scene) {
@@ -223,6 +254,7 @@ void buildScene(const Device& device, const Design& design, Scene& scene, const 
     }
   }
   if (opt.report) addCollidingSweeps(device, design, *opt.report, scene);
+  if (opt.centerOfMass && !design.placements.empty()) addCenterOfMass(device, design, scene);
 }
 
 void showCollidingSweeps(Scene& scene, const std::vector<int>& components) {

@@ -15,6 +15,9 @@ namespace mw::ui {
 struct SceneBuildOptions {
   bool paths = true;
   bool enclosure = true;
+  // The design's centre of mass (core/analysis/center_of_mass.h) as a marker: a ball with a plumb
+  // line down to the floor, and the device's balance goal, when it has one, as a smaller ball.
+  bool centerOfMass = true;
   // The check of this very design, or null. Each blocked insertion it reports (an Insertion issue
   // with its segment and box, a Fastener issue with its screw) adds the swept volume the checker
   // tested as a hidden ItemRole::Sweep item, one per sweep with every blocker it runs into;
@@ -28,8 +31,10 @@ glm::vec4 portColor();
 glm::vec4 fastenerColor();
 glm::vec4 mountColor();
 glm::vec4 enclosureColor();
-glm::vec4 printColor(); // the exported bodies: a PLA-like warm white
-glm::vec4 sweepColor(); // a colliding swept volume: translucent red
+glm::vec4 printColor();        // the exported bodies: a PLA-like warm white
+glm::vec4 sweepColor();        // a colliding swept volume: translucent red
+glm::vec4 centerOfMassColor(); // the centre-of-mass marker: magenta, unlike any part
+glm::vec4 balanceGoalColor();  // the balance goal's marker: green
 
 // The export preview: the exported bodies replace the glass enclosure (and, unless `showParts`,
 // the components, their screws and mounts: the mounts are part of the printed enclosure). Lids

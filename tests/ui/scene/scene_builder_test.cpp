@@ -2,6 +2,7 @@
 // insertions (the ones the checker tested).
 #include "tests/ui/ui_fixtures.h"
 
+#include "core/analysis/center_of_mass.h"
 #include "core/check/checker.h"
 #include "core/io/device_io.h"
 #include "tests/core/model_fixtures.h"
@@ -223,4 +224,45 @@ TEST_CASE("a blocked screw shows its insertion sweep, the capsule the checker te
   showCollidingSweeps(sc, {});
   CHECK_FALSE(sw->visible);
   CHECK(highlightIn(1) == Highlight::Infeasible);
+}
+
+TEST_CASE("the scene marks the centre of mass (with a plumb line) and the balance goal") {
+  Device dev = test::assetDevice("example-n8.device.json");
+  const Design design = test::assetDesign("example-n8.design.json", dev);
+  auto magenta = [](const SceneItem& it) { return it.color == centerOfMassColor(); };
+  auto green = [](const SceneItem& it) { return it.color == balanceGoalColor(); };
+  Scene sc;
+  buildScene(dev, design, sc);
+  const MassProperties m = centerOfMass(dev, design);
+  std::vector<const SceneItem*> marks;
+  for (const auto& it : sc.items)
+    if (magenta(it)) marks.push_back(&it);
+  REQUIRE(marks.size() == 2); // the ball and its plumb line
+  for (const SceneItem* it : marks) {
+    CHECK(it->shape == ItemShape::Capsule);
+    CHECK_FALSE(it->pickable);
+    CHECK(it->owner == -1);
+  }
+  // The ball is centred on the centre of mass; the line runs from it straight down.
+  CHECK(glm::distance(0.5f * (marks[0]->a + marks[0]->b), toGlm(m.center)) < 1e-3f);
+  CHECK(glm::distance(marks[1]->a, toGlm(m.center)) < 1e-3f);
+  CHECK(marks[1]->b.x == Approx(m.center.x()));
+  CHECK(marks[1]->b.y == Approx(m.center.y()));
+  CHECK(marks[1]->b.z < marks[1]->a.z);
+  CHECK(std::none_of(sc.items.begin(), sc.items.end(), green)); // no goal in this device
+
+  BalanceGoal goal;
+  goal.target = Vec3(1, 2, 3);
+  dev.balance = goal;
+  buildScene(dev, design, sc);
+  auto g = std::find_if(sc.items.begin(), sc.items.end(), green);
+  REQUIRE(g != sc.items.end());
+  CHECK(glm::distance(0.5f * (g->a + g->b), glm::vec3(1, 2, 3)) < 1e-4f);
+
+  SceneBuildOptions off;
+  off.centerOfMass = false;
+  buildScene(dev, design, sc, off);
+  CHECK(std::none_of(sc.items.begin(), sc.items.end(), magenta));
+  buildScene(dev, Design(), sc); // nothing placed: no marker
+  CHECK(std::none_of(sc.items.begin(), sc.items.end(), magenta));
 }
