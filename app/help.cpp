@@ -44,8 +44,9 @@ Places the device's parts, orders them and finds straight insertion paths.
   --from DESIGN           start from this design instead of the initial layout
   --plan-interval N       run the assembly planner every N iterations (default 200; 0: off)
   --block-iterations N    iterations each chain runs between swaps (default 16; threads meet once a block)
-  --balance-moves N       centre-of-mass refiner proposals when the device has a balance goal (0: off)
-  --balance-time S        the refiner's time budget in seconds
+  --balance-moves N       centre-of-mass refiner proposals when the device has a balance goal
+                          (default 1500; 0: off)
+  --balance-time S        the refiner's time budget in seconds (default 30)
   --no-balance            skip the centre-of-mass refiner (docs/balance.md)
   --no-incremental        place all parts at once (not largest first)
   --reproducible          write "seconds": 0 so that reruns are byte-identical
