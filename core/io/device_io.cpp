@@ -323,10 +323,6 @@ Result<Component> parseComponent(const json::Value& v, const std::string& path) 
   if (const auto* n = v.find("name"); n && n->isString()) c.name = n->asString();
   if (const auto* n = v.find("category"); n && n->isString()) c.category = n->asString();
   if (const auto* n = v.find("source"); n && n->isString()) c.source = n->asString();
-  // Like the names, metadata the format does not know: kept when it makes sense, else ignored.
-  if (const auto* m = v.find("mass_g");
-      m && m->isNumber() && std::isfinite(m->asNumber()) && m->asNumber() > 0)
-    c.massGrams = m->asNumber();
   return c;
 }
 
@@ -440,7 +436,6 @@ json::Value componentToJson(const Component& c) {
     if (c.lock.rotation) lo.set("rotation", matToJson(axisRotation(*c.lock.rotation).matrix()));
     o.set("lock", std::move(lo));
   }
-  if (c.massGrams) o.set("mass_g", *c.massGrams);
   return o;
 }
 

@@ -71,8 +71,6 @@ struct Component {
   std::string name;     // "Arduino Uno R3"
   std::string category; // "board", "motor", ...
   std::string source;   // where the dimensions come from (datasheet, reference layout)
-  // "mass_g" (grams), an extension key like the names: kept when it is a positive number.
-  std::optional<double> massGrams;
 
   // Sum of body-box volumes (the fill-ratio numerator of the checker).
   double bodyVolume() const;

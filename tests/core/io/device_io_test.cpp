@@ -142,7 +142,7 @@ TEST_CASE("a fastener that only touches a box, or passes through it, is fine", "
   CHECK(through.components[0].fasteners.size() == 2);
 }
 
-TEST_CASE("mass_g is kept when it is a positive number and ignored otherwise", "[device_io]") {
+TEST_CASE("mass_g is kept and round-trips", "[device_io]") {
   Device d = deviceFromJson(variant("\"id\": \"board\",", "\"id\": \"board\", \"mass_g\": 25.5,"));
   REQUIRE(d.components[0].massGrams);
   CHECK(*d.components[0].massGrams == 25.5);
@@ -150,12 +150,8 @@ TEST_CASE("mass_g is kept when it is a positive number and ignored otherwise", "
   Device again = deviceFromJson(json::write(deviceToJson(d)));
   REQUIRE(again.components[0].massGrams);
   CHECK(*again.components[0].massGrams == 25.5);
-  // An extension key the format does not know: a bad value is not an error, it is dropped.
-  for (const char* bad : {"-3", "0", "\"heavy\""}) {
-    Device b = deviceFromJson(
-        variant("\"id\": \"board\",", std::string("\"id\": \"board\", \"mass_g\": ") + bad + ","));
-    CHECK(!b.components[0].massGrams);
-  }
+  // A bad mass_g is bad input naming the field, not silently dropped (a wrong centre of mass):
+  // tests/core/model/balance_goal_test.cpp.
 }
 
 TEST_CASE("access, box names and keep-outs are read and round-trip", "[device_io][access][keepout]") {
