@@ -1,6 +1,9 @@
-// `mountwise check DEVICE DESIGN [--json] [--tol MM]`: the same judgement as the GUI's red.
+// `mountwise check DEVICE DESIGN [--json] [--tol MM] [--strict]`: the same judgement as the GUI's
+// red. Plain `check` is exactly the shared spec (rules 1-6); --strict is the maker-ready test
+// (core/analysis/maker_ready.h): spec-valid, nothing rattles or falls, every screw can be driven.
 #include "app/cli_args.h"
 #include "core/analysis/immobilization.h"
+#include "core/analysis/maker_ready.h"
 #include "core/analysis/tool_access.h"
 #include "core/check/checker.h"
 #include "core/io/device_io.h"
@@ -12,7 +15,7 @@ namespace mw::app {
 
 int cmdCheck(int argc, char** argv, int first) {
   Args a(argc, argv, first, {"--tol", "--tool-access", "--tool-radius", "--tool-length"},
-         {"--json", "--rattle"});
+         {"--json", "--rattle", "--strict"});
   if (!a.error.empty()) return badInput(a.error);
   if (a.positional.size() != 2) return badInput("check needs DEVICE and DESIGN\n" + std::string(kUsage));
   auto dev = loadDeviceForCommand(a.positional[0]);
@@ -39,12 +42,23 @@ int cmdCheck(int argc, char** argv, int first) {
     if (!parseNumber(*t, x) || !(x > 0)) return badInput("--tool-length: expected a positive number of mm");
     toolOpt.length = x;
   }
-  CheckReport rep = checkDesign(*dev, *des, opt);
+  const bool strict = a.has("--strict");
+  if (strict && a.get("--tool-access") && toolMode != "error")
+    return badInput("--tool-access: --strict requires tool access, it cannot be '" + toolMode + "'");
+  MakerReadyOptions mopt;
+  mopt.check = opt;
+  mopt.tool = toolOpt;
+  MakerReadyReport maker;
+  if (strict) maker = checkMakerReady(*dev, *des, mopt);
+  CheckReport rep = strict ? maker.spec : checkDesign(*dev, *des, opt);
   std::vector<std::string> warnings;
-  if (toolMode != "off")
+  if (strict) {
+    warnings = maker.warnings(*dev);
+  } else if (toolMode != "off") {
     for (const auto& t : checkToolAccess(*dev, *des, toolOpt)) warnings.push_back(t.message);
+  }
   // Immobilization (lids closed: can a part rattle or fall?) on request; it needs a valid layout.
-  if (a.has("--rattle") && rep.valid()) {
+  if (!strict && a.has("--rattle") && rep.valid()) {
     ImmobilizationReport imm = analyzeImmobilization(*dev, *des);
     if (!imm.available) warnings.push_back("immobilization: not run (" + imm.message + ")");
     for (const auto& p : imm.parts)
@@ -52,7 +66,7 @@ int cmdCheck(int argc, char** argv, int first) {
         warnings.push_back("immobilization: " + dev->components[size_t(p.component)].id + " can " +
                            (p.canDrop ? "fall" : "rattle") + " (" + p.description + ")");
   }
-  const bool valid = rep.valid() && !(toolMode == "error" && !warnings.empty());
+  const bool valid = strict ? maker.makerReady() : rep.valid() && !(toolMode == "error" && !warnings.empty());
   if (a.has("--json")) {
     json::Value o = json::Value::object();
     o.set("valid", valid);
@@ -74,12 +88,38 @@ int cmdCheck(int argc, char** argv, int first) {
     for (const auto& m : warnings) w.push(json::Value(m));
     o.set("warnings", std::move(w));
     o.set("fill_ratio", rep.fillRatio);
+    if (strict) {
+      o.set("spec_valid", rep.valid());
+      o.set("maker_ready", maker.makerReady());
+      json::Value failed = json::Value::array();
+      for (MakerRequirement r : maker.failed()) failed.push(json::Value(makerRequirementName(r)));
+      o.set("failed", std::move(failed));
+      json::Value counts = json::Value::object();
+      counts.set("violations", double(rep.issues.size()));
+      // -1: not judged (the layout is not spec-valid, or no LP backend for immobilization).
+      const bool immRan = maker.analysesRun && maker.immobilization.available;
+      counts.set("loose", immRan ? double(maker.loose.size()) : -1.0);
+      counts.set("falling", immRan ? double(maker.dropping) : -1.0);
+      counts.set("tool_access", maker.analysesRun ? double(maker.tool.size()) : -1.0);
+      o.set("counts", std::move(counts));
+    }
     std::fputs(json::write(o, {0, 0}).c_str(), stdout);
   } else {
     for (const auto& i : rep.issues) std::printf("%s\n", i.message.c_str());
     for (const auto& m : warnings)
-      std::printf("%s: %s\n", toolMode == "error" ? "error" : "warning", m.c_str());
-    if (valid)
+      std::printf("%s: %s\n", strict || toolMode == "error" ? "error" : "warning", m.c_str());
+    if (strict) {
+      std::string failed;
+      for (MakerRequirement r : maker.failed())
+        failed += (failed.empty() ? "" : ", ") + std::string(makerRequirementName(r));
+      if (valid)
+        std::printf(
+            "MAKER-READY: fill ratio %.3f; spec-valid, nothing rattles or falls, every screw can be driven\n",
+            rep.fillRatio);
+      else
+        std::printf("NOT MAKER-READY (%s): %zu violation(s), %zu loose part(s), %zu tool access problem(s)\n",
+                    failed.c_str(), rep.issues.size(), maker.loose.size(), maker.tool.size());
+    } else if (valid)
       std::printf("VALID: fill ratio %.3f (component boxes / inner volume)\n", rep.fillRatio);
     else
       std::printf("INVALID: %zu violation(s)\n", rep.issues.size() + (rep.valid() ? warnings.size() : 0));

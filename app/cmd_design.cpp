@@ -1,8 +1,10 @@
 // `mountwise design DEVICE -o DESIGN [--seed N] [--time-limit S] [--threads K] [--method M] ...`
 // Exit 0: a valid design was written; 3: the time limit (or Ctrl-C) ended the search and the best
 // design so far was written with "valid": false; 2: bad input (or an impossible device), nothing
-// written.
+// written. With --strict the search goes on past validity until the design is maker-ready
+// (core/analysis/maker_ready.h) or its budget ends; the file's stats say "maker_ready" and what failed.
 #include "app/cli_args.h"
+#include "core/analysis/maker_ready.h"
 #include "core/check/checker.h"
 #include "core/io/device_io.h"
 #include "core/model/fit_check.h"
@@ -36,7 +38,7 @@ int cmdDesign(int argc, char** argv, int first) {
   Args a(argc, argv, first,
          {"-o", "--seed", "--time-limit", "--threads", "--method", "--chains", "--stall", "--from",
           "--plan-interval"},
-         {"--no-incremental", "--quiet", "--reproducible", "--cpu-clock"});
+         {"--no-incremental", "--quiet", "--reproducible", "--cpu-clock", "--strict"});
   if (!a.error.empty()) return badInput(a.error);
   if (a.positional.size() != 1) return badInput("design needs one DEVICE\n" + std::string(kUsage));
   const std::string* out = a.get("-o");
@@ -77,6 +79,10 @@ int cmdDesign(int argc, char** argv, int first) {
     job.optimizer.planInterval = int(n);
   }
   if (a.has("--no-incremental")) job.optimizer.incremental = false;
+  // --strict: maker-ready (nothing rattles or falls, every screw drivable) is the final stage's
+  // acceptance test; the exit code still follows the spec's validity (0: a valid design).
+  const bool strict = a.has("--strict");
+  job.makerReady = strict;
   job.cpuClock = a.has("--cpu-clock"); // benchmarks: seconds of CPU, not of a shared machine's wall
   const bool quiet = a.has("--quiet");
   const bool reproducible = a.has("--reproducible");
@@ -124,6 +130,17 @@ int cmdDesign(int argc, char** argv, int first) {
   Design design = realizeDesign(*device, runner.result(), job.optimizer.cost.mount, job.optimizer.cost.path);
   CheckReport report = checkDesign(*device, design);
   design.stats.valid = report.valid();
+  std::vector<std::string> makerProblems;
+  if (strict && report.valid()) {
+    const MakerReadyReport maker = checkMakerReady(*device, design);
+    makerProblems = maker.warnings(*device);
+    design.stats.makerReady = maker.makerReady();
+    for (const auto& m : makerProblems)
+      design.stats.makerFailed += (design.stats.makerFailed.empty() ? "" : "; ") + m;
+  } else if (strict) {
+    design.stats.makerReady = false;
+    design.stats.makerFailed = "spec: the design is not valid";
+  }
   design.stats.seconds = reproducible ? 0.0 : std::round(snap->elapsed * 1000) / 1000; // ms is plenty
   design.stats.cost = snap->progress.bestCost;
   design.stats.seed = job.optimizer.seed;
@@ -140,6 +157,16 @@ int cmdDesign(int argc, char** argv, int first) {
     if (!report.valid())
       for (size_t i = 0; i < report.issues.size() && i < 5; ++i)
         std::fprintf(stderr, "  %s\n", report.issues[i].message.c_str());
+    if (strict && report.valid()) {
+      const MakerOutcome mo = runner.makerOutcome();
+      if (*design.stats.makerReady)
+        std::fprintf(stderr, "maker-ready design (%d acceptance round(s), %d local move(s))\n", mo.rounds,
+                     mo.localMoves);
+      else
+        std::fprintf(stderr, "spec-valid but NOT maker-ready after %d acceptance round(s):\n", mo.rounds);
+      for (size_t i = 0; i < makerProblems.size() && i < 8; ++i)
+        std::fprintf(stderr, "  %s\n", makerProblems[i].c_str());
+    }
   }
   if (report.valid()) return kExitValid;
   return kExitTimeLimit;

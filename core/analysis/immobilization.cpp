@@ -2,6 +2,7 @@
 
 #include "core/analysis/lp_solver.h"
 #include "core/geometry/signed_distance.h"
+#include "core/model/panel_seat.h"
 #include "core/model/placed_geometry.h"
 
 #include <Eigen/QR>
@@ -346,6 +347,58 @@ std::vector<char> addFastenerRows(TwistProgram& P, const Layout& L, const Immobi
   return screwedFast;
 }
 
+// A clip grips its part: among the part's own mount pieces touching its box bounds, two lie on
+// opposite sides along one axis (the cheeks) and one on a side of another axis (the cradle). Judged
+// from the geometry, so that a design read from a file is judged like a freshly built one.
+bool clipGrips(const PlacedComponent& part, double tol) {
+  Aabb B; // the body, as the builder sizes the clip
+  for (size_t i = 0; i < part.boxes.size(); ++i)
+    if (!part.isPort[i]) B.extend(part.boxes[i]);
+  int sides = 0; // bit 2a: -a side, bit 2a+1: +a side
+  for (const auto& piece : part.mount.pieces) {
+    const Aabb& Pb = piece.solid.bounds;
+    if (Pb.gap(B) > tol) continue;
+    for (int a = 0; a < 3; ++a) {
+      const int b1 = (a + 1) % 3, b2 = (a + 2) % 3; // the piece must face the part across axis a
+      if (Pb.lo[b1] >= B.hi[b1] || Pb.hi[b1] <= B.lo[b1] || Pb.lo[b2] >= B.hi[b2] || Pb.hi[b2] <= B.lo[b2])
+        continue;
+      if (Pb.lo[a] >= B.hi[a] - tol) sides |= 1 << (2 * a + 1);
+      if (Pb.hi[a] <= B.lo[a] + tol) sides |= 1 << (2 * a);
+    }
+  }
+  for (int a = 0; a < 3; ++a) {
+    if ((sides >> (2 * a) & 3) != 3) continue;
+    for (int b = 0; b < 3; ++b)
+      if (b != a && (sides >> (2 * b) & 3)) return true;
+  }
+  return false;
+}
+
+// Holdings other than screws (core/model/component.h): a seated panel part is clamped to its wall
+// by the nut, a part in a sound clip is gripped by its cheeks and held on the cradle by their snap
+// lips. Either fixes the part: its variables are pinned like a screwed part's.
+void addHoldingPins(const Device& device, TwistProgram& P, const Layout& L, const ImmobilizationOptions& opt,
+                    std::vector<PartMobility>& parts, std::vector<char>& fixed) {
+  if (!opt.holdingsBind) return;
+  for (size_t c = 0; c < L.parts.size(); ++c) {
+    if (!L.placed[c] || fixed[c]) continue;
+    const Holding h = device.components[c].effectiveHolding();
+    if (h == Holding::Panel) {
+      const PanelSeat seat = panelSeat(device, L.parts[c]);
+      if (!seat.seated) continue;
+      parts[c].heldBy = "its panel nut in face " + std::to_string(seat.face);
+    } else if (h == Holding::Clip) {
+      if (!clipGrips(L.parts[c], opt.contactTolerance)) continue;
+      parts[c].heldBy = "its printed clip";
+    } else {
+      continue;
+    }
+    fixed[c] = 1;
+    for (int k = 0; k < 6; ++k)
+      P.lp.colLower[size_t(P.slot[c] + k)] = P.lp.colUpper[size_t(P.slot[c] + k)] = 0.0;
+  }
+}
+
 // [B; E] restricted to the free variables has full column rank: no motion keeps every contact
 // and every bond exactly (thesis §3.5, the rank test after a zero separation).
 bool fullColumnRank(const LinearProgram& lp) {
@@ -451,7 +504,9 @@ void describeParts(const TwistProgram& P, LpSolver& solver, const Layout& L, dou
                               : std::string());
       if (pm.canDrop) pm.description += "; can drop under gravity";
     } else {
-      pm.description = pm.bindingFasteners ? "held (screwed to its mount)" : "held by its contacts";
+      pm.description = !pm.heldBy.empty()    ? "held by " + pm.heldBy
+                       : pm.bindingFasteners ? "held (screwed to its mount)"
+                                             : "held by its contacts";
     }
     rep.parts.push_back(pm);
   }
@@ -475,7 +530,8 @@ ImmobilizationReport analyzeImmobilization(const Device& device, const Design& d
   for (size_t c = 0; c < parts.size(); ++c) parts[c].component = int(c);
   TwistProgram P = twistVariables(device, L);
   addContactRows(P, rep.contacts, parts);
-  const std::vector<char> screwedFast = addFastenerRows(P, L, opt, parts);
+  std::vector<char> screwedFast = addFastenerRows(P, L, opt, parts);
+  addHoldingPins(device, P, L, opt, parts, screwedFast);
   rep.variables = P.lp.variableCount();
   rep.constraints = P.lp.rowCount();
 

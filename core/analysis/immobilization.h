@@ -37,6 +37,7 @@ struct ImmobilizationOptions {
   double contactTolerance = 0.1; // gap (mm) up to which two surfaces count as touching
   bool fastenersBind = true;     // false: judge the parts as if unscrewed (what would rattle)
   bool screwClampsRotation = true;
+  bool holdingsBind = true;   // a seated panel part and a part in a sound clip are fixed (component.h)
   double tipTolerance = 0.05; // a fastener tip this close to its mount counts as in it
   // A per-part program's optimum above this (LP units: twists are scaled to |v| <= 1) is a motion;
   // well above the solver's 1e-7 feasibility tolerance. The global separation test and the marking
@@ -50,6 +51,7 @@ struct PartMobility {
   bool canDrop = false; // ... with a downward (-z, gravity) translation
   int contacts = 0;     // contact samples on it
   int bindingFasteners = 0;
+  std::string heldBy;              // a holding that fixes it: "its panel nut in face 3", "its printed clip"
   Vec3 translation = Vec3::Zero(); // one free motion: velocity of the part's centre (mm per unit)
   Vec3 rotation = Vec3::Zero();    // and its angular velocity (rad per unit)
   std::string description;         // "free to translate along (0, 0, 1)", "held"

@@ -349,7 +349,9 @@ void addMountPieces(const ExportContext& x, const Design& design, BodyPlan& encl
       Halfspaces h = planesOf(pieces[k].solid);
       for (auto& d : h.d) d += kFuseOverlap;
       h.add(x.hullH);
-      std::string what = "mount of " + quoted(x.device, int(c)) + " piece " + std::to_string(k + 1);
+      // A clip's pieces (a cradle and two cheeks, Holding::Clip) print like any mount piece.
+      const char* kind = comp.effectiveHolding() == Holding::Clip ? "clip of " : "mount of ";
+      std::string what = kind + quoted(x.device, int(c)) + " piece " + std::to_string(k + 1);
       auto s = solidOf(h);
       if (!s) {
         warnings.push_back(what + " lies outside the enclosure; left out");
@@ -413,8 +415,10 @@ std::vector<ExportOperand> portOpenings(const ExportContext& x) {
         h.add(-n, -(x.faces[g].offset - x.t - x.opt.portClearance)); // the wall only: mounts inside stay
         auto s = solidOf(h);
         if (!s) continue;
-        std::string what = "opening for " + quoted(x.device, int(c)) + " port box " + std::to_string(b + 1) +
-                           (x.faces[g].isLid ? " (in a lid)" : "");
+        // A panel part's bushing hole: the wall it clamps with its nut (Holding::Panel).
+        const bool panel = x.device.components[c].effectiveHolding() == Holding::Panel;
+        std::string what = (panel ? "panel hole for " : "opening for ") + quoted(x.device, int(c)) +
+                           " port box " + std::to_string(b + 1) + (x.faces[g].isLid ? " (in a lid)" : "");
         openings.push_back(ExportOperand{what, std::move(*s), int(c)});
       }
     }

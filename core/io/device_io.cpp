@@ -289,6 +289,19 @@ Result<Component> parseComponent(const json::Value& v, const std::string& path) 
   if (const auto* n = v.find("name"); n && n->isString()) c.name = n->asString();
   if (const auto* n = v.find("category"); n && n->isString()) c.category = n->asString();
   if (const auto* n = v.find("source"); n && n->isString()) c.source = n->asString();
+  // Our extension (core/model/component.h): how the real part is held.
+  if (const auto* h = v.find("holding")) {
+    if (!h->isString() || !parseHolding(h->asString(), c.holding))
+      return Status::badInput(p + ": holding: expected auto, screws, panel, clip, cradle or wedge");
+    if (c.holding == Holding::Screws && (c.fasteners.empty() || !c.mount))
+      return Status::badInput(p + ": holding: \"screws\" needs fasteners and \"mount\": true");
+    if (c.holding == Holding::Panel && !c.hasAccess())
+      return Status::badInput(p + ": holding: \"panel\" needs a port box with access (the part it passes "
+                                  "through the wall)");
+    if ((c.holding == Holding::Clip || c.holding == Holding::Cradle) && (!c.mount || !c.fasteners.empty()))
+      return Status::badInput(p + ": holding: \"" + std::string(holdingName(c.holding)) +
+                              "\" is for a part with \"mount\": true and no fasteners");
+  }
   return c;
 }
 
@@ -353,6 +366,7 @@ json::Value componentToJson(const Component& c) {
   if (!c.name.empty()) o.set("name", c.name);
   if (!c.category.empty()) o.set("category", c.category);
   if (!c.source.empty()) o.set("source", c.source);
+  if (c.holding != Holding::Auto) o.set("holding", holdingName(c.holding));
   json::Value boxes = json::Value::array();
   for (const auto& b : c.boxes) {
     json::Value bo = json::Value::object();
@@ -553,6 +567,10 @@ json::Value designToJson(const Design& design, const Device& device) {
   if (design.stats.evaluations) st.set("evaluations", design.stats.evaluations);
   if (design.stats.threads > 0) st.set("threads", design.stats.threads);
   if (!design.stats.method.empty()) st.set("method", design.stats.method);
+  if (design.stats.makerReady) { // `design --strict`: the maker-ready verdict and what failed
+    st.set("maker_ready", *design.stats.makerReady);
+    if (!design.stats.makerFailed.empty()) st.set("maker_failed", design.stats.makerFailed);
+  }
   o.set("stats", std::move(st));
   return o;
 }

@@ -2,6 +2,40 @@
 
 namespace mw {
 
+const char* holdingName(Holding h) {
+  switch (h) {
+  case Holding::Auto:
+    return "auto";
+  case Holding::Screws:
+    return "screws";
+  case Holding::Panel:
+    return "panel";
+  case Holding::Clip:
+    return "clip";
+  case Holding::Cradle:
+    return "cradle";
+  case Holding::Wedge:
+    return "wedge";
+  }
+  return "?";
+}
+
+bool parseHolding(const std::string& s, Holding& out) {
+  for (Holding h :
+       {Holding::Auto, Holding::Screws, Holding::Panel, Holding::Clip, Holding::Cradle, Holding::Wedge})
+    if (s == holdingName(h)) {
+      out = h;
+      return true;
+    }
+  return false;
+}
+
+Holding Component::effectiveHolding() const {
+  if (holding != Holding::Auto) return holding;
+  if (!fasteners.empty() && mount) return Holding::Screws;
+  return mount ? Holding::Cradle : Holding::Wedge;
+}
+
 double Component::bodyVolume() const {
   double v = 0.0;
   for (const auto& b : boxes)

@@ -46,6 +46,22 @@ struct Slide {
   double length = 0.0;       // > 0
 };
 
+// How the real part is held once the device is closed (our extension key "holding" on a component;
+// the shared format ignores it). Immobilization and the mount builder read it; docs/components.md
+// lists which library part uses which.
+enum class Holding {
+  Auto,   // not given: Screws when it has fasteners, Cradle when "mount" is set, else Wedge
+  Screws, // its fasteners bite into printed pillars (the spec's mount)
+  Panel,  // a panel part (pushbutton, switch, jack, LED clip): a nut or clip holds it in the wall
+          // or lid its access port passes through; needs no printed piece
+  Clip,   // a screwless part in a printed clip: the cradle plus two cheeks gripping opposite sides,
+          // whose snap lips hold it on the cradle
+  Cradle, // rests on a printed block; held only when walls or other parts close it in
+  Wedge,  // no printed piece: held only by walls and other parts
+};
+const char* holdingName(Holding h); // "auto", "screws", "panel", "clip", "cradle", "wedge"
+bool parseHolding(const std::string& s, Holding& out);
+
 struct Lock {
   std::optional<double> x, y, z; // world coordinates of the component origin
   std::optional<int> rotation;   // axis rotation index
@@ -63,6 +79,7 @@ struct Component {
   std::optional<Slide> slide;
   RotationSet rotations = RotationSet::Axis24;
   Lock lock;
+  Holding holding = Holding::Auto; // as given in the file (Auto when absent)
 
   // Library metadata: optional in the interchange format (unknown keys there), kept by the app.
   std::string name;     // "Arduino Uno R3"
@@ -78,6 +95,8 @@ struct Component {
   // Allowed rotation indices, or just the locked one.
   std::vector<int> rotationChoices() const;
   bool hasAccess() const;
+  // The holding Auto stands for (never Auto).
+  Holding effectiveHolding() const;
   // How messages name box i: its name when the file gives one, else "port box 1" / "box 1".
   std::string boxLabel(size_t i) const;
 };

@@ -6,6 +6,7 @@
 #include "core/model/mount_builder.h"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,6 +31,8 @@ struct DesignStats {
   uint64_t evaluations = 0;
   int threads = 1;
   std::string method;
+  std::optional<bool> makerReady; // set by `design --strict` (core/analysis/maker_ready.h)
+  std::string makerFailed;        // "immobilization: battery can rattle (...)", when not ready
 };
 
 struct Design {

@@ -258,6 +258,46 @@ Candidate cradleCandidate(const Enclosure& enc, const std::vector<Aabb>& own, co
   return c;
 }
 
+// A clip's two cheeks (Holding::Clip) beside the part, on opposite sides across one side axis of the
+// cradle's frame, each from `grip` above the cradle's face down to the cradle's wall (so each
+// reaches the wall itself). The first side axis whose two cheeks are both sound; empty if none.
+std::vector<MountPiece> clipCheeks(const Enclosure& enc, const std::vector<Aabb>& own, const Aabb& bounds,
+                                   int direction, const MountOptions& opt) {
+  const int axis = direction / 2;
+  const double sgn = direction % 2 ? -1.0 : 1.0;
+  Frame f = screwFrame(Vec3::Unit(axis) * sgn);
+  double lu, hu, l1, h1, l2, h2;
+  project(bounds, f.u, lu, hu);
+  project(bounds, f.e1, l1, h1);
+  project(bounds, f.e2, l2, h2);
+  const double grip = std::min(opt.clipGrip, 0.5 * (hu - lu));
+  const double t = opt.clipThickness;
+  for (int side = 1; side <= 2; ++side) {
+    // Across e1 (side 1) or e2 (side 2); the cheeks span the cradle's fraction of the other axis.
+    const double lo = side == 1 ? l1 : l2, hi = side == 1 ? h1 : h2;
+    const double olo = side == 1 ? l2 : l1, ohi = side == 1 ? h2 : h1;
+    const double oc = 0.5 * (olo + ohi), os = 0.5 * (ohi - olo) * opt.cradleFraction;
+    std::vector<MountPiece> out;
+    for (double at : {hi, lo - t}) {
+      FrameBox box;
+      box.lo = Vec3(hu - grip, 0, 0);
+      box.hi = Vec3(hu + 1e-3, 0, 0);
+      box.lo[side] = at;
+      box.hi[side] = at + t;
+      box.lo[3 - side] = oc - os;
+      box.hi[3 - side] = oc + os;
+      const Vec3 from =
+          hu * f.u + (side == 1 ? (at + 0.5 * t) * f.e1 + oc * f.e2 : oc * f.e1 + (at + 0.5 * t) * f.e2);
+      Candidate c = extendToWall(enc, f, box, 0, 1.0, from, opt);
+      if (!c.valid || hitsOwnBoxes(c.piece, own)) break;
+      c.piece.direction = direction;
+      out.push_back(std::move(c.piece));
+    }
+    if (out.size() == 2) return out;
+  }
+  return {};
+}
+
 } // namespace
 
 ComponentMount buildMount(const Device& device, int component, const Vec3& position, int rotation,
@@ -283,7 +323,13 @@ ComponentMount buildMount(const Device& device, int component, const Vec3& posit
     }
     if (best.valid) {
       best.piece.fastener = -1;
+      const int d = best.piece.direction;
       m.pieces.push_back(std::move(best.piece));
+      if (comp.effectiveHolding() == Holding::Clip) {
+        // No room for the cheeks leaves the cradle alone: still a sound mount (spec rule 4), and
+        // immobilization then reports the part loose, so that the maker-ready test names it.
+        for (auto& p : clipCheeks(enc, own, bounds, d, opt)) m.pieces.push_back(std::move(p));
+      }
     } else {
       m.problem = "no solid wall can carry a cradle for it";
     }

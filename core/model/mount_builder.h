@@ -11,6 +11,8 @@ struct MountOptions {
   double wallBite = 1.0;       // how far a pillar reaches into the wall it attaches to (mm); reduced
                                // near slanted faces so the pillar stays inside the hull
   double cradleFraction = 0.5; // a screwless part's cradle spans this fraction of its face per axis
+  double clipThickness = 2.0;  // a clip cheek's thickness (mm): five 0.4 mm perimeters
+  double clipGrip = 6.0;       // how far a cheek grips up the part's side (mm; at most half its height)
 };
 
 // The mount of `component` at (position, rotation). `choices` gives a direction per fastener

@@ -1,5 +1,6 @@
 #include "core/optim/design_job.h"
 
+#include "core/analysis/maker_ready.h"
 #include "core/base/assert.h"
 
 #include <chrono>
@@ -86,6 +87,75 @@ void DesignJob::applyEdit(DesignState edited) {
 DesignState DesignJob::result() const {
   std::lock_guard<std::mutex> lock(m_);
   return result_;
+}
+
+MakerOutcome DesignJob::makerOutcome() const {
+  std::lock_guard<std::mutex> lock(m_);
+  return maker_;
+}
+
+bool DesignJob::makerStep() {
+  auto judge = [&](const DesignState& st) {
+    return checkMakerReady(*device_,
+                           realizeDesign(*device_, st, opt_.optimizer.cost.mount, opt_.optimizer.cost.path));
+  };
+  auto failedNames = [](const MakerReadyReport& r) {
+    std::string s;
+    for (MakerRequirement q : r.failed()) s += (s.empty() ? "" : ", ") + std::string(makerRequirementName(q));
+    return s;
+  };
+  auto keep = [&](const DesignState& st, const MakerReadyReport& r) {
+    const int n = makerProblemCount(r);
+    if (fallback_ && maker_.problems >= 0 && n >= maker_.problems) return;
+    fallback_ = st;
+    maker_.problems = n;
+    maker_.failed = failedNames(r);
+  };
+  DesignState cur = optimizer_->bestState();
+  MakerReadyReport rep = judge(cur);
+  if (maker_.rounds == 0 && !maker_.tested) makerRng_.reseed(opt_.optimizer.seed, 0x6d616b6572ull); // "maker"
+  maker_.tested = true;
+  if (!rep.specValid()) return false; // the optimizer's claim failed: leave it to the caller's check
+  auto finishReady = [&](const DesignState& st) {
+    ready_ = st;
+    maker_.ready = true;
+    maker_.problems = 0;
+    maker_.failed.clear();
+    return false;
+  };
+  if (rep.makerReady()) return finishReady(cur);
+  keep(cur, rep);
+  if (!rep.immobilization.available && rep.analysesRun) return false; // nothing can fix a missing LP
+  if (maker_.rounds >= opt_.makerRounds) return false;
+  maker_.rounds++;
+
+  // Greedy local moves: keep a spec-valid candidate with fewer problems.
+  std::vector<MakerCandidate> last;
+  for (int step = 0; step < opt_.makerLocalSteps && !token_.cancelled(); ++step) {
+    const Design d = realizeDesign(*device_, cur, opt_.optimizer.cost.mount, opt_.optimizer.cost.path);
+    last = makerFixCandidates(*device_, cur, d, rep, makerRng_, opt_.makerMoves);
+    bool improved = false;
+    for (const auto& cand : last) {
+      MakerReadyReport r = judge(cand.state);
+      if (r.makerReady()) {
+        maker_.localMoves++;
+        return finishReady(cand.state);
+      }
+      if (r.specValid() && makerProblemCount(r) < makerProblemCount(rep)) {
+        cur = cand.state;
+        rep = std::move(r);
+        improved = true;
+        maker_.localMoves++;
+        keep(cur, rep);
+        break;
+      }
+    }
+    if (!improved) break;
+  }
+  if (last.empty()) return false; // nothing names a fix: the fallback is the result
+  // Send the search back from one of the proposals (the optimizer repairs what it broke).
+  optimizer_->restartFrom(last[size_t(makerRng_.below(int(last.size())))].state);
+  return true;
 }
 
 uint64_t DesignJob::evaluations() const {
@@ -187,6 +257,7 @@ void DesignJob::run() {
       stallReported = false;
     }
     if (done) {
+      if (opt_.makerReady && makerStep()) continue; // not maker-ready yet: the search goes on
       end = JobState::Converged;
       break;
     }
@@ -217,10 +288,17 @@ void DesignJob::run() {
 
   {
     std::lock_guard<std::mutex> lock(m_);
-    result_ = optimizer_->bestState();
+    // A maker-ready state wins; else the spec-valid one with the fewest problems (when the search
+    // was sent back and did not converge again); else the optimizer's best.
+    result_ = ready_ ? *ready_ : fallback_ ? *fallback_ : optimizer_->bestState();
     evaluations_ = optimizer_->progress().evaluations;
   }
   publish(end, elapsed);
+  if (opt_.makerReady) { // the result may be a state the optimizer no longer holds
+    auto snap = std::make_shared<JobSnapshot>(*snapshot());
+    snap->state = result();
+    std::atomic_store(&snapshot_, std::shared_ptr<const JobSnapshot>(std::move(snap)));
+  }
   state_.store(end);
   JobEvent e;
   e.kind = JobEventKind::Finished;

@@ -11,6 +11,7 @@
 #include "core/model/design.h"
 #include "core/model/device.h"
 #include "core/optim/cancel_token.h"
+#include "core/optim/maker_moves.h"
 #include "core/optim/optimizer.h"
 
 #include <atomic>
@@ -33,6 +34,26 @@ struct DesignJobOptions {
                                  // benchmarks on a shared machine; the UI and CLI use wall time
   double snapshotInterval = 0.1; // seconds between best-so-far snapshots (the design itself
                                  // does not depend on it)
+  // Maker-ready (core/analysis/maker_ready.h) as the final stage's acceptance test: a valid design
+  // that still rattles or has an undrivable screw is not the end; local moves (maker_moves.h) fix
+  // what the test names, and the search restarts from them. The budget is counted in rounds, not
+  // seconds, so that a converged result stays deterministic.
+  bool makerReady = false; // off: the spec's validity ends the search (CLI default; the GUI's
+                           // strict setting turns it on)
+  int makerRounds = 30;    // acceptance tests that may send the search back (then the
+                           // spec-valid design with the fewest problems is the result)
+  int makerLocalSteps = 4; // greedy local moves tried per round before the search restarts
+  MakerMoveOptions makerMoves;
+};
+
+// The acceptance test's outcome (makerReady jobs).
+struct MakerOutcome {
+  bool tested = false; // a spec-valid design was reached and judged
+  bool ready = false;  // the result is maker-ready
+  int rounds = 0;      // acceptance tests that failed and sent the search back
+  int localMoves = 0;  // local moves that were kept
+  int problems = -1;   // loose parts + tool access problems of the result (spec-valid)
+  std::string failed;  // "immobilization, tool access" when not ready
 };
 
 enum class JobState { Idle, Running, Paused, Converged, TimeLimit, Cancelled, Failed };
@@ -90,9 +111,12 @@ public:
   // After the end: the final state (valid when state() == Converged).
   DesignState result() const;
   uint64_t evaluations() const;
+  MakerOutcome makerOutcome() const;
 
 private:
   void run();
+  // At convergence (makerReady jobs): true when the search goes on from a fixed state.
+  bool makerStep();
   void publish(JobState s, double elapsed);
   void post(JobEvent e);
 
@@ -109,6 +133,11 @@ private:
   std::optional<DesignState> edit_;
   DesignState result_;
   uint64_t evaluations_ = 0;
+  // The maker-ready search (worker only, read after the end under m_).
+  MakerOutcome maker_;
+  std::optional<DesignState> fallback_; // the spec-valid state with the fewest problems so far
+  std::optional<DesignState> ready_;    // a maker-ready state, once found
+  Rng makerRng_;
 };
 
 } // namespace mw

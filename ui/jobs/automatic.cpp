@@ -13,7 +13,9 @@ Status AutoRunner::start(const Document& doc) {
   status_.active = true;
   DesignState start = doc.state;
   if (start.components.size() != doc.device->components.size()) start = initialState(*doc.device);
-  job_ = std::make_unique<DesignJob>(doc.device, std::move(start), options);
+  DesignJobOptions opt = options;
+  opt.makerReady = doc.strict; // the maker-ready acceptance test in the final stage
+  job_ = std::make_unique<DesignJob>(doc.device, std::move(start), opt);
   job_->start();
   status_.jobState = JobState::Running;
   return Status::ok();

@@ -36,6 +36,10 @@ struct Document {
   std::shared_ptr<const Device> device; // null until an enclosure is added
   DesignState state;                    // indexed by device->components
   std::string enclosureName;            // "Box 120 x 80 x 50", for the inspector
+  // Maker-ready (core/analysis/maker_ready.h): the inspector's verdict also asks that nothing
+  // rattles and every screw can be driven, and Automatic searches on until it holds. On for every
+  // document this session opens or creates (not yet saved in the project files).
+  bool strict = true;
 
   int componentCount() const { return device ? int(device->components.size()) : 0; }
   void syncFlags() {

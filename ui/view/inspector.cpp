@@ -90,7 +90,23 @@ void drawInspector(PanelContext& ctx) {
   } else if (st.checkPending) {
     ImGui::TextDisabled("Checking after the drag...");
   } else if (st.analysis.valid) {
-    ImGui::TextColored(kGreenText, "Valid design");
+    // Strict: spec-valid is not enough; the rattle and screwdriver analyses (drawn below) must be
+    // clear too. Which requirement is missing is named here, where in the lists below.
+    const DesignExtras& x = st.extras.data;
+    const bool extrasNow = st.extras.componentCount == doc.componentCount() && x.ran;
+    std::string missing;
+    if (doc.strict && extrasNow) {
+      if (!x.immobilizationAvailable || !x.loose.empty()) missing = "immobilization";
+      if (!x.toolIssues.empty()) missing += std::string(missing.empty() ? "" : ", ") + "tool access";
+    }
+    if (!doc.strict)
+      ImGui::TextColored(kGreenText, "Valid design");
+    else if (!extrasNow)
+      ImGui::TextColored(kGreenText, "Valid design (maker-ready check running)");
+    else if (missing.empty())
+      ImGui::TextColored(kGreenText, "Maker-ready design");
+    else
+      ImGui::TextColored(kYellowText, "Valid, not maker-ready: %s", missing.c_str());
     ImGui::TextDisabled("fill ratio %.2f", st.analysis.report.fillRatio);
   } else {
     ImGui::TextColored(kRedText, "%zu issue(s)", st.analysis.report.issues.size());
@@ -106,6 +122,10 @@ void drawInspector(PanelContext& ctx) {
     }
     ImGui::PopTextWrapPos();
   }
+  ImGui::Checkbox("Maker-ready (strict)", &doc.strict);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Valid also needs: no part rattles or falls, every screw can be driven.\n"
+                      "Automatic searches on until it holds.");
   if (!running) drawCheckWarnings(ctx);
 
   if (c >= 0 && c < doc.componentCount()) {
