@@ -94,7 +94,22 @@ MakerOutcome DesignJob::makerOutcome() const {
   return maker_;
 }
 
-bool DesignJob::makerStep() {
+bool DesignJob::makerStep(double secondsLeft) {
+  // The search's own clock is advanced by the caller; here a local one keeps the candidates'
+  // evaluations within the time that is left (process CPU time when the job counts CPU).
+  auto cpuNow = [] {
+    timespec ts{};
+    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+    return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+  };
+  const auto wall0 = std::chrono::steady_clock::now();
+  const double cpu0 = cpuNow();
+  auto outOfTime = [&] {
+    const double used = opt_.cpuClock
+                            ? cpuNow() - cpu0
+                            : std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    return token_.cancelled() || used >= secondsLeft;
+  };
   auto judge = [&](const DesignState& st) {
     return checkMakerReady(*device_,
                            realizeDesign(*device_, st, opt_.optimizer.cost.mount, opt_.optimizer.cost.path));
@@ -131,11 +146,12 @@ bool DesignJob::makerStep() {
 
   // Greedy local moves: keep a spec-valid candidate with fewer problems.
   std::vector<MakerCandidate> last;
-  for (int step = 0; step < opt_.makerLocalSteps && !token_.cancelled(); ++step) {
+  for (int step = 0; step < opt_.makerLocalSteps && !outOfTime(); ++step) {
     const Design d = realizeDesign(*device_, cur, opt_.optimizer.cost.mount, opt_.optimizer.cost.path);
     last = makerFixCandidates(*device_, cur, d, rep, makerRng_, opt_.makerMoves);
     bool improved = false;
     for (const auto& cand : last) {
+      if (outOfTime()) break;
       MakerReadyReport r = judge(cand.state);
       if (r.makerReady()) {
         maker_.localMoves++;
@@ -257,7 +273,8 @@ void DesignJob::run() {
       stallReported = false;
     }
     if (done) {
-      if (opt_.makerReady && makerStep()) continue; // not maker-ready yet: the search goes on
+      if (opt_.makerReady && makerStep(opt_.timeLimit > 0 ? opt_.timeLimit - elapsed : 1e9))
+        continue; // not maker-ready yet: the search goes on
       end = JobState::Converged;
       break;
     }

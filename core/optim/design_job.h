@@ -116,7 +116,7 @@ public:
 private:
   void run();
   // At convergence (makerReady jobs): true when the search goes on from a fixed state.
-  bool makerStep();
+  bool makerStep(double secondsLeft);
   void publish(JobState s, double elapsed);
   void post(JobEvent e);
 

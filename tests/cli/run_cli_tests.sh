@@ -156,5 +156,34 @@ else
   echo "SKIP shared-checker agreement: $V not found or no Python with numpy"
 fi
 
+# check --strict (maker-ready, issue 15): a block 10 mm under the lid rattles; filling the height it
+# is held. Plain check stays the spec's verdict on both.
+"${MW_PYTHON:-python3}" - "$T" <<'PY'
+import json, sys
+t = sys.argv[1]
+for name, h in (("rattle", 36), ("wedged", 46)):
+    dev = {"format": "device/1", "name": name,
+           "enclosure": {"hull": [[x, y, z] for x in (0, 100) for y in (0, 80) for z in (0, 50)],
+                         "wall_thickness": 2, "lids": [[0, 0, 1]]}, "margin": 1,
+           "components": [{"id": "block", "boxes": [{"min": [0, 0, 0], "max": [96, 76, h]}], "mount": False,
+                           "rotations": "none"}]}
+    des = {"format": "design/1", "device": name, "mounts": [],
+           "placements": [{"id": "block", "position": [2, 2, 2], "rotation": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
+                           "path": [[2, 2, 60], [2, 2, 2]]}]}
+    json.dump(dev, open(f"{t}/{name}.device.json", "w"))
+    json.dump(des, open(f"{t}/{name}.design.json", "w"))
+PY
+expect "plain check of a rattling design" 0 "^VALID" -- "$MOUNTWISE" check "$T/rattle.device.json" "$T/rattle.design.json"
+expect "strict check of a rattling design" 1 "NOT MAKER-READY \(immobilization\)" -- "$MOUNTWISE" check "$T/rattle.device.json" "$T/rattle.design.json" --strict
+expect "strict names the loose part" 1 "immobilization: block can rattle" -- "$MOUNTWISE" check "$T/rattle.device.json" "$T/rattle.design.json" --strict
+expect "strict --json counts" 1 '"loose": 1' -- "$MOUNTWISE" check "$T/rattle.device.json" "$T/rattle.design.json" --strict --json
+expect "strict check of the wedged design" 0 "^MAKER-READY" -- "$MOUNTWISE" check "$T/wedged.device.json" "$T/wedged.design.json" --strict
+expect "strict --json maker_ready" 0 '"maker_ready": true' -- "$MOUNTWISE" check "$T/wedged.device.json" "$T/wedged.design.json" --strict --json
+expect "strict refuses tool access off" 2 "--tool-access" -- "$MOUNTWISE" check "$T/wedged.device.json" "$T/wedged.design.json" --strict --tool-access off
+# design --strict: the search goes on from the rattling layout until the block is wedged.
+expect "design --strict" 0 "maker-ready design" -- "$MOUNTWISE" design "$T/rattle.device.json" -o "$T/rattle.fixed.json" --strict --seed 1 --from "$T/rattle.design.json"
+expect "the strict design checks maker-ready" 0 "^MAKER-READY" -- "$MOUNTWISE" check "$T/rattle.device.json" "$T/rattle.fixed.json" --strict
+grep -q '"maker_ready": true' "$T/rattle.fixed.json" && pass=$((pass + 1)) || { echo "FAIL design --strict: stats lack maker_ready"; fails=$((fails + 1)); }
+
 echo "cli tests: $pass passed, $fails failed"
 [ "$fails" = 0 ]
