@@ -345,7 +345,8 @@ Candidate cradleCandidate(const Enclosure& enc, const std::vector<Aabb>& own, co
 // cradle's frame, each from `grip` above the cradle's face down to the cradle's wall (so each
 // reaches the wall itself). The first side axis whose two cheeks are both sound; empty if none.
 std::vector<MountPiece> clipCheeks(const Enclosure& enc, const std::vector<Aabb>& own, const Aabb& bounds,
-                                   int direction, const MountOptions& opt) {
+                                   const std::vector<Aabb>& corridors, int direction,
+                                   const MountOptions& opt) {
   const int axis = direction / 2;
   const double sgn = direction % 2 ? -1.0 : 1.0;
   Frame f = screwFrame(Vec3::Unit(axis) * sgn);
@@ -372,7 +373,8 @@ std::vector<MountPiece> clipCheeks(const Enclosure& enc, const std::vector<Aabb>
       const Vec3 from =
           hu * f.u + (side == 1 ? (at + 0.5 * t) * f.e1 + oc * f.e2 : oc * f.e1 + (at + 0.5 * t) * f.e2);
       Candidate c = extendToWall(enc, f, box, 0, 1.0, from, opt);
-      if (!c.valid || hitsOwnBoxes(c.piece, own)) break;
+      // Like every piece: out of its own part and of its own access corridors.
+      if (!c.valid || hitsOwnBoxes(c.piece, own) || blocksOwnCorridor(c.piece.solid.bounds, corridors)) break;
       c.piece.direction = direction;
       out.push_back(std::move(c.piece));
     }
@@ -412,7 +414,7 @@ ComponentMount buildMount(const Device& device, int component, const Vec3& posit
       if (comp.effectiveHolding() == Holding::Clip) {
         // No room for the cheeks leaves the cradle alone: still a sound mount (spec rule 4), and
         // immobilization then reports the part loose, so that the maker-ready test names it.
-        for (auto& p : clipCheeks(enc, own, bounds, d, opt)) m.pieces.push_back(std::move(p));
+        for (auto& p : clipCheeks(enc, own, bounds, corridors, d, opt)) m.pieces.push_back(std::move(p));
       }
     } else {
       m.problem = "no solid wall can carry a cradle for it";
