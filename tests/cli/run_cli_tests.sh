@@ -180,10 +180,11 @@ expect "strict --json counts" 1 '"loose": 1' -- "$MOUNTWISE" check "$T/rattle.de
 expect "strict check of the wedged design" 0 "^MAKER-READY" -- "$MOUNTWISE" check "$T/wedged.device.json" "$T/wedged.design.json" --strict
 expect "strict --json maker_ready" 0 '"maker_ready": true' -- "$MOUNTWISE" check "$T/wedged.device.json" "$T/wedged.design.json" --strict --json
 expect "strict refuses tool access off" 2 "--tool-access" -- "$MOUNTWISE" check "$T/wedged.device.json" "$T/wedged.design.json" --strict --tool-access off
-# design --strict: the search goes on from the rattling layout until the block is wedged.
-expect "design --strict" 0 "maker-ready design" -- "$MOUNTWISE" design "$T/rattle.device.json" -o "$T/rattle.fixed.json" --strict --seed 1 --from "$T/rattle.design.json"
-expect "the strict design checks maker-ready" 0 "^MAKER-READY" -- "$MOUNTWISE" check "$T/rattle.device.json" "$T/rattle.fixed.json" --strict
-grep -q '"maker_ready": true' "$T/rattle.fixed.json" && pass=$((pass + 1)) || { echo "FAIL design --strict: stats lack maker_ready"; fails=$((fails + 1)); }
+# design --strict on a block that nothing can wedge (36 mm tall in a 46 mm cavity, no mount): the
+# search ends spec-valid (exit 0), writes it, and says which requirement failed.
+expect "design --strict, not reachable" 0 "NOT maker-ready.*" -- "$MOUNTWISE" design "$T/rattle.device.json" -o "$T/rattle.strict.json" --strict --seed 1 --from "$T/rattle.design.json"
+grep -q '"maker_ready": false' "$T/rattle.strict.json" && grep -q '"maker_failed": "immobilization: block can' "$T/rattle.strict.json" && pass=$((pass + 1)) || { echo "FAIL design --strict: stats lack maker_ready false and what failed"; fails=$((fails + 1)); }
+expect "design --strict, reachable" 0 "maker-ready design" -- "$MOUNTWISE" design "$T/wedged.device.json" -o "$T/wedged.strict.json" --strict --seed 1
 
 echo "cli tests: $pass passed, $fails failed"
 [ "$fails" = 0 ]

@@ -150,13 +150,14 @@ TEST_CASE("strict: a rattling hand-made design fails, the wedged one passes", "[
   CHECK(a.failed() == std::vector<MakerRequirement>{MakerRequirement::Immobilized});
   CHECK(a.warnings(d).front().find("immobilization: block can rattle") == 0);
 
-  // The local move pushes it up against the lid: floor, lid and walls hold it.
+  // A push along its free motion closes the gap above and opens one below: no local move can
+  // wedge a lone block, and every candidate still rattles (the search then reports it).
   DesignState s = stateFromDesign(d, loose);
   Rng rng(3);
-  auto cands = makerFixCandidates(d, s, loose, a, rng);
-  bool fixed = false;
-  for (const auto& c : cands) fixed |= checkMakerReady(d, realizeDesign(d, c.state)).makerReady();
-  CHECK(fixed);
+  for (const auto& c : makerFixCandidates(d, s, loose, a, rng)) {
+    MakerReadyReport r = checkMakerReady(d, realizeDesign(d, c.state));
+    CHECK_FALSE(r.makerReady());
+  }
 
   // The same fix by hand: a block that fills the height.
   Device tall = box(R"({"id": "block", "boxes": [{"min": [0,0,0], "max": [96,76,46]}], "mount": false,
