@@ -184,7 +184,7 @@ expect "strict refuses tool access off" 2 "--tool-access" -- "$MOUNTWISE" check 
 # search ends spec-valid (exit 0), writes it, and says which requirement failed.
 expect "design --strict, not reachable" 0 "NOT maker-ready.*" -- "$MOUNTWISE" design "$T/rattle.device.json" -o "$T/rattle.strict.json" --strict --seed 1 --from "$T/rattle.design.json"
 grep -q '"maker_ready": false' "$T/rattle.strict.json" && grep -q '"maker_failed": "immobilization: block can' "$T/rattle.strict.json" && pass=$((pass + 1)) || { echo "FAIL design --strict: stats lack maker_ready false and what failed"; fails=$((fails + 1)); }
-expect "design --strict, reachable" 0 "maker-ready design" -- "$MOUNTWISE" design "$T/wedged.device.json" -o "$T/wedged.strict.json" --strict --seed 1
+expect "design --strict, reachable" 0 "^maker-ready design" -- "$MOUNTWISE" design "$A/maker-console.json" -o "$T/console.strict.json" --strict --seed 1 --threads 1
 
 echo "cli tests: $pass passed, $fails failed"
 [ "$fails" = 0 ]
