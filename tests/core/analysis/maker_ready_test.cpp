@@ -1,8 +1,8 @@
 // The maker-ready test and the holdings it relies on (issue 15): each mount type holds its part as
 // the immobilization LP sees it, and a strict check fails on a rattling design and passes once it
 // is fixed (by hand, and by the optimizer's local moves).
-#include "core/analysis/lp_solver.h"
 #include "core/analysis/maker_ready.h"
+#include "core/base/lp_solver.h"
 #include "core/model/panel_seat.h"
 #include "core/optim/maker_moves.h"
 
