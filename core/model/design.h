@@ -36,6 +36,8 @@ struct DesignStats {
   std::optional<Vec3> centerOfMass;
   double massGrams = 0.0;
   std::optional<double> balanceDistance;
+  std::optional<bool> makerReady; // set by `design --strict` (core/analysis/maker_ready.h)
+  std::string makerFailed;        // "immobilization: battery can rattle (...)", when not ready
 };
 
 struct Design {

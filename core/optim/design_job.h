@@ -12,6 +12,7 @@
 #include "core/model/device.h"
 #include "core/optim/balance_refiner.h"
 #include "core/optim/cancel_token.h"
+#include "core/optim/maker_moves.h"
 #include "core/optim/optimizer.h"
 
 #include <atomic>
@@ -40,6 +41,26 @@ struct DesignJobOptions {
   // options, tolerance and seed are the optimizer's; a cancel during it keeps the refined design.
   bool balance = true;
   BalanceRefinerOptions balanceOptions;
+  // Maker-ready (core/analysis/maker_ready.h) as the final stage's acceptance test: a valid design
+  // that still rattles or has an undrivable screw is not the end; local moves (maker_moves.h) fix
+  // what the test names, and the search restarts from them. The budget is counted in rounds, not
+  // seconds, so that a converged result stays deterministic.
+  bool makerReady = false; // off: the spec's validity ends the search (CLI default; the GUI's
+                           // strict setting turns it on)
+  int makerRounds = 30;    // acceptance tests that may send the search back (then the
+                           // spec-valid design with the fewest problems is the result)
+  int makerLocalSteps = 4; // greedy local moves tried per round before the search restarts
+  MakerMoveOptions makerMoves;
+};
+
+// The acceptance test's outcome (makerReady jobs).
+struct MakerOutcome {
+  bool tested = false; // a spec-valid design was reached and judged
+  bool ready = false;  // the result is maker-ready
+  int rounds = 0;      // acceptance tests that failed and sent the search back
+  int localMoves = 0;  // local moves that were kept
+  int problems = -1;   // loose parts + tool access problems of the result (spec-valid)
+  std::string failed;  // "immobilization, tool access" when not ready
 };
 
 enum class JobState { Idle, Running, Paused, Converged, TimeLimit, Cancelled, Failed };
@@ -100,9 +121,12 @@ public:
   uint64_t evaluations() const;
   // After the end: what the balance refiner did, when it ran.
   std::optional<BalanceResult> balanceResult() const;
+  MakerOutcome makerOutcome() const;
 
 private:
   void run();
+  // At convergence (makerReady jobs): true when the search goes on from a fixed state.
+  bool makerStep(double secondsLeft);
   void publish(JobState s, double elapsed, const DesignState* state = nullptr, bool balancing = false);
   void refineBalanceOf(DesignState& state, double& elapsed);
   void post(JobEvent e);
@@ -121,6 +145,11 @@ private:
   DesignState result_;
   uint64_t evaluations_ = 0;
   std::optional<BalanceResult> balance_;
+  // The maker-ready search (worker only, read after the end under m_).
+  MakerOutcome maker_;
+  std::optional<DesignState> fallback_; // the spec-valid state with the fewest problems so far
+  std::optional<DesignState> ready_;    // a maker-ready state, once found
+  Rng makerRng_;
 };
 
 } // namespace mw
