@@ -82,13 +82,18 @@ exit: 0 written, 2 bad input or a failed boolean.
 )"},
     {"import", R"(usage: mountwise import MESH -o DEVICE [options]
 Makes a device file (no parts yet) whose enclosure is the convex hull of a mesh:
-STL, OBJ, OFF, PLY (millimetres) or glTF/GLB (metres).
+STL, OBJ, OFF, PLY (millimetres) or glTF/GLB (metres). Where a closed mesh is
+concave (an L, a U, a notch), keep-outs (convex pieces of hull minus mesh, CGAL)
+cut the rest away; the summary says how much volume that approximation gives away.
   -o, --out DEVICE        the device file to write (required)
   --wall MM               wall thickness (default 2)
   --scale S               multiply every coordinate by S (file units -> mm)
   --name NAME             the device's name (default: the mesh file's name)
   --max-hull-vertices N   simplify a larger hull to N vertices (default 2000; 0: no limit)
   --max-volume-loss P     refuse a simplification that loses more than P% of the volume (default 5)
+  --convex                the convex hull only, no keep-outs (the behaviour before keep-outs)
+  --max-keepouts N        merge the convex pieces down to at most N keep-outs (default 16)
+  --min-piece-volume P    a piece under P% of the hull's volume is merged or left in (default 0.2)
   --quiet                 no summary
 exit: 0 written, 2 bad input (nothing written).
 )"},

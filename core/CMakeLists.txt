@@ -4,7 +4,8 @@
 #                delta, libccd reference, hull simplification through OpenMesh);
 #   mw_core:     JSON and file I/O (mesh import through OpenMesh and TinyGLTF), the device model, the
 #                mounts, the cost J, the checker, the optimizer, the planner and the analyses;
-#   mw_export:   the one CGAL adapter (booleans for the printable enclosure).
+#   mw_export:   the one CGAL adapter (booleans for the printable enclosure; hull minus mesh in
+#                convex pieces for the concave import).
 file(GLOB MW_GEOMETRY_SOURCES CONFIGURE_DEPENDS base/*.cpp geometry/*.cpp)
 add_library(mw_geometry STATIC ${MW_GEOMETRY_SOURCES})
 target_include_directories(mw_geometry PUBLIC ${MW_ROOT})

@@ -32,7 +32,16 @@ if(TARGET mw_export AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/export)
     add_executable(mw_export_tests ${MW_EXPORT_TEST_SOURCES})
     target_link_libraries(mw_export_tests PRIVATE mw_test_main mw_export mw_core)
     target_compile_definitions(mw_export_tests PRIVATE ${MW_TEST_DEFS})
-    add_test(NAME export COMMAND mw_export_tests)
+    add_test(NAME export COMMAND mw_export_tests "~[concave]")
+    # Issue 12, concave meshes: the "[concave]" cases on meshes make_concave_stl.py writes, and
+    # `mountwise import`; then designs on the imported L and U checked by ../shared (77 without it).
+    add_test(NAME concave_import COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountwise>
+             MW_EXPORT_TESTS=$<TARGET_FILE:mw_export_tests> MW_ASSETS_DIR=${MW_ASSETS_DIR}
+             bash ${CMAKE_CURRENT_SOURCE_DIR}/core/export/run_concave_import.sh core)
+    add_test(NAME concave_design COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountwise>
+             MW_ASSETS_DIR=${MW_ASSETS_DIR} MW_SHARED_DIR=${MW_SHARED_DIR} MW_PYTHON=${MW_PYTHON}
+             bash ${CMAKE_CURRENT_SOURCE_DIR}/core/export/run_concave_import.sh design)
+    set_tests_properties(concave_import concave_design PROPERTIES SKIP_RETURN_CODE 77)
   endif()
 endif()
 
@@ -80,7 +89,8 @@ add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_forma
 set_tests_properties(format PROPERTIES SKIP_RETURN_CODE 77)
 
 # Layering (docs/architecture.md): GL, GLFW and ImGui only in ui/view/ and render/ (not
-# render/math/), the UI logic never includes the view, CGAL only in core/export/cgal_booleans.cpp.
+# render/math/), the UI logic never includes the view, CGAL only in core/export/cgal_booleans.cpp and
+# core/export/cgal_decomposition.cpp.
 add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.sh)
 
 # KiCad import on Debian's kicad-demos boards (issue 18): the [kicad-demos] Catch2 cases, and each

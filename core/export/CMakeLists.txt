@@ -1,6 +1,7 @@
-# mw_export: the one CGAL adapter (booleans and mesh checks for the printable enclosure, issue 5).
-# Only cgal_booleans.cpp includes CGAL; the rest of the target (geometry of the operands, STL and
-# 3MF writers) is plain C++ so that the heavy CGAL translation unit is compiled once.
+# mw_export: the one CGAL adapter (booleans and mesh checks for the printable enclosure, issue 5;
+# hull minus mesh in convex pieces for the concave import, issue 12). Only cgal_booleans.cpp and
+# cgal_decomposition.cpp include CGAL; the rest of the target (geometry of the operands, STL and
+# 3MF writers, keep-out merging) is plain C++ so that the heavy CGAL translation units compile once.
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL CONFIG QUIET)
 if(NOT CGAL_FOUND)

@@ -260,7 +260,7 @@ Result<std::vector<MeshInstance>> sceneMeshes(const tinygltf::Model& m, bool use
 }
 
 Result<std::vector<Vec3>> gltfPoints(const std::string& bytes, bool binary, const std::string& path,
-                                     const MeshImportOptions& opt) {
+                                     const MeshImportOptions& opt, std::vector<Vec3>* triangles) {
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(skipImage, nullptr);
   tinygltf::Model m;
@@ -285,6 +285,7 @@ Result<std::vector<Vec3>> gltfPoints(const std::string& bytes, bool binary, cons
   if (!instances) return instances.status();
   const double s = opt.scale > 0 ? opt.scale : 1000.0;
   MeshTriangles t;
+  t.corners = triangles;
   size_t withPositions = 0;
   std::vector<Vec3> p;
   std::vector<uint32_t> ix;
@@ -390,7 +391,7 @@ std::vector<Vec3> snapToFaces(const ConvexHull& h, double maxMove) {
 }
 
 Result<std::vector<Vec3>> readPoints(const std::string& path, const MeshImportOptions& opt,
-                                     MeshFormat& format) {
+                                     MeshFormat& format, std::vector<Vec3>* triangles = nullptr) {
   if (!(opt.scale == 0 || (opt.scale >= 1e-9 && opt.scale <= 1e9)))
     return Status::badInput("'" + path +
                             "': the scale must be a number in [1e-9, 1e9] (0: the format's default), not " +
@@ -408,7 +409,7 @@ Result<std::vector<Vec3>> readPoints(const std::string& path, const MeshImportOp
     const bool json = ext == ".gltf" || (!known && first != std::string::npos && b[first] == '{');
     if (glbMagic || ext == ".glb" || json) {
       format = MeshFormat::Gltf;
-      r = gltfPoints(b, glbMagic || ext == ".glb", path, opt);
+      r = gltfPoints(b, glbMagic || ext == ".glb", path, opt, triangles);
     } else {
       // By extension, else by the first bytes; anything else is taken for an STL (as before).
       const bool plyMagic = b.compare(0, 4, "ply\n") == 0 || b.compare(0, 5, "ply\r\n") == 0;
@@ -423,7 +424,7 @@ Result<std::vector<Vec3>> readPoints(const std::string& path, const MeshImportOp
                                : format == MeshFormat::Off ? MeshFileFormat::Off
                                : format == MeshFormat::Ply ? MeshFileFormat::Ply
                                                            : MeshFileFormat::Stl;
-      r = readOpenMeshPoints(b, f, opt.scale > 0 ? opt.scale : 1.0);
+      r = readOpenMeshPoints(b, f, opt.scale > 0 ? opt.scale : 1.0, triangles);
     }
   }
   if (!r) return Status::badInput("'" + path + "': " + r.message());
@@ -442,6 +443,14 @@ Result<std::vector<Vec3>> readMeshPoints(const std::string& path, const MeshImpo
   return readPoints(path, opt, format);
 }
 
+Result<std::vector<Vec3>> readMeshTriangles(const std::string& path, const MeshImportOptions& opt) {
+  MeshFormat format;
+  std::vector<Vec3> corners;
+  auto pts = readPoints(path, opt, format, &corners);
+  if (!pts) return pts.status();
+  return corners;
+}
+
 Result<Enclosure> enclosureFromMesh(const std::string& path, const MeshImportOptions& opt,
                                     MeshImportReport* report) {
   const std::string where = "'" + path + "': ";
@@ -452,7 +461,7 @@ Result<Enclosure> enclosureFromMesh(const std::string& path, const MeshImportOpt
                             std::to_string(opt.maxHullVertices));
   if (!(opt.maxVolumeLoss >= 0 && opt.maxVolumeLoss <= 1))
     return Status::badInput(where + "the largest volume loss must be a fraction in [0, 1], not " +
-                            num(opt.maxVolumeLoss));
+                            formatNumber(opt.maxVolumeLoss, 4));
   MeshFormat format;
   auto pts = readPoints(path, opt, format);
   if (!pts) return pts.status();
@@ -496,11 +505,11 @@ Result<Enclosure> enclosureFromMesh(const std::string& path, const MeshImportOpt
                               simple.message());
     const double loss = hull->volume > 0 ? 1 - simple->volume / hull->volume : 0;
     if (loss > opt.maxVolumeLoss)
-      return Status::badInput(where + "simplifying its convex hull from " +
-                              count(hull->vertices.size(), "vertex") + " to " +
-                              std::to_string(simple->vertices.size()) + " loses " + num(100 * loss) +
-                              "% of its volume, more than " + num(100 * opt.maxVolumeLoss) +
-                              "%: allow more hull vertices (mountwise import --max-hull-vertices N)");
+      return Status::badInput(
+          where + "simplifying its convex hull from " + count(hull->vertices.size(), "vertex") + " to " +
+          std::to_string(simple->vertices.size()) + " loses " + formatNumber(100 * loss, 4) +
+          "% of its volume, more than " + formatNumber(100 * opt.maxVolumeLoss, 4) +
+          "%: allow more hull vertices (mountwise import --max-hull-vertices N)");
     hull = std::move(simple);
   }
   rep.keptHullVertices = hull->vertices.size();

@@ -1,10 +1,11 @@
 // Enclosures from mesh files: STL (binary or ASCII), OBJ, OFF (ASCII) and PLY (ASCII or binary),
 // read by OpenMesh's readers behind checks of our own (core/io/openmesh_reader.h), and glTF 2.0
 // (.gltf with embedded or external buffers, .glb) read by TinyGLTF. The enclosure is the convex
-// hull of the mesh's vertices, so open, non-manifold or self-intersecting meshes are fine; only
-// the vertices of non-degenerate faces count. A hull of more than maxHullVertices vertices (a dense
-// scan, a finely tessellated CAD mesh) is simplified to that many by OpenMesh's Decimater
-// (core/geometry/hull_simplification.h); the volume it loses is reported and bounded.
+// hull of the mesh's vertices (core/export/concave_import.h adds keep-outs for the rest), so open,
+// non-manifold or self-intersecting meshes are fine; only the vertices of non-degenerate faces count. A hull
+// of more than maxHullVertices vertices (a dense scan, a finely tessellated CAD mesh) is simplified to that
+// many by OpenMesh's Decimater (core/geometry/hull_simplification.h); the volume it loses is reported and
+// bounded.
 //
 // Units and frames: the device frame is millimetres, z up. STL, OBJ, OFF and PLY are read as
 // millimetres in that frame. glTF is metres, y up: positions are placed by the world matrix of their node in
@@ -60,6 +61,11 @@ bool isMeshPath(const std::string& path);
 // malformed files, non-finite coordinates, unsupported glTF features (sparse or non-float
 // positions), and meshes with no triangle or only zero-area ones.
 Result<std::vector<Vec3>> readMeshPoints(const std::string& path, const MeshImportOptions& opt = {});
+
+// The non-degenerate triangles of the mesh, three corners each (file order, polygons fanned), in
+// the same millimetres and frame as readMeshPoints and with the same failures. The concave import
+// (core/export/concave_import.h) takes the hull minus this surface.
+Result<std::vector<Vec3>> readMeshTriangles(const std::string& path, const MeshImportOptions& opt = {});
 
 // The enclosure of a mesh: the convex hull of readMeshPoints, walls of opt.wallThickness, and one
 // lid: the hull face whose outward normal points most nearly up (+z). Also fails when the hull is

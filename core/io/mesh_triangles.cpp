@@ -23,6 +23,7 @@ Result<std::vector<Vec3>> MeshTriangles::finish(const std::string& noTriangles) 
     return Status::badInput(
         "all " + (total == 1 ? std::string("1 triangle is") : std::to_string(total) + " triangles are") +
         " degenerate (zero area)");
+  if (corners) *corners = points;
   auto less = [](const Vec3& a, const Vec3& b) {
     return a.x() != b.x() ? a.x() < b.x() : a.y() != b.y() ? a.y() < b.y() : a.z() < b.z();
   };

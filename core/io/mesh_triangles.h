@@ -14,6 +14,9 @@ namespace mw {
 struct MeshTriangles {
   std::vector<Vec3> points;
   size_t total = 0, degenerate = 0; // triangles seen, and those of zero area among them
+  // When set, finish() also stores the kept triangles there, three corners each, in file order
+  // (the concave import needs the surface, not only its points).
+  std::vector<Vec3>* corners = nullptr;
 
   // Keeps the corners of a triangle of non-zero area (up to rounding); counts the others.
   void add(const Vec3& a, const Vec3& b, const Vec3& c);

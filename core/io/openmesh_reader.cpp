@@ -588,7 +588,8 @@ const char* meshFileFormatName(MeshFileFormat f) {
   return "mesh";
 }
 
-Result<std::vector<Vec3>> readOpenMeshPoints(const std::string& bytes, MeshFileFormat format, double scale) {
+Result<std::vector<Vec3>> readOpenMeshPoints(const std::string& bytes, MeshFileFormat format, double scale,
+                                             std::vector<Vec3>* triangles) {
   std::string cleanOff; // OFF without its comments
   Result<Layout> layout = format == MeshFileFormat::Stl   ? checkStl(bytes)
                           : format == MeshFileFormat::Obj ? checkObj(bytes)
@@ -657,6 +658,7 @@ Result<std::vector<Vec3>> readOpenMeshPoints(const std::string& bytes, MeshFileF
                (format == MeshFileFormat::Obj ? " of the file" : " its header declares") + " (truncated?)");
 
   MeshTriangles t;
+  t.corners = triangles;
   size_t index = 0;
   std::vector<Vec3> corners;
   for (const auto v : mesh.vertices()) {

@@ -22,7 +22,9 @@ enum class MeshFileFormat { Stl, Obj, Off, Ply };
 const char* meshFileFormatName(MeshFileFormat f); // "STL", "OBJ", "OFF", "PLY"
 
 // The sorted distinct vertices of the non-degenerate faces in `bytes` (a file of `format`),
-// multiplied by `scale`. Messages do not name the file (the caller prefixes its path).
-Result<std::vector<Vec3>> readOpenMeshPoints(const std::string& bytes, MeshFileFormat format, double scale);
+// multiplied by `scale`. Messages do not name the file (the caller prefixes its path). `triangles`,
+// when given, receives the kept triangles (three corners each, polygons fanned).
+Result<std::vector<Vec3>> readOpenMeshPoints(const std::string& bytes, MeshFileFormat format, double scale,
+                                             std::vector<Vec3>* triangles = nullptr);
 
 } // namespace mw

@@ -4,7 +4,7 @@
 #      (not render/math/, which the UI logic links without GL);
 #   2. the UI logic (ui/state, ui/jobs, ui/scene) never includes ui/view/;
 #   3. core/ includes nothing from ui/, render/ or app/;
-#   4. CGAL only in core/export/cgal_booleans.cpp.
+#   4. CGAL only in the adapter: core/export/cgal_booleans.cpp and core/export/cgal_decomposition.cpp.
 # Prints every offending line and fails if there is one.
 set -u
 cd "$(dirname "$0")/../.."
@@ -33,8 +33,10 @@ for f in $files; do
   core/*)
     report "core/ includes ui, render or app" "$f" "$(grep -nE '^\s*#\s*include\s*"(ui|render|app)/' "$f")" ;;
   esac
-  [ "$f" = core/export/cgal_booleans.cpp ] ||
-    report "CGAL outside core/export/cgal_booleans.cpp" "$f" "$(grep -nE '^\s*#\s*include\s*[<"]CGAL/' "$f")"
+  case "$f" in
+  core/export/cgal_booleans.cpp | core/export/cgal_decomposition.cpp) ;;
+  *) report "CGAL outside the adapter (core/export/cgal_booleans.cpp, cgal_decomposition.cpp)" "$f" "$(grep -nE '^\s*#\s*include\s*[<"]CGAL/' "$f")" ;;
+  esac
 done
 n=$(echo "$files" | wc -w)
 echo "$n files checked, $bad include(s) against the layering rules"

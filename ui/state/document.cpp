@@ -4,6 +4,9 @@
 #include "core/io/file_io.h"
 #include "core/io/json.h"
 #include "core/io/mesh_import.h"
+#ifdef MW_UI_WITH_EXPORT
+#include "core/export/concave_import.h"
+#endif
 #include "core/model/rotation.h"
 #include "core/plan/planner.h"
 
@@ -241,7 +244,13 @@ Result<Enclosure> loadEnclosure(const std::string& path, std::string* name) {
     return Enclosure::build(pts, 2.0, lids);
   }
   if (isMeshPath(path)) {
-    auto enc = enclosureFromMesh(path); // 2 mm walls, the lid on the face pointing most up
+    // 2 mm walls, the lid on the face pointing most up; keep-outs where a closed mesh is concave
+    // (the same function as `mountwise import`).
+#ifdef MW_UI_WITH_EXPORT
+    auto enc = enclosureFromConcaveMesh(path);
+#else
+    auto enc = enclosureFromMesh(path);
+#endif
     if (enc && name) *name = fs::path(path).stem().string();
     return enc;
   }

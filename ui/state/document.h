@@ -74,7 +74,8 @@ Status saveDocument(const Document& doc, const std::string& path);
 void addBuiltinEnclosures(PartLibrary& library);
 // The enclosure of a palette entry: a built-in shape, an enclosure JSON ({"hull", "wall_thickness",
 // "lids"} or a device-style {"enclosure": {...}}), or an STL or glTF mesh whose convex hull is
-// taken (2 mm walls, the lid on top; core/io/mesh_import.h).
+// taken (2 mm walls, the lid on top; core/io/mesh_import.h), less keep-outs where a closed mesh is
+// concave (core/export/concave_import.h, in builds with CGAL).
 Result<Enclosure> loadEnclosure(const std::string& path, std::string* name = nullptr);
 
 // Adds a palette part. An enclosure replaces the current one (parts keep their poses); a component
