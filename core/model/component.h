@@ -63,13 +63,14 @@ struct Component {
   std::optional<Slide> slide;
   RotationSet rotations = RotationSet::Axis24;
   Lock lock;
+  // "mass_g" (an extension key, grams, > 0); absent: core/analysis/center_of_mass.h estimates it
+  // from the body volume.
+  std::optional<double> massGrams;
 
   // Library metadata: optional in the interchange format (unknown keys there), kept by the app.
   std::string name;     // "Arduino Uno R3"
   std::string category; // "board", "motor", ...
   std::string source;   // where the dimensions come from (datasheet, reference layout)
-  // "mass_g" (grams), an extension key like the names: kept when it is a positive number.
-  std::optional<double> massGrams;
 
   // Sum of body-box volumes (the fill-ratio numerator of the checker).
   double bodyVolume() const;

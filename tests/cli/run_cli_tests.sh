@@ -85,6 +85,10 @@ if cmp -s "$T/d1.json" "$T/d2.json"; then pass=$((pass + 1)); else echo "FAIL de
 "$MOUNTWISE" design "$A/chirpy.json" -o "$T/t1.json" --seed 3 --threads 2 --reproducible --quiet --time-limit 600
 "$MOUNTWISE" design "$A/chirpy.json" -o "$T/t2.json" --seed 3 --threads 2 --reproducible --quiet --time-limit 600
 if cmp -s "$T/t1.json" "$T/t2.json"; then pass=$((pass + 1)); else echo "FAIL determinism (2 threads): different files"; fails=$((fails + 1)); fi
+# The design does not depend on the thread count either: 1 and 3 threads give the same file.
+"$MOUNTWISE" design "$A/chirpy.json" -o "$T/t3.json" --seed 3 --threads 1 --reproducible --quiet --time-limit 600
+"$MOUNTWISE" design "$A/chirpy.json" -o "$T/t4.json" --seed 3 --threads 3 --reproducible --quiet --time-limit 600
+if cmp -s "$T/t1.json" "$T/t3.json" && cmp -s "$T/t1.json" "$T/t4.json"; then pass=$((pass + 1)); else echo "FAIL determinism (1, 2, 3 threads): different files"; fails=$((fails + 1)); fi
 expect "design time limit" 3 "no valid design" -- "$MOUNTWISE" design "$A/chirpy.json" -o "$T/tl.json" --time-limit 0.01
 grep -q '"valid": false' "$T/tl.json" && pass=$((pass + 1)) || { echo "FAIL time limit: design not written as invalid"; fails=$((fails + 1)); }
 expect "design needs -o" 2 "needs -o" -- "$MOUNTWISE" design "$A/example-n8.device.json"
@@ -151,6 +155,42 @@ expect "check --json access" 1 '"kind": "access", "component": "b", "other": nul
   "$MOUNTWISE" check "$A/access-port.device.json" "$T/buried.json" --json
 expect "check part in keep-out wall" 1 "keep-out: b \(box 0\) enters keep-out 0's wall" -- \
   "$MOUNTWISE" check "$A/keepout-l.device.json" "$T/inwall.json"
+
+# Automatic never buries a port: b's port turned to face the floor from 5 mm up with a reach of
+# 0.5 mm cannot be reached by a valid design, so design ends at its time limit (exit 3), and every
+# access issue `check` finds in what it wrote is named in design's own message.
+"${MW_PYTHON:-python3}" - "$A" "$T" <<'PY'
+import json, sys
+a, t = sys.argv[1], sys.argv[2]
+d = json.load(open(a + "/access-port.device.json"))
+port = next(c for c in d["components"] if c["id"] == "b")["boxes"][1]
+port["min"], port["max"] = [15, -4, 5], [19, 4, 8]
+port["access"] = {"dir": [0, 0, -1], "clearance": 1.0, "reach": 0.5}
+json.dump(d, open(t + "/floorport.device.json", "w"))
+PY
+expect "design: no valid design with a port that cannot be reached" 3 "^no valid design" -- \
+  "$MOUNTWISE" design "$T/floorport.device.json" -o "$T/floorport.design.json" --time-limit 2 --seed 1
+said=$("$MOUNTWISE" design "$T/floorport.device.json" -o "$T/floorport.design.json" --time-limit 2 --seed 1 2>&1)
+missing=0
+while IFS= read -r line; do
+  [ -z "$line" ] && continue
+  grep -qF -- "$line" <<<"$said" || { echo "FAIL design does not name: $line"; missing=1; }
+done < <("$MOUNTWISE" check "$T/floorport.device.json" "$T/floorport.design.json" | grep "access:" | sed 's/^ *//')
+[ $missing = 0 ] && pass=$((pass + 1)) || fails=$((fails + 1))
+
+# export (issues 11, 12, 14): the printability report, the access openings' rays, a keep-out device.
+if "$MOUNTWISE" export 2>&1 | grep -q "needs CGAL"; then
+  echo "SKIP export: this build has no mw_export"
+else
+  expect "export distance meter: printability" 0 "^  enclosure +open side up .* support +[0-9.]+ mm\^2" -- \
+    "$MOUNTWISE" export "$A/example.device.json" "$A/example.design.json" --out "$T/exp-meter"
+  expect "export distance meter: access rays" 0 "^access: 9 port\(s\) open to the outside, [0-9]+ rays cast from the port faces, 0 blocked" -- \
+    "$MOUNTWISE" export "$A/example.device.json" "$A/example.design.json" --out "$T/exp-meter"
+  expect "export keep-out L" 0 "wrote .*/print.3mf" -- \
+    "$MOUNTWISE" export "$A/keepout-l.device.json" "$A/keepout-l.design.json" --out "$T/exp-l"
+  expect "export bad access margin" 2 "--access-margin" -- \
+    "$MOUNTWISE" export "$A/keepout-l.device.json" "$A/keepout-l.design.json" --out "$T/exp-l" --access-margin -1
+fi
 
 # Agreement with the shared checker where it exists.
 V="${MW_SHARED_DIR:-}/tools/verify_design.py"
