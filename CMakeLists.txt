@@ -29,8 +29,9 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CCD REQUIRED IMPORTED_TARGET ccd)
-# Clp solves the immobilization LP (issue 6); the analysis reports itself unavailable without it.
-pkg_check_modules(CLP IMPORTED_TARGET clp)
+# Clp solves the immobilization LP (issue 6). Required: without it the rattle check would only
+# report itself unavailable, and its tests could check nothing (setup.sh installs coinor-libclp-dev).
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 set(MW_HAVE_CLP ${CLP_FOUND})
 
 # Every target includes from the repository root: #include "core/model/device.h".

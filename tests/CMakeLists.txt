@@ -5,8 +5,9 @@ set(MW_TEST_DEFS MW_ASSETS_DIR="${MW_ASSETS_DIR}" MW_SHARED_DIR="${MW_SHARED_DIR
     MW_BINARY_DIR="${CMAKE_BINARY_DIR}" MW_PYTHON="${MW_PYTHON}" MW_SOURCE_DIR="${MW_ROOT}")
 
 add_library(mw_test_main OBJECT test_main.cpp)
-target_include_directories(mw_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(mw_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${MW_ROOT})
 target_link_libraries(mw_test_main PUBLIC Catch2::Catch2)
+target_compile_definitions(mw_test_main PRIVATE ${MW_TEST_DEFS})
 
 # tests/ mirrors the source tree; each binary globs the folders of the library it tests.
 file(GLOB MW_GEOMETRY_TEST_SOURCES CONFIGURE_DEPENDS core/base/*_test.cpp core/geometry/*_test.cpp)
@@ -14,14 +15,19 @@ add_executable(mw_geometry_tests ${MW_GEOMETRY_TEST_SOURCES})
 target_link_libraries(mw_geometry_tests PRIVATE mw_test_main mw_geometry PkgConfig::CCD)
 target_compile_definitions(mw_geometry_tests PRIVATE ${MW_TEST_DEFS})
 add_test(NAME geometry COMMAND mw_geometry_tests)
+# Every Catch2 binary exits 77 when a check was skipped for a missing prerequisite (MW_SKIP in
+# tests/test_common.h); ctest then reports the test as skipped, and CI fails on any skip.
 
 file(GLOB MW_CORE_TEST_SOURCES CONFIGURE_DEPENDS core/io/*_test.cpp core/model/*_test.cpp
      core/cost/*_test.cpp core/check/*_test.cpp core/optim/*_test.cpp core/plan/*_test.cpp
      core/analysis/*_test.cpp)
 add_executable(mw_core_tests ${MW_CORE_TEST_SOURCES})
 target_link_libraries(mw_core_tests PRIVATE mw_test_main mw_core)
-target_compile_definitions(mw_core_tests PRIVATE ${MW_TEST_DEFS})
+target_compile_definitions(mw_core_tests PRIVATE ${MW_TEST_DEFS} MW_MOUNTWISE="$<TARGET_FILE:mountwise>")
+# tests/core/plan/cmd_plan_test.cpp runs the real binary: build it with the tests.
+add_dependencies(mw_core_tests mountwise)
 add_test(NAME core COMMAND mw_core_tests)
+set_tests_properties(geometry core PROPERTIES SKIP_RETURN_CODE 77)
 
 if(TARGET mw_export AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/export)
   file(GLOB MW_EXPORT_TEST_SOURCES CONFIGURE_DEPENDS core/export/*_test.cpp)
@@ -30,6 +36,7 @@ if(TARGET mw_export AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/export)
     target_link_libraries(mw_export_tests PRIVATE mw_test_main mw_export mw_core)
     target_compile_definitions(mw_export_tests PRIVATE ${MW_TEST_DEFS})
     add_test(NAME export COMMAND mw_export_tests)
+    set_tests_properties(export PROPERTIES SKIP_RETURN_CODE 77)
   endif()
 endif()
 
@@ -45,6 +52,8 @@ add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountw
 # The bad-input corpus (issue 7) through every command that is built.
 add_test(NAME bad_input COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountwise>
          MW_ASSETS_DIR=${MW_ASSETS_DIR} bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_bad_input.sh)
+# Both scripts exit 77 when a case could not run (no shared checker; root without setpriv).
+set_tests_properties(cli bad_input PROPERTIES SKIP_RETURN_CODE 77)
 
 # Formatting (.clang-format, docs/style.md); skipped (exit 77) only where clang-format is missing.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh)

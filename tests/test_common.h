@@ -3,6 +3,7 @@
 
 #include <string>
 #include <sys/stat.h>
+#include <vector>
 
 namespace mw::test {
 
@@ -18,4 +19,26 @@ inline bool exists(const std::string& p) {
 inline std::string python() { return MW_PYTHON; }
 inline bool haveShared() { return !python().empty() && exists(sharedPath("tools/verify_design.py")); }
 
+// Catch2 v2 has no SKIP. A check that cannot run for a missing prerequisite records why with
+// MW_SKIP or MW_SKIP_CHECK (below); tests/test_main.cpp then makes the binary
+// exit 77, which ctest reports as skipped (SKIP_RETURN_CODE 77), unless something failed.
+void recordSkip(const std::string& reason);
+std::vector<std::string> recordedSkips();
+
 } // namespace mw::test
+
+// Records a skipped check and carries on (the rest of the test still runs).
+#define MW_SKIP_CHECK(reason)                                                                                \
+  do {                                                                                                       \
+    const std::string mwSkipReason_ = (reason);                                                              \
+    ::mw::test::recordSkip(Catch::getResultCapture().getCurrentTestName() + ": " + mwSkipReason_);           \
+    WARN("SKIPPED: " << mwSkipReason_);                                                                      \
+  } while (false)
+// Records a skipped check and returns from the calling function.
+#define MW_SKIP(reason)                                                                                      \
+  do {                                                                                                       \
+    MW_SKIP_CHECK(reason);                                                                                   \
+    return;                                                                                                  \
+  } while (false)
+
+namespace mw::test {} // namespace mw::test

@@ -10,6 +10,7 @@ T=$(mktemp -d /tmp/mw_bad.XXXXXX)
 trap 'chmod -R u+rwx "$T"; rm -rf "$T"' EXIT
 fails=0
 pass=0
+skips=0
 
 # Commands that are built (a placeholder command says "not available").
 cmds="check design"
@@ -93,8 +94,15 @@ expect_bad "$DEV" "$T" "is a directory" "directory as design"
 cp "$DEV" "$T/locked.json" && chmod 000 "$T/locked.json"
 if [ "$(id -u)" != 0 ]; then
   expect_bad "$T/locked.json" "$DES" "cannot open|permission" "unreadable device"
+elif command -v setpriv >/dev/null 2>&1; then
+  # Root reads everything: the unreadable file is opened as nobody instead.
+  chmod 711 "$T"
+  out=$(setpriv --reuid=65534 --regid=65534 --clear-groups "$MOUNTWISE" check "$T/locked.json" "$DES" 2>&1)
+  judge "unreadable device (check, as nobody)" "$?" "$out" "cannot open.*[Pp]ermission"
+  chmod 700 "$T"
 else
-  echo "SKIP unreadable file: root reads everything"
+  echo "SKIP unreadable file: running as root without setpriv (util-linux), which reads everything"
+  skips=$((skips + 1))
 fi
 printf '\xff\xfe{"format": 1}' >"$T/binary.json"
 expect_bad "$T/binary.json" "$DES" "malformed JSON" "binary junk"
@@ -106,5 +114,6 @@ expect_bad_import "$T" "is a directory" "directory as mesh"
 printf 'solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n' >"$T/open.stl"
 expect_bad_import "$T/open.stl" "ends inside facet 0 \(begun on line 2\): truncated" "ASCII STL cut inside a facet"
 
-echo "bad-input corpus: $pass passed, $fails failed (commands: $cmds; $imports mesh cases through import)"
-[ "$fails" = 0 ]
+echo "bad-input corpus: $pass passed, $fails failed, $skips skipped (commands: $cmds; $imports mesh cases through import)"
+[ "$fails" = 0 ] || exit 1
+[ "$skips" = 0 ] || exit 77 # ctest: skipped

@@ -115,7 +115,9 @@ if [ -f "$V" ] && [ -n "$PY" ]; then
   expect "shared accepts the 2-thread chirpy" 0 "VALID" -- "$PY" "$V" "$A/chirpy.json" "$T/t1.json"
 else
   echo "SKIP shared-checker agreement: $V not found or no Python with numpy"
+  skipped=1
 fi
 
 echo "cli tests: $pass passed, $fails failed"
-[ "$fails" = 0 ]
+[ "$fails" = 0 ] || exit 1
+[ -z "${skipped:-}" ] || exit 77 # ctest: skipped (the agreement with the shared checker did not run)

@@ -7,7 +7,8 @@ target_link_libraries(mw_ui_tests PRIVATE mw_test_main mw_ui_logic)
 target_include_directories(mw_ui_tests PRIVATE ${MW_ROOT})
 target_compile_definitions(mw_ui_tests PRIVATE ${MW_TEST_DEFS})
 add_test(NAME ui_logic COMMAND mw_ui_tests)
-set_tests_properties(ui_logic PROPERTIES ENVIRONMENT XDG_STATE_HOME=${CMAKE_BINARY_DIR}/ui-logic-state)
+set_tests_properties(ui_logic PROPERTIES ENVIRONMENT XDG_STATE_HOME=${CMAKE_BINARY_DIR}/ui-logic-state
+                     SKIP_RETURN_CODE 77)
 
 # GUI tests: they exit 77 (skipped) when xvfb-run or xdotool is missing.
 set(MW_GUI_TEST_ENV MOUNTWISE=$<TARGET_FILE:mountwise> MW_ASSETS_DIR=${MW_ASSETS_DIR}

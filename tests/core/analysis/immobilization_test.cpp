@@ -33,16 +33,10 @@ std::vector<int> all(const Device& d) {
   return o;
 }
 
-bool needLp() {
-  if (lpAvailable()) return true;
-  WARN("no LP backend in this build: skipping");
-  return false;
-}
-
 } // namespace
 
 TEST_CASE("the LP interface solves a small program and reuses it for several objectives", "[analysis]") {
-  if (!needLp()) return;
+  REQUIRE(lpAvailable()); // Clp is required by the build
   LinearProgram lp;
   int x = lp.addVariable(0, kLpInf), y = lp.addVariable(0, kLpInf);
   lp.addRow({{x, 1}, {y, 2}}, -kLpInf, 4);
@@ -75,7 +69,7 @@ TEST_CASE("a box on the floor has four contact points pushing up", "[analysis]")
 }
 
 TEST_CASE("a box held by the walls and the lid is immobilized", "[analysis]") {
-  if (!needLp()) return;
+  REQUIRE(lpAvailable()); // Clp is required by the build
   // Fills the inner volume: floor, lid and four walls touch it.
   Device d = boxes({{Vec3(2, 2, 2), Vec3(98, 78, 48)}});
   ImmobilizationReport r = analyzeImmobilization(d, originLayout(d, {0}));
@@ -93,7 +87,7 @@ TEST_CASE("a box held by the walls and the lid is immobilized", "[analysis]") {
 }
 
 TEST_CASE("in a row of boxes only the one with room above rattles", "[analysis]") {
-  if (!needLp()) return;
+  REQUIRE(lpAvailable()); // Clp is required by the build
   // Three boxes wall to wall along x, floor to lid, except the middle one, 10 mm short of the lid.
   Device d = boxes({{Vec3(2, 2, 2), Vec3(34, 78, 48)},
                     {Vec3(34, 2, 2), Vec3(66, 78, 38)},
@@ -108,7 +102,7 @@ TEST_CASE("in a row of boxes only the one with room above rattles", "[analysis]"
 }
 
 TEST_CASE("a box with room to slide is not immobilized", "[analysis]") {
-  if (!needLp()) return;
+  REQUIRE(lpAvailable()); // Clp is required by the build
   // Floor to lid but 40 mm short in x: it slides along x (and rotates), it does not drop.
   Device d = boxes({{Vec3(2, 2, 2), Vec3(58, 78, 48)}});
   ImmobilizationReport r = analyzeImmobilization(d, originLayout(d, {0}));
@@ -138,7 +132,7 @@ TEST_CASE("a box with room to slide is not immobilized", "[analysis]") {
 }
 
 TEST_CASE("a part screwed to its mount is immobilized, a loose one is not", "[analysis]") {
-  if (!needLp()) return;
+  REQUIRE(lpAvailable()); // Clp is required by the build
   Device d = deviceFromJson(kSmallBox);
   DesignState st = initialState(d);
   st.components[0].position = Vec3(40, 40, 12);
@@ -171,7 +165,7 @@ TEST_CASE("a part screwed to its mount is immobilized, a loose one is not", "[an
 }
 
 TEST_CASE("one screw without clamping leaves the rotation about its axis", "[analysis]") {
-  if (!needLp()) return;
+  REQUIRE(lpAvailable()); // Clp is required by the build
   Device d = deviceFromJson(R"({"format": "device/1", "name": "one",
     "enclosure": {"hull": [[0,0,0],[100,0,0],[0,80,0],[100,80,0],[0,0,50],[100,0,50],[0,80,50],[100,80,50]],
                   "wall_thickness": 2, "lids": [[0,0,1]]}, "margin": 1,

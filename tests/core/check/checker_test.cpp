@@ -30,10 +30,7 @@ bool hasKind(const CheckReport& r, IssueKind k) {
 void expectAgreement(const Device& d, const Design& g, bool valid) {
   int v = sharedVerdict(d, g, "check");
   if (v != -1 && v != 0 && v != 1) FAIL("the shared checker did not run (exit " << v << ")");
-  if (v == -1) {
-    WARN("../shared/tools/verify_design.py not found: skipping the comparison with the shared checker");
-    return;
-  }
+  if (v == -1) MW_SKIP("../shared/tools/verify_design.py not found: no comparison with the shared checker");
   REQUIRE((v == 0) == valid);
 }
 
@@ -171,10 +168,7 @@ TEST_CASE("the shipped example design is valid", "[check]") {
 
 TEST_CASE("on random perturbations of optimized designs, check agrees with the shared checker",
           "[check][agreement]") {
-  if (!haveShared()) {
-    WARN("../shared/tools/verify_design.py or a Python with numpy not found: skipping");
-    return;
-  }
+  if (!haveShared()) MW_SKIP("../shared/tools/verify_design.py or a Python with numpy not found");
   int valid = 0, invalid = 0;
   for (const char* name : {"crusher.json", "example-n8.device.json"}) {
     Device d = assetDevice(name);

@@ -1,4 +1,4 @@
-// `mountwise plan` end to end through the real binary (skipped when it is not built).
+// `mountwise plan` end to end through the real binary (mw_core_tests depends on it: always built).
 #include "tests/core/plan/plan_fixtures.h"
 
 #include "core/io/file_io.h"
@@ -12,7 +12,7 @@ using namespace mw::test;
 
 namespace {
 
-std::string binary() { return std::string(MW_BINARY_DIR) + "/app/mountwise"; }
+std::string binary() { return MW_MOUNTWISE; }
 
 int run(const std::string& args, std::string& err) {
   const std::string errFile = "/tmp/mw_cmd_plan_err_" + std::to_string(::getpid());
@@ -28,10 +28,8 @@ int run(const std::string& args, std::string& err) {
 } // namespace
 
 TEST_CASE("mountwise plan: a scrambled design in, a valid one out; an interlocked layout named", "[plan]") {
-  if (!exists(binary())) {
-    WARN("mountwise is not built: skipping the command-line test");
-    return;
-  }
+  INFO("the binary: " << binary());
+  REQUIRE(exists(binary()));
   const std::string tmp = "/tmp/mw_cmd_plan_" + std::to_string(::getpid());
   std::string err;
 

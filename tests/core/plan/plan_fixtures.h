@@ -60,10 +60,7 @@ inline Design originLayout(const Device& d, const std::vector<int>& order) {
 
 inline void expectSharedValid(const Device& d, const Design& g, const std::string& tag) {
   int v = sharedVerdict(d, g, tag);
-  if (v == -1) {
-    WARN("../shared/tools/verify_design.py not found (or no Python with numpy): skipping the shared checker");
-    return;
-  }
+  if (v == -1) MW_SKIP("../shared/tools/verify_design.py not found (or no Python with numpy)");
   INFO("verify_design.py exit code " << v);
   REQUIRE(v == 0);
 }

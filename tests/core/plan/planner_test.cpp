@@ -87,10 +87,7 @@ TEST_CASE("plan turns scrambled orders and paths of the example into valid desig
 TEST_CASE("plan repairs the shared example design", "[plan]") {
   const std::string dev = sharedPath("spec/examples/random-n8-f20.device.json");
   const std::string des = sharedPath("spec/examples/random-n8-f20.design.json");
-  if (!exists(dev) || !exists(des)) {
-    WARN("../shared/spec/examples not found: skipping");
-    return;
-  }
+  if (!exists(dev) || !exists(des)) MW_SKIP("../shared/spec/examples not found");
   auto d = readDeviceFile(dev);
   REQUIRE(d.isOk());
   auto g = readDesignFile(des, *d);

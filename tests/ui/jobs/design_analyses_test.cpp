@@ -33,10 +33,7 @@ TEST_CASE("after the check, loose parts turn yellow with a reason; tool access i
   const int lipo = s->document->device->indexOf("lipo_1000mah");
   REQUIRE(lipo >= 0);
   REQUIRE(s->extras.data.ran);
-  if (!s->extras.data.immobilizationAvailable) {
-    WARN("no LP solver in this build: the rattle check is unavailable");
-    return;
-  }
+  REQUIRE(s->extras.data.immobilizationAvailable); // Clp is required by the build
   const auto loose = loosePartsShown(*s);
   CHECK(std::find(loose.begin(), loose.end(), lipo) != loose.end());
   CHECK(test::highlightOf(*s, lipo) == Highlight::Loose);

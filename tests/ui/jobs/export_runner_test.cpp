@@ -31,8 +31,7 @@ TEST_CASE("Export STL runs on a worker, writes the files and shows them; an edit
     CHECK_FALSE(isEnabled(*s, defaultServices(), Action::ExportStl));
     CHECK(std::string(disabledReason(*s, defaultServices(), Action::ExportStl)).find("CGAL") !=
           std::string::npos);
-    WARN("no CGAL in this build: the export part of this test is skipped");
-    return;
+    MW_SKIP("no CGAL in this build (MW_BUILD_EXPORT=OFF): the export itself is not tested");
   }
   const std::string dir = test::uiTempDir("export");
   apply(*s, defaultServices(), Action::ExportStl);

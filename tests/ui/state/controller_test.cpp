@@ -42,10 +42,7 @@ TEST_CASE("parts from the palette: built-in enclosure, then a library component"
   // Any library component; dropped twice, the ids stay unique.
   const auto comp = std::find_if(s.library.parts.begin(), s.library.parts.end(),
                                  [](const PartInfo& p) { return p.kind == PartKind::Component; });
-  if (comp == s.library.parts.end()) {
-    WARN("assets/components is empty: the library part of this test is skipped");
-    return;
-  }
+  REQUIRE(comp != s.library.parts.end()); // assets/components is part of the repository
   dropPart(s, sv, *comp, glm::vec3(-30, 0, 20));
   dropPart(s, sv, *comp, glm::vec3(30, 0, 20));
   REQUIRE(s.document->componentCount() == 2);

@@ -84,7 +84,8 @@ want example "$WS" "tint <= 0.01"
 # The STL export when CGAL is built: enclosure.stl and lid_0.stl written, the printed bodies shown.
 export_usage=$("$MOUNTWISE" export 2>&1 || true) # exit 2 either way; the message tells
 if grep -q "needs CGAL" <<<"$export_usage"; then
-  echo "skip export-preview: this build has no CGAL"
+  echo "SKIP export-preview: this build has no CGAL (MW_BUILD_EXPORT=OFF)"
+  skipped=1
 else
   rm -rf "$OUT/export-stl"
   shoot export-preview --export-preview "$OUT/export-stl" && {
@@ -97,4 +98,5 @@ else
 fi
 echo "screenshots in $OUT"
 if [ "$fails" -ne 0 ]; then echo "$fails screenshot check(s) failed"; exit 1; fi
+if [ -n "${skipped:-}" ]; then echo "the other screenshot checks passed"; exit 77; fi
 echo "all screenshot checks passed"
