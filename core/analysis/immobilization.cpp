@@ -3,6 +3,7 @@
 #include "core/analysis/lp_solver.h"
 #include "core/geometry/signed_distance.h"
 #include "core/model/placed_geometry.h"
+#include "core/optim/cancel_token.h"
 
 #include <Eigen/QR>
 
@@ -389,11 +390,16 @@ bool globalTestHoldsAll(const TwistProgram& P, const Layout& L, const std::vecto
 // ---- Per part not yet known to move: maximize each of the 12 signed components of its twist;
 // a positive optimum is a motion, and every other part it clearly moves is movable too.
 void findPartMotions(const Device& device, const TwistProgram& P, LpSolver& solver, const Layout& L,
-                     const std::vector<char>& screwedFast, double eps, std::vector<PartMobility>& parts,
-                     ImmobilizationReport& rep) {
+                     const std::vector<char>& screwedFast, const ImmobilizationOptions& opt,
+                     std::vector<PartMobility>& parts, ImmobilizationReport& rep) {
   const size_t n = L.parts.size();
+  const double eps = opt.motionEpsilon;
   std::vector<double> obj(size_t(P.lp.variableCount()), 0.0);
   for (size_t c = 0; c < n; ++c) {
+    if (opt.cancel && opt.cancel->cancelled()) {
+      rep.cancelled = true;
+      return;
+    }
     if (!L.placed[c] || parts[c].movable || screwedFast[c]) continue;
     for (int k = 0; k < 12 && !parts[c].movable; ++k) {
       std::fill(obj.begin(), obj.end(), 0.0);
@@ -475,8 +481,11 @@ ImmobilizationReport analyzeImmobilization(const Device& device, const Design& d
     return rep;
   }
   rep.available = true;
+  auto cancelled = [&] { return rep.cancelled = rep.cancelled || (opt.cancel && opt.cancel->cancelled()); };
+  if (cancelled()) return rep;
   if (!globalTestHoldsAll(P, L, screwedFast, opt.motionEpsilon, parts, rep))
-    findPartMotions(device, P, *solver, L, screwedFast, opt.motionEpsilon, parts, rep);
+    findPartMotions(device, P, *solver, L, screwedFast, opt, parts, rep);
+  if (cancelled()) return rep;
   describeParts(P, *solver, L, opt.motionEpsilon, parts, rep);
   rep.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return rep;

@@ -26,6 +26,8 @@
 
 namespace mw {
 
+class CancelToken; // core/optim/cancel_token.h
+
 struct ContactSample {
   int a = -1, b = -1; // bodies: component index, or -1 for the fixed enclosure / mounts
   Vec3 point = Vec3::Zero();
@@ -42,6 +44,7 @@ struct ImmobilizationOptions {
   // well above the solver's 1e-7 feasibility tolerance. The global separation test and the marking
   // of other parts moved by a solution use 100 times this.
   double motionEpsilon = 1e-5;
+  const CancelToken* cancel = nullptr; // checked between the linear programs; none: never cancelled
 };
 
 struct PartMobility {
@@ -62,6 +65,7 @@ struct ImmobilizationReport {
   std::vector<PartMobility> parts; // by component (placed ones)
   std::vector<ContactSample> contacts;
   int variables = 0, constraints = 0, lpSolves = 0;
+  bool cancelled = false; // stopped by the token: `parts` is incomplete, do not use it
   double seconds = 0.0;
   bool immobilized() const;
   std::vector<int> movableParts() const;

@@ -1,5 +1,7 @@
 #include "core/analysis/insertion_map.h"
 
+#include "core/optim/cancel_token.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -80,7 +82,7 @@ std::vector<int> partsBefore(const Design& design, int component) {
 }
 
 InsertionMap insertionDirectionMap(const InsertionWorld& W, int component, const std::vector<int>& before,
-                                   double stepDeg) {
+                                   double stepDeg, const CancelToken* cancel) {
   const auto t0 = std::chrono::steady_clock::now();
   InsertionMap m;
   m.component = component;
@@ -100,6 +102,10 @@ InsertionMap insertionDirectionMap(const InsertionWorld& W, int component, const
 
   m.cells.resize(size_t(m.rows * m.cols));
   for (int i = 0; i < m.rows; ++i) {
+    if (cancel && cancel->cancelled()) {
+      m.cancelled = true;
+      return m;
+    }
     const double a = -kPi / 2 + (i + 0.5) * kPi / m.rows;
     for (int j = 0; j < m.cols; ++j) {
       DirectionCell& c = m.cells[size_t(i * m.cols + j)];
@@ -156,7 +162,7 @@ InsertionMap insertionDirectionMap(const Device& device, const Design& layout, i
     return m; // no pose: an empty map
   }
   InsertionWorld world(device, layout, opt.world);
-  return insertionDirectionMap(world, component, before, opt.stepDeg);
+  return insertionDirectionMap(world, component, before, opt.stepDeg, opt.cancel);
 }
 
 } // namespace mw

@@ -19,6 +19,8 @@
 
 namespace mw {
 
+class CancelToken; // core/optim/cancel_token.h
+
 enum class DirectionStatus : uint8_t {
   Free,  // collision-free straight insertion
   Wall,  // meets a solid wall
@@ -45,6 +47,7 @@ struct DirectionCell {
 struct InsertionMapOptions {
   double stepDeg = 2.0;
   InsertionWorldOptions world;
+  const CancelToken* cancel = nullptr; // checked between rows of directions; none: never cancelled
 };
 
 struct InsertionMap {
@@ -58,6 +61,7 @@ struct InsertionMap {
   std::vector<int> fastenerBlockers; // present parts on the fasteners' insertions
   bool fastenersFixedBlocked = false;
   double seconds = 0.0;
+  bool cancelled = false; // stopped by the token: the cells are incomplete, do not use them
 
   const DirectionCell& at(int row, int col) const { return cells[size_t(row * cols + col)]; }
   int freeCount() const;
@@ -75,7 +79,7 @@ InsertionMap insertionDirectionMap(const Device& device, const Design& layout, i
                                    const std::vector<int>& before, const InsertionMapOptions& opt = {});
 // Same on a world built once (the GUI keeps one per layout).
 InsertionMap insertionDirectionMap(const InsertionWorld& world, int component, const std::vector<int>& before,
-                                   double stepDeg = 2.0);
+                                   double stepDeg = 2.0, const CancelToken* cancel = nullptr);
 
 // The components inserted before `component` in the design's order.
 std::vector<int> partsBefore(const Design& design, int component);

@@ -3,6 +3,7 @@
 #include "core/base/format.h"
 #include "core/geometry/signed_distance.h"
 #include "core/model/placed_geometry.h"
+#include "core/optim/cancel_token.h"
 
 #include <algorithm>
 #include <cmath>
@@ -63,6 +64,7 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
     const int c = order[i];
     const PlacedComponent& P = parts[size_t(c)];
     for (size_t k = 0; k < P.fasteners.size(); ++k) {
+      if (opt.cancel && opt.cancel->cancelled()) return out;
       const PlacedFastener& f = P.fasteners[k];
       const Polytope tool = screwdriverSolid(f.head, f.dir, opt);
       const Shape ts = Shape::makePolytope(tool);

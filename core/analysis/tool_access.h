@@ -18,13 +18,16 @@
 
 namespace mw {
 
+class CancelToken; // core/optim/cancel_token.h
+
 struct ToolAccessOptions {
-  double radius = 2.5;             // shaft radius (mm): a 5 mm screwdriver shaft, as for M2.5-M3 screws
-  double length = 120.0;           // from the head outward (mm)
-  double standoff = 0.0;           // gap between the screw head point and the tool's tip (mm)
-  int sides = 16;                  // the cylinder is a prism circumscribing it (conservative by < 2%)
-  double tolerance = 0.05;         // penetration still counted as touching (the spec's)
-  bool requireReachOutside = true; // the tool's far end must be outside the hull
+  double radius = 2.5;                 // shaft radius (mm): a 5 mm screwdriver shaft, as for M2.5-M3 screws
+  double length = 120.0;               // from the head outward (mm)
+  double standoff = 0.0;               // gap between the screw head point and the tool's tip (mm)
+  int sides = 16;                      // the cylinder is a prism circumscribing it (conservative by < 2%)
+  double tolerance = 0.05;             // penetration still counted as touching (the spec's)
+  bool requireReachOutside = true;     // the tool's far end must be outside the hull
+  const CancelToken* cancel = nullptr; // checked between screws; a cancelled check lists only some
 };
 
 enum class ToolAccessKind {

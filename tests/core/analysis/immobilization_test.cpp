@@ -1,5 +1,6 @@
 #include "core/analysis/immobilization.h"
 #include "core/analysis/lp_solver.h"
+#include "core/optim/cancel_token.h"
 
 #include "tests/core/plan/plan_fixtures.h"
 
@@ -189,4 +190,21 @@ TEST_CASE("one screw without clamping leaves the rotation about its axis", "[ana
   CHECK(std::abs(loose.parts[0].rotation.normalized().z()) == Approx(1.0));
   CHECK(loose.parts[0].translation.norm() < 1e-6);
   CHECK_FALSE(analyzeImmobilization(d, g).parts[0].movable);
+}
+
+TEST_CASE("a cancelled immobilization test stops before its programs and says so", "[analysis]") {
+  REQUIRE(lpAvailable());
+  Device d = boxes({{Vec3(2, 2, 2), Vec3(30, 30, 20)}, {Vec3(40, 2, 2), Vec3(70, 30, 20)}});
+  Design g = originLayout(d, all(d));
+  CancelToken token;
+  token.cancel();
+  ImmobilizationOptions opt;
+  opt.cancel = &token;
+  const ImmobilizationReport r = analyzeImmobilization(d, g, opt);
+  CHECK(r.cancelled);
+  CHECK(r.lpSolves == 0);
+  CHECK(r.parts.empty());
+  const ImmobilizationReport full = analyzeImmobilization(d, g);
+  CHECK_FALSE(full.cancelled);
+  CHECK(full.parts.size() == 2);
 }

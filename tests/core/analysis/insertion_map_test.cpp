@@ -1,4 +1,6 @@
 #include "core/analysis/insertion_map.h"
+#include "core/analysis/tool_access.h"
+#include "core/optim/cancel_token.h"
 
 #include "tests/core/plan/plan_fixtures.h"
 
@@ -87,4 +89,22 @@ TEST_CASE("the insertion map reports screws blocked whatever the direction", "[a
   CHECK_FALSE(m.fastenersFixedBlocked);
   CHECK_FALSE(m.insertable());
   CHECK(insertionDirectionMap(d, g, 0, {}, {10.0, {}}).insertable()); // without the cell it goes in
+}
+
+TEST_CASE("a cancelled insertion map and tool-access check stop early and say so", "[analysis]") {
+  Device d = assetDevice("example-n8.device.json");
+  Design g = assetDesign("example-n8.design.json", d);
+  CancelToken token;
+  token.cancel();
+  InsertionMapOptions opt;
+  opt.cancel = &token;
+  const InsertionMap m = insertionDirectionMap(d, g, g.placements.back().component, partsBefore(g, 0), opt);
+  CHECK(m.cancelled);
+  const InsertionMap full = insertionDirectionMap(d, g, g.placements.back().component, {});
+  CHECK_FALSE(full.cancelled);
+  ToolAccessOptions t;
+  t.radius = 20.0; // fat enough to meet something
+  CHECK_FALSE(checkToolAccess(d, g, t).empty());
+  t.cancel = &token;
+  CHECK(checkToolAccess(d, g, t).empty()); // stopped before the first screw
 }
