@@ -33,16 +33,32 @@ void AutoRunner::resume(const Document& doc) {
   status_.notice.clear();
 }
 
+AutoRunner::~AutoRunner() {
+  stop();
+  retired_.clear(); // joins: the jobs are cancelled and check the token between iterations
+}
+
+void AutoRunner::collectRetired() {
+  for (size_t i = 0; i < retired_.size();) {
+    if (retired_[i]->finished())
+      retired_.erase(retired_.begin() + long(i));
+    else
+      ++i;
+  }
+}
+
 void AutoRunner::stop() {
+  collectRetired();
   if (!job_) return;
-  job_->cancel(); // the destructor joins; the worker checks the token often
-  job_.reset();
+  job_->cancel();
+  retired_.push_back(std::move(job_)); // the UI never waits for the worker to see the cancel
   snapshot_.reset();
   status_.active = false;
   status_.paused = false;
 }
 
 AutoRunner::Poll AutoRunner::poll() {
+  collectRetired();
   Poll out;
   if (!job_) return out;
   if (auto snap = job_->snapshot(); snap && snap != snapshot_) {

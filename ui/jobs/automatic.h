@@ -27,7 +27,7 @@ struct AutoStatus {
 class AutoRunner {
 public:
   AutoRunner() = default;
-  ~AutoRunner() { stop(); }
+  ~AutoRunner(); // shutdown: cancels and joins every job, the stopped ones too
   AutoRunner(const AutoRunner&) = delete;
   AutoRunner& operator=(const AutoRunner&) = delete;
 
@@ -38,7 +38,9 @@ public:
   void pause();
   // Hands the (possibly edited) document state to the job, then resumes.
   void resume(const Document& doc);
-  void stop(); // cancels; the document keeps whatever was adopted
+  // Cancels without waiting: the job is retired and destroyed (joined) once it has finished, at
+  // a later start() or poll(). The document keeps whatever was adopted.
+  void stop();
 
   struct Poll {
     bool newSnapshot = false; // `preview` changed
@@ -52,11 +54,15 @@ public:
   const AutoStatus& status() const { return status_; }
   // The best design so far (valid while active and a snapshot has arrived).
   const DesignState* preview() const { return snapshot_ ? &snapshot_->state : nullptr; }
+  size_t retiredCount() const { return retired_.size(); } // for tests
   // The final state after the job ended (Converged: valid).
   DesignState result() const { return job_ ? job_->result() : DesignState{}; }
 
 private:
+  void collectRetired(); // destroys the retired jobs that have finished (their join is immediate)
+
   std::unique_ptr<DesignJob> job_;
+  std::vector<std::unique_ptr<DesignJob>> retired_; // cancelled, maybe still finishing an iteration
   std::shared_ptr<const JobSnapshot> snapshot_;
   AutoStatus status_;
 };

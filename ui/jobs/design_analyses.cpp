@@ -1,5 +1,6 @@
 #include "ui/jobs/design_analyses.h"
 
+#include "core/optim/cancel_token.h"
 #include "core/plan/insertion_world.h"
 
 #include <glm/common.hpp>
@@ -31,12 +32,18 @@ std::vector<const ToolAccessIssue*> DesignExtras::toolIssuesOf(int component) co
   return out;
 }
 
-DesignExtras analyzeExtras(const Device& device, const Design& design) {
+DesignExtras analyzeExtras(const Device& device, const Design& design, const CancelToken* cancel) {
   const auto t0 = std::chrono::steady_clock::now();
   DesignExtras x;
   if (device.components.empty() || !InsertionWorld::validateLayout(device, design).empty()) return x;
   x.ran = true;
-  const ImmobilizationReport rep = analyzeImmobilization(device, design);
+  ImmobilizationOptions io;
+  io.cancel = cancel;
+  const ImmobilizationReport rep = analyzeImmobilization(device, design, io);
+  if (rep.cancelled) {
+    x.cancelled = true;
+    return x;
+  }
   x.immobilizationAvailable = rep.available;
   x.immobilizationNote = rep.message;
   if (rep.available) {
@@ -49,7 +56,10 @@ DesignExtras analyzeExtras(const Device& device, const Design& design) {
       x.loose.push_back(std::move(p));
     }
   }
-  x.toolIssues = checkToolAccess(device, design, ToolAccessOptions{});
+  ToolAccessOptions to;
+  to.cancel = cancel;
+  x.toolIssues = checkToolAccess(device, design, to);
+  x.cancelled = cancel && cancel->cancelled();
   x.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return x;
 }
@@ -62,7 +72,7 @@ std::string looseText(const LoosePart& p, bool detail) {
 }
 
 InsertionMapResult computeInsertionMap(const Device& device, const Design& design, int component,
-                                       double stepDeg) {
+                                       double stepDeg, const CancelToken* cancel) {
   InsertionMapResult r;
   if (component < 0 || size_t(component) >= device.components.size()) {
     r.error = "no such component";
@@ -86,7 +96,11 @@ InsertionMapResult computeInsertionMap(const Device& device, const Design& desig
       r.currentBlocker = v.blocker;
     }
   }
-  r.map = insertionDirectionMap(world, component, before, stepDeg);
+  r.map = insertionDirectionMap(world, component, before, stepDeg, cancel);
+  if (r.map.cancelled) {
+    r.error = "cancelled";
+    return r;
+  }
   r.ok = !r.map.cells.empty();
   if (!r.ok) r.error = "the part has no pose in the design";
   return r;

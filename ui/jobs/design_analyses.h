@@ -35,14 +35,17 @@ struct DesignExtras {
   std::vector<LoosePart> loose;   // parts that can rattle or fall, by component
   std::vector<ToolAccessIssue> toolIssues;
   double seconds = 0.0;
+  bool cancelled = false; // stopped by the token: incomplete
 
   const LoosePart* looseOf(int component) const;
   std::vector<int> looseComponents() const;
   std::vector<const ToolAccessIssue*> toolIssuesOf(int component) const;
 };
 
-// Both analyses on the final layout (lids closed). Quick: a few milliseconds at 30 parts.
-DesignExtras analyzeExtras(const Device& device, const Design& design);
+// Both analyses on the final layout (lids closed). Quick: a few milliseconds at 30 parts. `cancel`
+// (the BackgroundTask's token) is checked between parts and screws; a cancelled run returns early
+// with `cancelled` set, and what it holds is incomplete.
+DesignExtras analyzeExtras(const Device& device, const Design& design, const CancelToken* cancel = nullptr);
 
 // One line for the tooltip: "can rattle: free to translate along (0, 0, 1)" / "can fall out".
 // `detail`: with the free motion the analysis found.
@@ -61,9 +64,10 @@ struct InsertionMapResult {
   int currentBlocker = -1;
 };
 
-// The map of `component` given the parts inserted before it in `design`'s order.
+// The map of `component` given the parts inserted before it in `design`'s order. `cancel` is
+// checked between the map's directions; a cancelled map is not ok (error "cancelled").
 InsertionMapResult computeInsertionMap(const Device& device, const Design& design, int component,
-                                       double stepDeg = 2.0);
+                                       double stepDeg = 2.0, const CancelToken* cancel = nullptr);
 
 // Map colours: free green, blocked by a part red, by a wall dark red-brown, by a mount orange.
 glm::vec4 directionColor(DirectionStatus status);

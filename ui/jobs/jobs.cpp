@@ -28,7 +28,7 @@ void pollExtras(AppState& s) {
   ExtrasState& x = s.extras;
   if (x.task.finished()) {
     DesignExtras d = x.task.take();
-    if (x.requested == s.revision) { // still the current document
+    if (x.requested == s.revision && !d.cancelled) { // still the current document
       x.data = std::move(d);
       x.revision = x.requested;
       x.componentCount = s.document ? s.document->componentCount() : 0;
@@ -46,7 +46,7 @@ void pollExtras(AppState& s) {
   std::shared_ptr<const Device> dev = s.document->device;
   Design design = s.analysis.design;
   x.requested = s.revision;
-  x.task.start([dev, design](const CancelToken&) { return analyzeExtras(*dev, design); });
+  x.task.start([dev, design](const CancelToken& token) { return analyzeExtras(*dev, design, &token); });
 }
 
 void pollMap(AppState& s) {
@@ -71,7 +71,9 @@ void pollMap(AppState& s) {
   Design design = s.analysis.design;
   m.requested = s.revision;
   m.requestedComponent = c;
-  m.task.start([dev, design, c](const CancelToken&) { return computeInsertionMap(*dev, design, c); });
+  m.task.start([dev, design, c](const CancelToken& token) {
+    return computeInsertionMap(*dev, design, c, 2.0, &token);
+  });
 }
 
 void pollExport(AppState& s) {
@@ -94,7 +96,8 @@ void pollBackground(AppState& s) {
 }
 
 bool backgroundBusy(const AppState& s) {
-  if (s.exporter.active() || s.extras.task.active() || s.insertion.task.active() || s.autosaveTask.active())
+  if (s.exporter.active() || s.extras.task.active() || s.insertion.task.active() || s.autosaveTask.active() ||
+      s.autosaveTask.retiredRunning() > 0)
     return true;
   if (!settled(s)) return false; // nothing will be requested until then
   if (haveDesign(s) && s.extras.revision != s.revision) return true;
@@ -135,7 +138,7 @@ void openInsertionMap(AppState& s) {
 
 void closeInsertionMap(AppState& s) {
   s.insertion.open = false;
-  s.insertion.task.reset();
+  s.insertion.task.reset(); // cancels; never waits for the worker (BackgroundTask retires it)
   s.insertion.requested = ~uint64_t(0);
   s.requestRedraw(true);
 }

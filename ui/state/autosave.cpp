@@ -117,7 +117,8 @@ void removeAutosave(const std::string& projectPath) {
 
 void dropAutosave(AppState& s, const std::string& projectPath) {
   if (s.autosaveTask.active()) {
-    s.autosaveTask.reset(); // joins: a write takes milliseconds
+    // Not waited for: a write still under way sees the cancel and removes what it wrote.
+    s.autosaveTask.reset();
     s.autosavePath.clear();
   }
   removeAutosave(projectPath);
@@ -174,15 +175,27 @@ void tickAutosave(AppState& s, double now) {
     Status st = s.autosaveTask.take();
     if (!st) s.setStatus("Autosave failed: " + st.message(), true);
   }
-  if (s.autosaveTask.active() || !s.document || !s.document->device || s.recovery.open) return;
+  // One write at a time, a cancelled one included (it may still remove its file).
+  if (s.autosaveTask.active() || s.autosaveTask.retiredRunning() > 0 || !s.document || !s.document->device ||
+      s.recovery.open)
+    return;
   const Document& doc = *s.document;
   const std::string project = doc.path, path = autosavePathFor(doc.path);
   if (!s.autosaveClock.due(now, !path.empty(), doc.dirty, s.revision)) return;
   s.autosaveClock.wrote(now, s.revision);
   s.autosavePath = path;
   Document copy = doc; // shares the immutable device; the state is copied
-  s.autosaveTask.start(
-      [copy, project, path](const CancelToken&) { return writeAutosave(copy, project, path); });
+  s.autosaveTask.start([copy, project, path](const CancelToken& token) {
+    if (token.cancelled()) return Status::ok();
+    Status st = writeAutosave(copy, project, path);
+    // Dropped meanwhile (the project was saved): the UI thread removed the sidecar without waiting
+    // for this write, which may have renamed its file into place after that; remove it again.
+    if (token.cancelled()) {
+      std::error_code ec;
+      fs::remove(path, ec);
+    }
+    return st;
+  });
 }
 
 void offerRecovery(AppState& s, bool allowed) {

@@ -391,7 +391,10 @@ void stopAutomatic(AppState& s, bool adopt) {
 }
 
 void pollAutomatic(AppState& s) {
-  if (!s.runner.active()) return;
+  if (!s.runner.active()) {
+    (void)s.runner.poll(); // collects the stopped jobs whose workers have ended
+    return;
+  }
   const AutoRunner::Poll p = s.runner.poll();
   if (p.finished) {
     const JobState js = s.runner.status().jobState;

@@ -57,3 +57,27 @@ TEST_CASE("automatic mode: the worker improves the design while the UI polls, th
   CHECK(s.analysis.valid);
   CHECK(s.history.canUndo());
 }
+
+TEST_CASE("stopping automatic mode hands the job over without waiting; the worker ends on its own") {
+  AppState s;
+  auto doc = openDocument(test::assetPath("devices/crusher.json"));
+  REQUIRE(doc);
+  s.document = std::move(doc).value();
+  refreshScene(s, defaultServices());
+  s.runner.options.threads = 2;
+  for (int round = 0; round < 3; ++round) { // start, stop at once; again: the stopped jobs pile up
+    apply(s, defaultServices(), Action::Automatic);
+    REQUIRE(s.automatic == AutoState::Running);
+    stopAutomatic(s, false);
+    CHECK(s.automatic == AutoState::Idle);
+    CHECK_FALSE(s.runner.active());
+  }
+  CHECK(s.runner.retiredCount() >= 1);
+  // The cancelled workers stop at their next checkpoint and are collected by the next poll.
+  const auto t0 = std::chrono::steady_clock::now();
+  while (s.runner.retiredCount() > 0 && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+    pollAutomatic(s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  CHECK(s.runner.retiredCount() == 0);
+}

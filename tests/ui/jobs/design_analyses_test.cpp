@@ -131,3 +131,49 @@ TEST_CASE("the insertion sphere faces outward and puts a direction where the par
   CHECK(cellOf(m, -kPi / 2 + 0.01, 0.0) / m.cols == 0);
   CHECK(cellOf(m, kPi / 2 - 0.01, 0.0) / m.cols == m.rows - 1);
 }
+
+TEST_CASE("a result computed for an older revision is dropped, not shown as current") {
+  auto s = test::openState(test::uiDataPath("rattle.device.json"));
+  pollBackground(*s); // requests the analysis of this revision
+  REQUIRE(s->extras.task.active());
+  const uint64_t asked = s->revision;
+  const uint64_t shownBefore = s->extras.revision;
+  const int uno = s->document->device->indexOf("arduino_uno");
+  setPosition(*s, uno, s->document->state.components[size_t(uno)].position + Vec3(0.5, 0, 0));
+  REQUIRE(s->revision != asked);
+  while (!s->extras.task.finished()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  pollBackground(*s);                       // takes the finished, stale result
+  CHECK(s->extras.revision == shownBefore); // dropped: still what was shown before
+  CHECK(s->extras.revision != asked);
+  test::pump(*s); // the current revision is analysed again
+  CHECK(s->extras.revision == s->revision);
+  CHECK(s->extras.data.ran);
+}
+
+TEST_CASE("closing the insertion map cancels its worker without waiting; the analyses stop on cancel") {
+  auto s = test::openState(test::assetPath("devices/example-n8.device.json"));
+  const int c = s->document->device->indexOf("part05");
+  selectComponent(*s, c);
+  apply(*s, defaultServices(), Action::InsertionMap);
+  REQUIRE(s->insertion.task.active());
+  apply(*s, defaultServices(), Action::InsertionMap); // close
+  CHECK_FALSE(s->insertion.open);
+  CHECK_FALSE(s->insertion.task.active()); // retired: collected by a later start or reset
+
+  // The analyses themselves honour the token (what the retired worker sees).
+  const Device& dev = *s->document->device;
+  const Design& design = s->analysis.design;
+  CancelToken cancelled;
+  cancelled.cancel();
+  const InsertionMapResult m = computeInsertionMap(dev, design, c, 2.0, &cancelled);
+  CHECK_FALSE(m.ok);
+  CHECK(m.map.cancelled);
+  CHECK(m.error == "cancelled");
+  const DesignExtras x = analyzeExtras(dev, design, &cancelled);
+  CHECK(x.cancelled);
+  CHECK(x.loose.empty());
+  CHECK(x.toolIssues.empty());
+  const DesignExtras full = analyzeExtras(dev, design);
+  CHECK_FALSE(full.cancelled);
+  CHECK(full.ran);
+}
