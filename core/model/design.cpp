@@ -118,6 +118,10 @@ DesignState stateFromDesign(const Device& device, const Design& design) {
       Vec3 d = p.path[end] - p.path[end - 1];
       if (d.norm() > 1e-9) approachAngles(d, cs.alpha, cs.beta);
     }
+    // The mount directions are not in the file, only the pieces: find the choices that rebuild them.
+    if (size_t(p.component) < design.mounts.size() && p.rotation >= 0)
+      cs.mountChoice = recoverMountChoices(device, p.component, cs.position, cs.rotation,
+                                           design.mounts[size_t(p.component)]);
     s.order.push_back(p.component);
   }
   // Components the file lacks go last, in device order.

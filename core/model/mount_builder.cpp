@@ -279,4 +279,51 @@ ComponentMount buildMount(const Device& device, int component, const Vec3& posit
   return m;
 }
 
+namespace {
+
+bool sameVertices(const Polytope& a, const Polytope& b, double tol) {
+  if (a.vertices.size() != b.vertices.size()) return false;
+  for (const Vec3& v : a.vertices) {
+    bool found = false;
+    for (const Vec3& w : b.vertices) found = found || (v - w).norm() <= tol;
+    if (!found) return false;
+  }
+  return true;
+}
+
+} // namespace
+
+std::vector<uint8_t> recoverMountChoices(const Device& device, int component, const Vec3& position,
+                                         int rotation, const ComponentMount& saved, const MountOptions& opt) {
+  const Component& comp = device.components[size_t(component)];
+  std::vector<uint8_t> choices(comp.fasteners.size(), kMountAuto);
+  if (saved.pieces.empty() || comp.fasteners.empty()) return {};
+  auto matchesSaved = [&](const MountPiece& p) {
+    for (const MountPiece& s : saved.pieces)
+      if (sameVertices(p.solid, s.solid, 1e-6)) return true;
+    return false;
+  };
+  const ComponentMount automatic = buildMount(device, component, position, rotation, {}, opt);
+  bool anyChoice = false;
+  for (size_t k = 0; k < comp.fasteners.size(); ++k) {
+    auto autoPiece = std::find_if(automatic.pieces.begin(), automatic.pieces.end(),
+                                  [&](const MountPiece& p) { return p.fastener == int(k); });
+    if (autoPiece != automatic.pieces.end() && matchesSaved(*autoPiece)) continue; // auto rebuilds it
+    for (uint8_t d = 0; d < kMountDirections; ++d) {
+      std::vector<uint8_t> one(comp.fasteners.size(), kMountAuto);
+      one[k] = d;
+      const ComponentMount m = buildMount(device, component, position, rotation, one, opt);
+      auto piece = std::find_if(m.pieces.begin(), m.pieces.end(),
+                                [&](const MountPiece& p) { return p.fastener == int(k); });
+      if (piece != m.pieces.end() && piece->direction == d && matchesSaved(*piece)) {
+        choices[k] = d;
+        anyChoice = true;
+        break;
+      }
+    }
+  }
+  if (!anyChoice) return {};
+  return choices;
+}
+
 } // namespace mw

@@ -19,4 +19,12 @@ struct MountOptions {
 ComponentMount buildMount(const Device& device, int component, const Vec3& position, int rotation,
                           const std::vector<uint8_t>& choices = {}, const MountOptions& opt = {});
 
+// The choices that rebuild `saved` (a mount read from a design file, which stores the pieces but
+// not the directions): per fastener, the direction whose piece has the vertices of one of the saved
+// pieces (1e-6 mm), else kMountAuto. Empty when every fastener is auto. So a design opened and
+// saved again keeps the mounts it was saved with.
+std::vector<uint8_t> recoverMountChoices(const Device& device, int component, const Vec3& position,
+                                         int rotation, const ComponentMount& saved,
+                                         const MountOptions& opt = {});
+
 } // namespace mw

@@ -74,3 +74,31 @@ TEST_CASE("benchmark parts get sound mounts at their locked poses", "[mount]") {
     }
   }
 }
+
+TEST_CASE("a saved design keeps its mount directions when it is read back", "[mount]") {
+  Device d = deviceFromJson(kSmallBox);
+  DesignState st = initialState(d);
+  st.components[0].position = Vec3(30, 30, 12);
+  st.components[0].rotation = 0;
+  st.components[0].mountChoice = {1, kMountAuto}; // screw 1 on an arm to the x wall, not the floor
+  const Design saved = realizeDesign(d, st);
+  REQUIRE(saved.mounts[0].pieces.size() == 2);
+  REQUIRE(saved.mounts[0].pieces[0].direction == 1);
+
+  // Written and read: the file holds the pieces, not the choices.
+  auto back = parseDesign(designToJson(saved, d), d);
+  REQUIRE(back.isOk());
+  const DesignState again = stateFromDesign(d, back.value());
+  CHECK(again.components[0].mountChoice == std::vector<uint8_t>{1, kMountAuto});
+  const Design rebuilt = realizeDesign(d, again);
+  REQUIRE(rebuilt.mounts[0].pieces.size() == 2);
+  for (size_t k = 0; k < 2; ++k) {
+    CHECK(rebuilt.mounts[0].pieces[k].direction == saved.mounts[0].pieces[k].direction);
+    CHECK((rebuilt.mounts[0].pieces[k].solid.bounds.lo - saved.mounts[0].pieces[k].solid.bounds.lo).norm() <
+          1e-9);
+    CHECK((rebuilt.mounts[0].pieces[k].solid.bounds.hi - saved.mounts[0].pieces[k].solid.bounds.hi).norm() <
+          1e-9);
+  }
+  // All automatic: nothing to recover.
+  CHECK(recoverMountChoices(d, 0, Vec3(30, 30, 12), 0, buildMount(d, 0, Vec3(30, 30, 12), 0)).empty());
+}
