@@ -17,6 +17,12 @@ option(MW_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 set(MW_SANITIZE "" CACHE STRING "Sanitizer build: '', 'address' (ASan+UBSan) or 'thread' (TSan)")
 
 add_compile_options(-Wall -Wextra)
+if(MW_BUILD_FUZZ)
+  # Coverage instrumentation and the sanitizers in every library, not just in the fuzz targets:
+  # libFuzzer can only steer by the edges it sees (tests/fuzz links -fsanitize=fuzzer).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 if(MW_SANITIZE STREQUAL "address")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -55,6 +55,19 @@ add_test(NAME bad_input COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:
 # Both scripts exit 77 when a case could not run (no shared checker; root without setpriv).
 set_tests_properties(cli bad_input PROPERTIES SKIP_RETURN_CODE 77)
 
+# The fuzz targets' short form (tests/fuzz/fuzz_replay.cpp: the seeds and fixed-seed mutations of
+# them, ordinary compiler); scripts/fuzz.sh is the long libFuzzer run.
+foreach(target loaders mesh_import)
+  add_executable(fuzz_replay_${target} fuzz/fuzz_replay.cpp fuzz/fuzz_${target}.cpp)
+  target_include_directories(fuzz_replay_${target} PRIVATE ${MW_ROOT})
+  target_link_libraries(fuzz_replay_${target} PRIVATE mw_core)
+  target_compile_definitions(fuzz_replay_${target} PRIVATE MW_ASSETS_DIR="${MW_ASSETS_DIR}")
+endforeach()
+add_test(NAME fuzz_short_loaders COMMAND fuzz_replay_loaders --mutations 200 ${MW_ASSETS_DIR}/devices
+         ${CMAKE_CURRENT_SOURCE_DIR}/bad_input ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds)
+add_test(NAME fuzz_short_mesh_import COMMAND fuzz_replay_mesh_import --mutations 200
+         ${CMAKE_CURRENT_SOURCE_DIR}/core/io/meshes)
+
 # Formatting (.clang-format, docs/style.md); skipped (exit 77) only where clang-format is missing.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh)
 set_tests_properties(format PROPERTIES SKIP_RETURN_CODE 77)

@@ -1,6 +1,11 @@
-# libFuzzer targets (configure with clang: CXX=clang++-14 cmake -DMW_BUILD_FUZZ=ON ...).
-add_executable(fuzz_loaders fuzz_loaders.cpp)
-target_compile_options(fuzz_loaders PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_options(fuzz_loaders PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_libraries(fuzz_loaders PRIVATE mw_core)
-target_compile_definitions(fuzz_loaders PRIVATE MW_ASSETS_DIR="${MW_ASSETS_DIR}")
+# libFuzzer targets (configure with clang: CXX=clang++-14 cmake -DMW_BUILD_FUZZ=ON ...); run by
+# scripts/fuzz.sh.
+#   fuzz_loaders:     the device and design JSON loaders (with access boxes and keep-outs);
+#   fuzz_mesh_import: the STL / glTF importer.
+foreach(target fuzz_loaders fuzz_mesh_import)
+  add_executable(${target} ${target}.cpp)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${target} PRIVATE mw_core)
+  target_compile_definitions(${target} PRIVATE MW_ASSETS_DIR="${MW_ASSETS_DIR}")
+endforeach()

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Writes the mesh files of tests/core/io/mesh_import_test.cpp and the bad-input corpus into
-tests/core/io/meshes/ (next to this script). Standard library only; the output is deterministic,
+tests/core/io/meshes/ (next to this script), or into the folder given as the one argument
+(scripts/fuzz.sh: the importer fuzzer's seed corpus). Standard library only; the output is deterministic,
 so running it again gives byte-identical files.
 
 Good meshes (millimetres, z up unless said otherwise):
@@ -19,9 +20,10 @@ import json
 import math
 import os
 import struct
+import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-OUT = os.path.join(HERE, "meshes")
+OUT = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "meshes")
 
 
 def write(name, data):
