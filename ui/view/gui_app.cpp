@@ -152,6 +152,10 @@ void writeTrace(const std::string& path, const AppState& st, const PanelContext&
     std::snprintf(buf, sizeof buf, "row %s %.0f %.0f\n", st.library.parts[size_t(i)].id.c_str(), c.x, c.y);
     t += buf;
   }
+  for (const auto& [a, c] : ctx.buttonCentres) {
+    std::snprintf(buf, sizeof buf, "button %d %.0f %.0f %s\n", int(a), c.x, c.y, actionInfo(a).label);
+    t += buf;
+  }
   if (st.gizmo.visible) {
     for (int a = 0; a < 3; ++a) {
       const glm::vec3 o = st.camera.project(st.gizmo.origin), e = st.camera.project(st.gizmo.tip(a));
@@ -166,17 +170,20 @@ void writeTrace(const std::string& path, const AppState& st, const PanelContext&
     std::snprintf(buf, sizeof buf, "selected %d %.3f %.3f %.3f\n", sel, p.x(), p.y(), p.z());
     t += buf;
   }
-  std::snprintf(
-      buf, sizeof buf,
-      "enclosure %d\ncomponents %d\nauto %s\nvalid %d\npending %d\nanim %d %d %.3f\ndirty %d\nprompt %d\n",
-      st.document && st.document->hasEnclosure ? 1 : 0, st.document ? st.document->componentCount() : 0,
-      st.automatic == AutoState::Idle      ? "idle"
-      : st.automatic == AutoState::Running ? "running"
-                                           : "paused",
-      st.analysis.valid ? 1 : 0, st.checkPending ? 1 : 0, st.anim.active ? 1 : 0, st.anim.playing ? 1 : 0,
-      st.anim.time, st.document && st.document->dirty ? 1 : 0, st.prompt.isOpen() ? 1 : 0);
+  std::snprintf(buf, sizeof buf,
+                "enclosure %d\ncomponents %d\nauto %s\nvalid %d\npending %d\nanim %d %d %.3f\ndirty "
+                "%d\nprompt %d\ndiscard %d\n",
+                st.document && st.document->hasEnclosure ? 1 : 0,
+                st.document ? st.document->componentCount() : 0,
+                st.automatic == AutoState::Idle      ? "idle"
+                : st.automatic == AutoState::Running ? "running"
+                                                     : "paused",
+                st.analysis.valid ? 1 : 0, st.checkPending ? 1 : 0, st.anim.active ? 1 : 0,
+                st.anim.playing ? 1 : 0, st.anim.time, st.document && st.document->dirty ? 1 : 0,
+                st.prompt.isOpen() ? 1 : 0, st.confirmDiscard != Action::Count ? 1 : 0);
   t += buf;
   t += "status " + st.status + "\n";
+  if (st.prompt.isOpen()) t += "promptpath " + st.prompt.path + "\n";
   std::snprintf(buf, sizeof buf,
                 "export %d\npreview %d\nimap %d %d\nloose %zu\ntools %zu\nrecovery %d\nbusy %d\n",
                 st.exporter.active() ? 1 : 0, st.preview.active ? 1 : 0, st.insertion.open ? 1 : 0,
@@ -451,8 +458,9 @@ int runGui(const GuiOptions& opt) {
       state.camera.setViewport(layout.workspace.w, layout.workspace.h);
       updateGizmo(state);
     }
-    PanelContext ctx{state, services, layout, resources->layer.fonts(), uiScale, glInfo, {}, std::nullopt,
-                     false, {},       {}};
+    PanelContext ctx{state,   services, layout, resources->layer.fonts(),
+                     uiScale, glInfo,   {},     std::nullopt,
+                     false,   {},       {},     {}};
     ctx.keyPresses = window.takeKeyPresses();
     drawPanels(ctx);
     applyPanelRequests(state, services, ctx);

@@ -216,8 +216,10 @@ void drawAutomaticPanel(PanelContext& ctx) {
   ImGui::ProgressBar(frac, ImVec2(420.0f * s, 0.0f), "");
   if (ImGui::Button(a.paused ? "Resume" : "Pause", ImVec2(100.0f * s, 0)))
     ctx.actions.push_back(Action::PauseResume);
+  traceButton(ctx, Action::PauseResume);
   ImGui::SameLine();
   if (ImGui::Button("Stop, keep best", ImVec2(140.0f * s, 0))) ctx.actions.push_back(Action::Stop);
+  traceButton(ctx, Action::Stop);
   if (a.paused) {
     ImGui::SameLine();
     ImGui::TextDisabled("edit the parts, then resume");

@@ -28,13 +28,17 @@ struct PanelContext {
   const Layout& layout;
   const Fonts& fonts;
   float uiScale = 1.0f;
-  std::string glInfo;                                // for Help > About
-  std::vector<Action> actions;                       // filled by the panels
-  std::optional<PartDrop> drop;                      // filled by drawWorkspaceOverlay
-  bool rescanLibrary = false;                        // the palette's Rescan button
-  std::vector<std::pair<int, glm::vec2>> rowCentres; // palette rows drawn this frame (tests' trace)
-  std::vector<std::pair<int, int>> keyPresses;       // (GLFW key, modifier bits) since the last frame
+  std::string glInfo;                                      // for Help > About
+  std::vector<Action> actions;                             // filled by the panels
+  std::optional<PartDrop> drop;                            // filled by drawWorkspaceOverlay
+  bool rescanLibrary = false;                              // the palette's Rescan button
+  std::vector<std::pair<int, glm::vec2>> rowCentres;       // palette rows drawn this frame (tests' trace)
+  std::vector<std::pair<Action, glm::vec2>> buttonCentres; // action buttons drawn this frame (the same)
+  std::vector<std::pair<int, int>> keyPresses;             // (GLFW key, modifier bits) since the last frame
 };
+
+// Records where the last ImGui item (a button for `a`) was drawn, for MW_GUI_TRACE.
+void traceButton(PanelContext& ctx, Action a);
 
 // The name ImGui drag-and-drop uses for palette parts (payload: int index).
 inline constexpr const char* kPartPayload = "MW_PART";

@@ -65,6 +65,7 @@ void toolButton(PanelContext& ctx, Action a, const char* labelOverride = nullptr
   ImGui::PushID(int(a));
   ImGui::BeginDisabled(!enabled);
   if (ImGui::InvisibleButton("##tool", size)) ctx.actions.push_back(a);
+  if (enabled) traceButton(ctx, a);
   ImGui::EndDisabled();
   const bool hovered = ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled);
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -212,6 +213,11 @@ void axesGizmo(PanelContext& ctx, ImDrawList* dl) {
 }
 
 } // namespace
+
+void traceButton(PanelContext& ctx, Action a) {
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  ctx.buttonCentres.emplace_back(a, glm::vec2(0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y)));
+}
 
 void drawToolPanel(PanelContext& ctx) {
   AppState& st = ctx.state;

@@ -1,0 +1,21 @@
+#!/usr/bin/env bash
+# Soak of the real window (Xvfb + Mesa software GL): random xdotool input from a fixed seed for a
+# fixed time, then the checks of soak.py (no crash, exit 0, no sanitizer report, the last save
+# reopens to the same design).
+#   MW_SOAK_SECONDS (default 60: the ctest short form; the long run is 600), MW_SOAK_SEED (1).
+# Under the ASan build (scripts/sanitize.sh asan runs the ui_ tests there) an ASan or UBSan report
+# fails it. Exit 77 (ctest: skipped) without xvfb-run or xdotool.
+set -euo pipefail
+: "${MOUNTWISE:?path to the mountwise binary}"
+for tool in xvfb-run xdotool python3; do
+  if ! command -v "$tool" >/dev/null 2>&1; then echo "SKIP: $tool is not installed"; exit 77; fi
+done
+OUT="${MW_GUI_OUT:-$(mktemp -d)}/soak"
+if [ -z "${MW_SOAK_INNER:-}" ]; then
+  rm -rf "$OUT"; mkdir -p "$OUT"
+  export MW_SOAK_INNER=1 LIBGL_ALWAYS_SOFTWARE=1 MW_GUI_OUT="${MW_GUI_OUT:-$(dirname "$OUT")}"
+  exec xvfb-run -a -s "-screen 0 1920x1080x24" bash "$0"
+fi
+# A fresh state directory: no autosave of an earlier run offers itself.
+export XDG_STATE_HOME="$OUT/state"
+exec python3 "$(dirname "$0")/soak.py" "$MOUNTWISE" "$OUT" "${MW_SOAK_SECONDS:-60}" "${MW_SOAK_SEED:-1}"
