@@ -26,8 +26,10 @@ target_link_libraries(mw_core_tests PRIVATE mw_test_main mw_core)
 target_compile_definitions(mw_core_tests PRIVATE ${MW_TEST_DEFS} MW_MOUNTWISE="$<TARGET_FILE:mountwise>")
 # tests/core/plan/cmd_plan_test.cpp runs the real binary: build it with the tests.
 add_dependencies(mw_core_tests mountwise)
-add_test(NAME core COMMAND mw_core_tests)
-set_tests_properties(geometry core PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME core COMMAND mw_core_tests "~[agreement]")
+# The comparisons with ../shared/tools/verify_design.py: skipped (exit 77) where it or numpy is absent.
+add_test(NAME check_agreement COMMAND mw_core_tests "[agreement]")
+set_tests_properties(geometry core check_agreement PROPERTIES SKIP_RETURN_CODE 77)
 
 if(TARGET mw_export AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/export)
   file(GLOB MW_EXPORT_TEST_SOURCES CONFIGURE_DEPENDS core/export/*_test.cpp)
@@ -57,7 +59,7 @@ set_tests_properties(cli bad_input PROPERTIES SKIP_RETURN_CODE 77)
 
 # The fuzz targets' short form (tests/fuzz/fuzz_replay.cpp: the seeds and fixed-seed mutations of
 # them, ordinary compiler); scripts/fuzz.sh is the long libFuzzer run.
-foreach(target loaders mesh_import)
+foreach(target loaders mesh_import kicad)
   add_executable(fuzz_replay_${target} fuzz/fuzz_replay.cpp fuzz/fuzz_${target}.cpp)
   target_include_directories(fuzz_replay_${target} PRIVATE ${MW_ROOT})
   target_link_libraries(fuzz_replay_${target} PRIVATE mw_core)
@@ -67,6 +69,26 @@ add_test(NAME fuzz_short_loaders COMMAND fuzz_replay_loaders --mutations 200 ${M
          ${CMAKE_CURRENT_SOURCE_DIR}/bad_input ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds)
 add_test(NAME fuzz_short_mesh_import COMMAND fuzz_replay_mesh_import --mutations 200
          ${CMAKE_CURRENT_SOURCE_DIR}/core/io/meshes)
+file(GLOB MW_BAD_BOARDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/*.kicad_pcb)
+add_test(NAME fuzz_short_kicad COMMAND fuzz_replay_kicad --mutations 200 ${MW_BAD_BOARDS})
+
+# Issue 16 item 7: each library part alone in a big box gets a valid design and no warning.
+add_test(NAME library_alone COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountwise>
+         MW_ASSETS_DIR=${MW_ASSETS_DIR} MW_PYTHON=${MW_PYTHON}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_library_alone.sh)
+set_tests_properties(library_alone PROPERTIES SKIP_RETURN_CODE 77)
+
+# The asset library against the spec and its conventions; skipped (77) without numpy.
+if(MW_PYTHON)
+  set(MW_ASSETS_PYTHON ${MW_PYTHON})
+else()
+  set(MW_ASSETS_PYTHON python3)
+endif()
+add_test(NAME assets COMMAND ${MW_ASSETS_PYTHON} ${MW_ROOT}/tools/validate_assets.py ${MW_ASSETS_DIR})
+set_tests_properties(assets PROPERTIES SKIP_RETURN_CODE 77)
+add_test(NAME assets_validator COMMAND ${MW_ASSETS_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/tools/validate_assets_test.py
+         ${MW_ASSETS_DIR})
+set_tests_properties(assets_validator PROPERTIES SKIP_RETURN_CODE 77)
 
 # Formatting (.clang-format, docs/style.md); skipped (exit 77) only where clang-format is missing.
 add_test(NAME format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh)
@@ -75,3 +97,13 @@ set_tests_properties(format PROPERTIES SKIP_RETURN_CODE 77)
 # Layering (docs/architecture.md): GL, GLFW and ImGui only in ui/view/ and render/ (not
 # render/math/), the UI logic never includes the view, CGAL only in core/export/cgal_booleans.cpp.
 add_test(NAME layering COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_includes.sh)
+
+# KiCad import on Debian's kicad-demos boards (issue 18): the [kicad-demos] Catch2 cases, and each
+# board designed alone in a box and accepted by the shared checker. Skipped (77) only where the
+# package (or, for the designs, ../shared) is absent; setup.sh installs kicad-demos.
+add_test(NAME kicad_demos COMMAND ${CMAKE_COMMAND} -E env MW_CORE_TESTS=$<TARGET_FILE:mw_core_tests>
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/core/io/run_kicad_demos.sh)
+add_test(NAME board_import COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountwise>
+         MW_SHARED_DIR=${MW_SHARED_DIR} MW_PYTHON=${MW_PYTHON} bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/run_board_import.sh)
+set_tests_properties(kicad_demos board_import PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(board_import PROPERTIES TIMEOUT 1800)

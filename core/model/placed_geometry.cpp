@@ -1,6 +1,15 @@
 #include "core/model/placed_geometry.h"
 
+#include <cmath>
+
 namespace mw {
+
+Aabb accessGrownBox(const Aabb& worldBox, const Vec3& dir, double clearance) {
+  const int axis = std::abs(dir.x()) > 0.5 ? 0 : std::abs(dir.y()) > 0.5 ? 1 : 2;
+  Vec3 grow = Vec3::Constant(clearance);
+  grow[axis] = 0.0;
+  return Aabb(worldBox.lo - grow, worldBox.hi + grow);
+}
 
 void placeComponent(const Device& device, int component, const Vec3& position, int rotation,
                     const std::vector<Vec3>& path, ComponentMount mount, PlacedComponent& out) {
@@ -48,6 +57,26 @@ void placeComponent(const Device& device, int component, const Vec3& position, i
       out.sweepBounds.extend(s.bounds());
       out.sweeps[g * nb + i] = s;
     }
+  }
+
+  out.access.clear();
+  out.accessBounds = Aabb();
+  const Enclosure& enc = device.enclosure;
+  for (size_t i = 0; i < c.boxes.size(); ++i) {
+    if (!c.boxes[i].access) continue;
+    const Access& acc = *c.boxes[i].access;
+    PlacedAccess a;
+    a.box = int(i);
+    a.dir = R.apply(acc.dir);
+    const int axis = std::abs(a.dir.x()) > 0.5 ? 0 : std::abs(a.dir.y()) > 0.5 ? 1 : 2;
+    a.grown = accessGrownBox(out.boxes[i], a.dir, acc.clearance);
+    a.face = a.grown.center();
+    a.face[axis] = a.dir[axis] > 0 ? a.grown.hi[axis] : a.grown.lo[axis];
+    a.reach = acc.reachFor(enc.wallThickness());
+    a.exit = enc.exitDistance(a.face, a.dir);
+    a.corridor = Shape::makeSweptBox(a.grown, (a.exit + enc.diameter() + 1.0) * a.dir);
+    out.accessBounds.extend(a.corridor.bounds());
+    out.access.push_back(a);
   }
 
   out.mount = std::move(mount);
