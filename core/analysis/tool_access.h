@@ -28,7 +28,7 @@ struct ToolAccessOptions {
   double standoff = 0.0;   // gap between the screw head point and the tool's tip (mm)
   int sides = 16;          // the cylinder is a prism circumscribing it (conservative by < 2%)
   double tolerance = 0.05; // penetration still counted as touching (the spec's)
-  bool requireReachOutside = true; // the tool's far end must be outside the hull
+  bool requireReachOutside = true;     // the tool's far end must be outside the hull
   const CancelToken* cancel = nullptr; // checked between screws; a cancelled check lists only some
 };
 
