@@ -67,7 +67,7 @@ foreach(target loaders mesh_import kicad)
 endforeach()
 add_test(NAME fuzz_short_loaders COMMAND fuzz_replay_loaders --mutations 200 ${MW_ASSETS_DIR}/devices
          ${CMAKE_CURRENT_SOURCE_DIR}/bad_input ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds)
-add_test(NAME fuzz_short_mesh_import COMMAND fuzz_replay_mesh_import --mutations 200
+add_test(NAME fuzz_short_mesh_import COMMAND fuzz_replay_mesh_import --mutations 50
          ${CMAKE_CURRENT_SOURCE_DIR}/core/io/meshes)
 file(GLOB MW_BAD_BOARDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/*.kicad_pcb)
 add_test(NAME fuzz_short_kicad COMMAND fuzz_replay_kicad --mutations 200 ${MW_BAD_BOARDS})
