@@ -20,13 +20,16 @@
 
 namespace mw {
 
+class CancelToken; // core/optim/cancel_token.h
+
 struct ToolAccessOptions {
   double radius = 0.0;     // shaft radius (mm); 0: the driver that fits each screw (screwdriverRadius)
   double length = 120.0;   // from the head outward (mm)
   double standoff = 0.0;   // gap between the screw head point and the tool's tip (mm)
   int sides = 16;          // the cylinder is a prism circumscribing it (conservative by < 2%)
   double tolerance = 0.05; // penetration still counted as touching (the spec's)
-  bool requireReachOutside = true; // the tool's far end must be outside the hull
+  bool requireReachOutside = true;     // the tool's far end must be outside the hull
+  const CancelToken* cancel = nullptr; // checked between screws; a cancelled check lists only some
 };
 
 enum class ToolAccessKind {

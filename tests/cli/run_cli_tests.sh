@@ -213,6 +213,7 @@ if [ -f "$V" ] && [ -n "$PY" ]; then
   expect "shared accepts the stored distance meter" 0 "^VALID" -- "$PY" "$V" "$A/example.device.json" "$A/example.design.json"
 else
   echo "SKIP shared-checker agreement: $V not found or no Python with numpy"
+  skipped=1
 fi
 
 # check --strict (maker-ready, issue 15): a block 10 mm under the lid rattles; filling the height it
@@ -246,4 +247,5 @@ grep -q '"maker_ready": false' "$T/rattle.strict.json" && grep -q '"maker_failed
 expect "design --strict, reachable" 0 "^maker-ready design" -- "$MOUNTWISE" design "$A/maker-console.json" -o "$T/console.strict.json" --strict --seed 1 --threads 1
 
 echo "cli tests: $pass passed, $fails failed"
-[ "$fails" = 0 ]
+[ "$fails" = 0 ] || exit 1
+[ -z "${skipped:-}" ] || exit 77 # ctest: skipped (the agreement with the shared checker did not run)

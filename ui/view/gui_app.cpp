@@ -181,6 +181,10 @@ void writeTrace(const std::string& path, const AppState& st, const PanelContext&
     std::snprintf(buf, sizeof buf, "row %s %.0f %.0f\n", st.library.parts[size_t(i)].id.c_str(), c.x, c.y);
     t += buf;
   }
+  for (const auto& [a, c] : ctx.buttonCentres) {
+    std::snprintf(buf, sizeof buf, "button %d %.0f %.0f %s\n", int(a), c.x, c.y, actionInfo(a).label);
+    t += buf;
+  }
   if (st.gizmo.visible) {
     for (int a = 0; a < 3; ++a) {
       const glm::vec3 o = st.camera.project(st.gizmo.origin), e = st.camera.project(st.gizmo.tip(a));
@@ -195,17 +199,20 @@ void writeTrace(const std::string& path, const AppState& st, const PanelContext&
     std::snprintf(buf, sizeof buf, "selected %d %.3f %.3f %.3f\n", sel, p.x(), p.y(), p.z());
     t += buf;
   }
-  std::snprintf(
-      buf, sizeof buf,
-      "enclosure %d\ncomponents %d\nauto %s\nvalid %d\npending %d\nanim %d %d %.3f\ndirty %d\nprompt %d\n",
-      st.document && st.document->hasEnclosure ? 1 : 0, st.document ? st.document->componentCount() : 0,
-      st.automatic == AutoState::Idle      ? "idle"
-      : st.automatic == AutoState::Running ? "running"
-                                           : "paused",
-      st.analysis.valid ? 1 : 0, st.checkPending ? 1 : 0, st.anim.active ? 1 : 0, st.anim.playing ? 1 : 0,
-      st.anim.time, st.document && st.document->dirty ? 1 : 0, st.prompt.isOpen() ? 1 : 0);
+  std::snprintf(buf, sizeof buf,
+                "enclosure %d\ncomponents %d\nauto %s\nvalid %d\npending %d\nanim %d %d %.3f\ndirty "
+                "%d\nprompt %d\ndiscard %d\n",
+                st.document && st.document->hasEnclosure ? 1 : 0,
+                st.document ? st.document->componentCount() : 0,
+                st.automatic == AutoState::Idle      ? "idle"
+                : st.automatic == AutoState::Running ? "running"
+                                                     : "paused",
+                st.analysis.valid ? 1 : 0, st.checkPending ? 1 : 0, st.anim.active ? 1 : 0,
+                st.anim.playing ? 1 : 0, st.anim.time, st.document && st.document->dirty ? 1 : 0,
+                st.prompt.isOpen() ? 1 : 0, st.confirmDiscard != Action::Count ? 1 : 0);
   t += buf;
   t += "status " + st.status + "\n";
+  if (st.prompt.isOpen()) t += "promptpath " + st.prompt.path + "\n";
   t += partEditorTrace(st, glm::vec2(ws.x, ws.y));
   for (const auto& [name, c] : ctx.widgetCentres) {
     std::snprintf(buf, sizeof buf, "widget %s %.0f %.0f\n", name.c_str(), c.x, c.y);
