@@ -501,9 +501,9 @@ int runGui(const GuiOptions& opt) {
       updateGizmo(state);
       updatePartGizmo(state);
     }
-    PanelContext ctx{state,   services, layout, resources->layer.fonts(),
-                     uiScale, glInfo,   {},     std::nullopt,
-                     false,   {},       {},     {}};
+    PanelContext ctx{
+        state, services, layout, resources->layer.fonts(), uiScale, glInfo, {}, std::nullopt, false, {},
+        {},    {},       {}};
     ctx.keyPresses = window.takeKeyPresses();
     drawPanels(ctx);
     applyPanelRequests(state, services, ctx);
