@@ -49,7 +49,9 @@ except ImportError:  # ctest runs this; without numpy it is skipped, not passed
 CATEGORIES = {"board", "motor", "power", "sensor", "display", "input", "output", "misc"}
 ROTATION_SETS = {"axis24", "z4", "none"}
 COMPONENT_KEYS = {"id", "boxes", "fasteners", "mount", "slide", "rotations", "lock"}
-METADATA_KEYS = {"name", "category", "source", "note", "mass_g"}
+METADATA_KEYS = {"name", "category", "source", "note", "mass_g", "holding"}
+# How the real part is held (core/model/component.h, docs/components.md); our extension key.
+HOLDINGS = {"auto", "screws", "panel", "clip", "cradle", "wedge"}
 BOX_KEYS = ("min", "max", "role", "name", "access")  # "name" is an extension key (ignored by the spec)
 ACCESS_KEYS = ("dir", "clearance", "reach")
 AXES = [np.array(v, dtype=float) for v in ((1, 0, 0), (-1, 0, 0), (0, 1, 0), (0, -1, 0), (0, 0, 1), (0, 0, -1))]
@@ -304,6 +306,8 @@ def parse_component(obj, where, probs, library):
         for k in ("name", "category", "source", "note"):
             if k in obj and not isinstance(obj[k], str):
                 probs.add(where, f"'{k}' should be a string")
+    if "holding" in obj and obj["holding"] not in HOLDINGS:
+        probs.add(where, f"'holding' must be one of {', '.join(sorted(HOLDINGS))}")
     if library or "mass_g" in obj:
         m = obj.get("mass_g")
         if not is_num(m) or m <= 0:

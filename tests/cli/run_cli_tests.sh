@@ -175,7 +175,7 @@ missing=0
 while IFS= read -r line; do
   [ -z "$line" ] && continue
   grep -qF -- "$line" <<<"$said" || { echo "FAIL design does not name: $line"; missing=1; }
-done < <("$MOUNTWISE" check "$T/floorport.device.json" "$T/floorport.design.json" | grep "access:" | sed 's/^ *//')
+done < <("$MOUNTWISE" check "$T/floorport.device.json" "$T/floorport.design.json" | grep -E "^ *access:" | sed 's/^ *//')
 [ $missing = 0 ] && pass=$((pass + 1)) || fails=$((fails + 1))
 
 # export (issues 11, 12, 14): the printability report, the access openings' rays, a keep-out device.

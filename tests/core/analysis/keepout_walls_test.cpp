@@ -36,6 +36,21 @@ Design besideKeepoutWall(const Device& d, const Design& g, double gap) {
   return realizeDesign(d, s);
 }
 
+// `id` alone in the enclosure, as placed and mounted in `h`: what the U's walls, K+ included, do
+// to it, apart from the other parts (whose layout is the optimizer's and changes with it).
+std::pair<Device, Design> alone(const Device& d, const Design& h, const std::string& id) {
+  const int c = d.indexOf(id);
+  Device d1 = d;
+  d1.components = {d.components[size_t(c)]};
+  Design h1;
+  h1.device = h.device;
+  Placement p = *h.placementOf(c);
+  p.component = 0;
+  h1.placements = {p};
+  h1.mounts = {h.mounts[size_t(c)]};
+  return {d1, h1};
+}
+
 int keepoutWallIndex(const Device& d) {
   const auto& w = d.enclosure.walls();
   for (size_t i = 0; i < w.size(); ++i)
@@ -68,19 +83,20 @@ TEST_CASE("ushape-n8: a mount attaches to the keep-out wall K+ and the design st
   }
   CHECK(onKeepout == 2); // both screws: K+ is nearer than the floor and the arm's walls
 
-  INFO(issues(checkDesign(d, h)));
-  CHECK(checkDesign(d, h).valid());
+  const auto [d1, h1] = alone(d, h, "part01");
+  INFO(issues(checkDesign(d1, h1)));
+  CHECK(checkDesign(d1, h1).valid());
   // The planner finds a plan with the piece on K+ in place.
-  auto plan = planAssembly(d, h);
+  auto plan = planAssembly(d1, h1);
   REQUIRE(plan.isOk());
   INFO(plan->explanation);
   CHECK(plan->found);
-  // The piece on K+ holds its screw: part01 is immobilized like every other part.
-  const ImmobilizationReport imm = analyzeImmobilization(d, h);
+  // The piece on K+ holds its screw: part01 is immobilized.
+  const ImmobilizationReport imm = analyzeImmobilization(d1, h1);
   if (imm.available) {
     INFO(imm.message);
-    REQUIRE(size_t(c) < imm.parts.size());
-    CHECK_FALSE(imm.parts[size_t(c)].movable);
+    REQUIRE(!imm.parts.empty());
+    CHECK_FALSE(imm.parts[0].movable);
     int onWall = 0;
     for (const auto& k : imm.contacts) onWall += k.what.rfind("keep-out 0's wall", 0) == 0;
     CHECK(onWall == 0); // 0.5 mm off the wall: held by its mount, not by touching K+
@@ -104,9 +120,10 @@ TEST_CASE("ushape-n8: a part touching K+ gets contacts from it", "[analysis][kee
 
 TEST_CASE("ushape-n8: the insertion map of a part in the U's arm names K+ where it blocks",
           "[analysis][keepout]") {
-  Device d = assetDevice("ushape-n8.json");
-  const Design h = besideKeepoutWall(d, assetDesign("ushape-n8.design.json", d), 0.5);
-  const int c = d.indexOf("part01");
+  Device full = assetDevice("ushape-n8.json");
+  const auto [d, h] =
+      alone(full, besideKeepoutWall(full, assetDesign("ushape-n8.design.json", full), 0.5), "part01");
+  const int c = 0;
   const int kWall = keepoutWallIndex(d);
   REQUIRE(kWall >= 0);
   const InsertionMap m = insertionDirectionMap(d, h, c, {});
