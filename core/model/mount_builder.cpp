@@ -227,14 +227,20 @@ Candidate screwCandidate(const Enclosure& enc, const Vec3& tip, const Vec3& u, d
   const double h = radius + opt.bossClearance;
   const double sT = u.dot(tip), a1 = f.e1.dot(tip), a2 = f.e2.dot(tip);
   // The pillar starts where the screw leaves its own part (the part rests on it).
-  double s0 = -kInf;
-  for (const auto& b : own) {
-    double l1, h1, l2, h2, lu, hu;
+  // Whether box b crosses the pillar's footprint across the screw; then its interval along u.
+  auto alongPillar = [&](const Aabb& b, double& lu, double& hu) {
+    double l1, h1, l2, h2;
     project(b, f.e1, l1, h1);
     project(b, f.e2, l2, h2);
-    if (h1 <= a1 - h + 1e-9 || l1 >= a1 + h - 1e-9 || h2 <= a2 - h + 1e-9 || l2 >= a2 + h - 1e-9) continue;
+    if (h1 <= a1 - h + 1e-9 || l1 >= a1 + h - 1e-9 || h2 <= a2 - h + 1e-9 || l2 >= a2 + h - 1e-9)
+      return false;
     project(b, u, lu, hu);
-    if (lu < sT) s0 = std::max(s0, hu);
+    return true;
+  };
+  double s0 = -kInf;
+  for (const auto& b : own) {
+    double lu, hu;
+    if (alongPillar(b, lu, hu) && lu < sT) s0 = std::max(s0, hu);
   }
   if (s0 == -kInf) s0 = sT - h; // the screw holds nothing of its own part along its axis
   if (s0 >= sT - 1e-9) {
@@ -245,12 +251,8 @@ Candidate screwCandidate(const Enclosure& enc, const Vec3& tip, const Vec3& u, d
   // the pillar starts beyond it, so the part rests on its other pillars there and the cable still
   // fits. A corridor over the tip itself leaves this screw nothing to bite in.
   for (const auto& c : corridors) {
-    double l1, h1, l2, h2, lu, hu;
-    project(c, f.e1, l1, h1);
-    project(c, f.e2, l2, h2);
-    if (h1 <= a1 - h + 1e-9 || l1 >= a1 + h - 1e-9 || h2 <= a2 - h + 1e-9 || l2 >= a2 + h - 1e-9) continue;
-    project(c, u, lu, hu);
-    if (hu <= s0 || lu >= sT) continue;
+    double lu, hu;
+    if (!alongPillar(c, lu, hu) || hu <= s0 || lu >= sT) continue;
     if (hu >= sT - 0.2) {
       none.problem = "its own port's access corridor runs over the screw tip";
       return none;
