@@ -11,7 +11,7 @@ namespace mw::app {
 
 const char* kUsage =
     "usage:\n"
-    "  mountwise                                   open the app on the embedded example\n"
+    "  mountwise [GUI OPTIONS]                     open the app on the embedded example\n"
     "  mountwise gui [DEVICE] [--screenshot PNG] [--frames N] [--size WxH] [--empty]\n"
     "                [--select ID] [--move ID:X,Y,Z] [--animate T] [--auto] [--export-preview DIR]\n"
     "                [--bench-frames N] [--no-recover]   (see docs/user-guide.md)\n"
@@ -24,7 +24,8 @@ const char* kUsage =
     "  mountwise import MESH -o DEVICE [--wall MM] [--scale S] [--name NAME]\n"
     "                   device file from the convex hull of an STL (mm) or glTF (m) mesh\n"
     "  mountwise import-board BOARD.kicad_pcb -o PART [--name NAME] [--max-boxes N]\n"
-    "                   component file from a KiCad board (outline, holes, footprints)\n";
+    "                   component file from a KiCad board (outline, holes, footprints)\n"
+    "  mountwise bom DEVICE [-o FILE.csv]          bill of materials: parts, counts, screws by size\n";
 
 bool parseNumber(const std::string& text, double& out) {
   if (text.empty()) return false;
@@ -53,6 +54,9 @@ int runCli(int argc, char** argv) {
   if (cmd == "import") return cmdImport(argc, argv, 2);
   if (cmd == "import-board") return cmdImportBoard(argc, argv, 2);
   if (cmd == "gui") return cmdGui(argc, argv, 2);
+  if (cmd == "bom") return cmdBom(argc, argv, 2);
+  // `mountwise --no-recover`, `mountwise --size 1200x800`: the app's own options, no command.
+  if (cmd.size() > 1 && cmd[0] == '-' && cmd != "-h" && cmd != "--help") return cmdGui(argc, argv, 1);
   if (cmd == "-h" || cmd == "--help" || cmd == "help") {
     std::fputs(kUsage, stdout);
     return 0;

@@ -87,5 +87,6 @@ int cmdPlan(int argc, char** argv, int first);
 int cmdImport(int argc, char** argv, int first);
 int cmdImportBoard(int argc, char** argv, int first);
 int cmdGui(int argc, char** argv, int first);
+int cmdBom(int argc, char** argv, int first);
 
 } // namespace mw::app

@@ -133,6 +133,20 @@ expect "check --json access" 1 '"kind": "access", "component": "b", "other": nul
 expect "check part in keep-out wall" 1 "keep-out: b \(box 0\) enters keep-out 0's wall" -- \
   "$MOUNTWISE" check "$A/keepout-l.device.json" "$T/inwall.json"
 
+# The bill of materials (issue 16, item 17): CSV on stdout or into a file; bad input exit 2.
+expect "bom" 0 "^part,name,category,count,screws,ids" -- "$MOUNTWISE" bom "$A/example.device.json"
+expect "bom screws" 0 "^screw,M[0-9.]+ x [0-9.]+ screw,fastener,[0-9]+" -- "$MOUNTWISE" bom "$A/example.device.json"
+expect "bom -o" 0 "" -- "$MOUNTWISE" bom "$A/example.device.json" -o "$T/bom.csv"
+if [ -s "$T/bom.csv" ] && [ "$(head -1 "$T/bom.csv")" = "part,name,category,count,screws,ids" ]; then
+  pass=$((pass + 1))
+else echo "FAIL bom -o: no CSV in $T/bom.csv"; fails=$((fails + 1)); fi
+expect "bom missing device" 2 "cannot open" -- "$MOUNTWISE" bom "$T/nope.json"
+expect "bom no device" 2 "bom needs one DEVICE" -- "$MOUNTWISE" bom
+expect "bom malformed" 2 "malformed JSON" -- "$MOUNTWISE" bom "$T/trunc.json"
+# The app's own options without the word gui (issue 16, item 10): parsed as the app's, so a bad
+# value is the app's message, not "unknown command".
+expect "app options without gui" 2 "^error: (--size: expected WIDTHxHEIGHT|this build has no GUI)" -- "$MOUNTWISE" --no-recover --size 1x1
+
 # Agreement with the shared checker where it exists.
 V="${MW_SHARED_DIR:-}/tools/verify_design.py"
 PY="${MW_PYTHON:-}"
