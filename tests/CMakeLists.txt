@@ -40,6 +40,14 @@ if(TARGET mw_ui AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ui/CMakeLists.txt)
   add_subdirectory(ui)
 endif()
 
+if(TARGET mw_render_math)
+  file(GLOB MW_RENDER_MATH_TEST_SOURCES CONFIGURE_DEPENDS render/math/*_test.cpp)
+  add_executable(mw_render_math_tests ${MW_RENDER_MATH_TEST_SOURCES})
+  target_link_libraries(mw_render_math_tests PRIVATE mw_test_main mw_render_math)
+  target_include_directories(mw_render_math_tests PRIVATE ${MW_ROOT})
+  add_test(NAME render_math COMMAND mw_render_math_tests)
+endif()
+
 # The command line is tested end to end through the real binary.
 add_test(NAME cli COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountwise>
          MW_ASSETS_DIR=${MW_ASSETS_DIR} MW_SHARED_DIR=${MW_SHARED_DIR} MW_PYTHON=${MW_PYTHON}

@@ -71,7 +71,13 @@ float Camera::nearPlane() const { return std::max(0.5f, 0.01f * distance_); }
 float Camera::farPlane() const { return 50.0f * distance_ + 2000.0f; }
 
 glm::mat4 Camera::projection() const {
-  return glm::perspective(fovy(), viewport_.x / viewport_.y, nearPlane(), farPlane());
+  const float aspect = viewport_.x / viewport_.y;
+  if (ortho_) {
+    const float h = distance_ * std::tan(0.5f * fovy()), w = h * aspect;
+    // The clip range reaches behind the eye too: zoomed in, nothing in front of the target is cut.
+    return glm::ortho(-w, w, -h, h, -farPlane(), farPlane());
+  }
+  return glm::perspective(fovy(), aspect, nearPlane(), farPlane());
 }
 
 Ray Camera::screenRay(float x, float y) const {
@@ -82,9 +88,10 @@ Ray Camera::screenRay(float x, float y) const {
   glm::vec4 pFar = inv * glm::vec4(nx, ny, 1.0f, 1.0f);
   const glm::vec3 a = glm::vec3(pNear) / pNear.w;
   const glm::vec3 b = glm::vec3(pFar) / pFar.w;
-  // Start at the eye, not the near plane: hits in front of the near plane still count.
+  // Perspective: start at the eye, not the near plane, so hits in front of it still count.
+  // Orthographic: every ray is parallel; start on the near plane, behind the eye.
   Ray r;
-  r.origin = eye();
+  r.origin = ortho_ ? a : eye();
   r.dir = glm::normalize(b - a);
   return r;
 }
@@ -96,5 +103,11 @@ glm::vec3 Camera::project(const glm::vec3& world) const {
 }
 
 float Camera::pixelSizeAtTarget() const { return 2.0f * distance_ * std::tan(0.5f * fovy()) / viewport_.y; }
+
+float Camera::pixelSizeAt(const glm::vec3& world) const {
+  if (ortho_) return pixelSizeAtTarget();
+  const float depth = std::max(1.0f, glm::dot(world - eye(), forward()));
+  return 2.0f * depth * std::tan(0.5f * fovy()) / viewport_.y;
+}
 
 } // namespace mw::render

@@ -1,5 +1,6 @@
 // Orbit camera for the workspace: turns around a target point, z up (the device format's world
-// frame), perspective projection. Pure math (no GL): the UI logic drives it in tests.
+// frame), perspective or orthographic projection. Pure math (no GL): the UI logic drives it in
+// tests.
 #pragma once
 
 #include "render/math/ray.h"
@@ -35,6 +36,11 @@ public:
   // Frames the box: target at its centre, distance so its bounding sphere fits the view.
   void fitToBounds(const glm::vec3& lo, const glm::vec3& hi);
 
+  // Orthographic: the view shows the same width as the perspective one does at the target's depth
+  // (zooming changes it the same way), and parallel lines stay parallel.
+  void setOrthographic(bool on) { ortho_ = on; }
+  bool orthographic() const { return ortho_; }
+
   void setTarget(const glm::vec3& target) { target_ = target; }
   void setAngles(float yawRadians, float pitchRadians);
   void setDistance(float distance);
@@ -55,12 +61,15 @@ public:
   float nearPlane() const;
   float farPlane() const;
 
-  // The ray through a viewport pixel, from the eye.
+  // The ray through a viewport pixel: from the eye (perspective), or from behind everything the
+  // view shows along the view direction (orthographic).
   Ray screenRay(float x, float y) const;
   // Viewport pixel of a world point; z is its NDC depth (outside [-1, 1]: clipped).
   glm::vec3 project(const glm::vec3& world) const;
   // World size of one pixel at the target's depth (for pan speed and screen-sized widgets).
   float pixelSizeAtTarget() const;
+  // ... at the depth of `world` (the same everywhere when orthographic).
+  float pixelSizeAt(const glm::vec3& world) const;
 
   const CameraOptions& options() const { return options_; }
 
@@ -71,6 +80,7 @@ private:
   float yaw_;
   float pitch_;
   float distance_ = 400.0f;
+  bool ortho_ = false;
 };
 
 } // namespace mw::render

@@ -33,10 +33,7 @@ Gizmo makeGizmo(const render::Camera& cam, GizmoKind kind, int component, const 
   g.kind = kind;
   g.component = component;
   g.origin = origin;
-  // World size of a pixel at the origin's depth.
-  const float depth = std::max(1.0f, glm::dot(origin - cam.eye(), cam.forward()));
-  const float pixel = 2.0f * depth * std::tan(0.5f * cam.fovy()) / std::max(1.0f, cam.viewport().y);
-  g.length = opt.arrowPixels * pixel;
+  g.length = opt.arrowPixels * cam.pixelSizeAt(origin);
   return g;
 }
 
