@@ -1,7 +1,7 @@
 // `mountwise gui [DEVICE] [--screenshot PNG] [--frames N] [--size WxH] [--empty] [--select ID]
 //  [--move ID:X,Y,Z[;ID:X,Y,Z...]] [--animate FRACTION] [--auto] [--stall-seconds S]
 //  [--save-on-exit DESIGN] [--export-preview DIR] [--insertion-map] [--bench-frames N] [--threads K]
-//  [--no-recover]`.
+//  [--no-recover] [--bench-phases] [--bench-still] [--samples N]`.
 #include "app/cli_args.h"
 
 #include <cstdio>
@@ -18,8 +18,8 @@ namespace mw::app {
 int cmdGui(int argc, char** argv, int first) {
   Args a(argc, argv, first,
          {"--screenshot", "--frames", "--size", "--select", "--move", "--animate", "--stall-seconds",
-          "--save-on-exit", "--export-preview", "--bench-frames", "--threads"},
-         {"--empty", "--auto", "--insertion-map", "--no-recover"});
+          "--save-on-exit", "--export-preview", "--bench-frames", "--threads", "--samples"},
+         {"--empty", "--auto", "--insertion-map", "--no-recover", "--bench-phases", "--bench-still"});
   if (!a.error.empty()) return badInput(a.error);
   ui::GuiOptions opt;
   if (a.positional.size() > 1) return badInput("gui takes at most one DEVICE");
@@ -51,6 +51,12 @@ int cmdGui(int argc, char** argv, int first) {
   if (const auto* f = a.get("--bench-frames")) {
     opt.benchFrames = std::atoi(f->c_str());
     if (opt.benchFrames < 1) return badInput("--bench-frames: expected a positive number");
+  }
+  opt.benchPhases = a.has("--bench-phases");
+  opt.benchStill = a.has("--bench-still");
+  if (const auto* n = a.get("--samples")) {
+    opt.samples = std::atoi(n->c_str());
+    if (opt.samples < 1 || opt.samples > 16) return badInput("--samples: expected 1 to 16 (MSAA samples)");
   }
   if (const auto* s = a.get("--save-on-exit")) opt.saveOnExit = *s;
   if (const auto* s = a.get("--animate")) {

@@ -6,11 +6,12 @@ namespace mw::render {
 namespace {
 
 const char* kBackdropVertex = R"(#version 330 core
+uniform float uDepth;
 out float vT;
 void main() {
   vec2 p = vec2((gl_VertexID == 1) ? 3.0 : -1.0, (gl_VertexID == 2) ? 3.0 : -1.0); // one big triangle
   vT = 0.5 * (p.y + 1.0);
-  gl_Position = vec4(p, 0.0, 1.0);
+  gl_Position = vec4(p, uDepth, 1.0);
 }
 )";
 
@@ -45,17 +46,24 @@ Backdrop::~Backdrop() {
   if (vao_) glDeleteVertexArrays(1, &vao_);
 }
 
-void Backdrop::draw(const glm::vec3& top, const glm::vec3& bottom) {
+void Backdrop::draw(const glm::vec3& top, const glm::vec3& bottom, bool behind) {
   program_.use();
   program_.set("uTop", top);
   program_.set("uBottom", bottom);
-  glDisable(GL_DEPTH_TEST);
+  program_.set("uDepth", behind ? 1.0f : 0.0f);
+  if (behind) { // at the far plane: only where nothing was drawn (early depth test skips the rest)
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LEQUAL);
+  } else {
+    glDisable(GL_DEPTH_TEST);
+  }
   glDepthMask(GL_FALSE);
   glDisable(GL_BLEND);
   glBindVertexArray(vao_);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glBindVertexArray(0);
   glDepthMask(GL_TRUE);
+  glDepthFunc(GL_LESS);
   glEnable(GL_DEPTH_TEST);
   glUseProgram(0);
 }

@@ -5,7 +5,8 @@
 
 namespace mw::render {
 
-// Fills the current viewport; depth is left untouched.
+// Fills the current viewport; depth is left untouched. `behind`: only where the depth buffer is
+// still clear (drawn after the opaque parts, it shades only the pixels they leave free).
 class Backdrop {
 public:
   static Result<Backdrop> create();
@@ -16,7 +17,7 @@ public:
   Backdrop& operator=(const Backdrop&) = delete;
   ~Backdrop();
 
-  void draw(const glm::vec3& top, const glm::vec3& bottom);
+  void draw(const glm::vec3& top, const glm::vec3& bottom, bool behind = false);
 
 private:
   ShaderProgram program_;

@@ -25,13 +25,19 @@ add_library(mw_ui_logic STATIC
   state/controller.cpp
   state/document.cpp
   state/editing.cpp
+  state/file_browser.cpp
+  state/issue_text.cpp
+  state/snapping.cpp
   jobs/automatic.cpp
   jobs/design_analyses.cpp
   jobs/export_runner.cpp
   jobs/jobs.cpp
   scene/animation.cpp
+  scene/drop_target.cpp
   scene/gizmo.cpp
+  scene/input_queue.cpp
   scene/layout.cpp
+  scene/measure.cpp
   scene/part_icon.cpp
   scene/part_library.cpp
   scene/scene.cpp
@@ -66,6 +72,7 @@ endif()
 
 add_library(mw_ui STATIC
   view/analysis_panels.cpp
+  view/file_dialog.cpp
   view/gui_app.cpp
   view/icons.cpp
   view/imgui_layer.cpp

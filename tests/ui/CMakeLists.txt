@@ -18,4 +18,6 @@ add_test(NAME ui_screenshots COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/view/screenshot_test.sh)
 add_test(NAME ui_end_to_end COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/view/e2e_test.sh)
-set_tests_properties(ui_screenshots ui_end_to_end PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+add_test(NAME ui_issue16 COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/view/issue16_test.sh)
+set_tests_properties(ui_screenshots ui_end_to_end ui_issue16 PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

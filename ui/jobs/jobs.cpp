@@ -197,6 +197,25 @@ void closeExportPreview(AppState& s) {
   frameScene(s);
 }
 
+std::vector<ExportFileRow> otherExportFiles(const ExportPreview& p) {
+  std::vector<ExportFileRow> out;
+  for (const auto& f : p.files) {
+    const std::string name = std::filesystem::path(f).filename().string();
+    bool body = false;
+    for (const auto& b : p.bodies) body |= std::filesystem::path(b.file).filename().string() == name;
+    if (body) continue;
+    ExportFileRow r;
+    r.name = name;
+    std::error_code ec;
+    r.bytes = std::filesystem::file_size(f, ec);
+    if (ec) r.bytes = 0;
+    const std::string ext = std::filesystem::path(f).extension().string();
+    r.what = ext == ".3mf" ? "every body laid out for the print bed" : "";
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 void setPreviewShowsParts(AppState& s, bool show) {
   s.preview.showParts = show;
   if (s.preview.active) rebuildView(s);

@@ -8,7 +8,9 @@
 
 #include "ui/state/app_state.h"
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace mw::ui {
 
@@ -38,5 +40,12 @@ Status startExport(AppState& state, const std::string& directory);
 void showExportPreview(AppState& state, ExportOutcome outcome);
 void closeExportPreview(AppState& state);
 void setPreviewShowsParts(AppState& state, bool show);
+// The written files that are not a previewed body (print.3mf, the print-bed layout), with sizes.
+struct ExportFileRow {
+  std::string name; // file name
+  uintmax_t bytes = 0;
+  std::string what; // "every body laid out for the print bed"
+};
+std::vector<ExportFileRow> otherExportFiles(const ExportPreview& preview);
 
 } // namespace mw::ui

@@ -3,9 +3,12 @@
 #include "core/geometry/convex_hull.h"
 
 #include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
+#include <glm/mat3x3.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace mw::ui {
@@ -36,21 +39,52 @@ void localBounds(const SceneItem& it, glm::vec3& lo, glm::vec3& hi) {
 }
 
 // Ray parameter of the hit in the item's local frame; world t is the same when the transform is
-// rigid (rotation + translation), which is all the device model uses.
-std::optional<float> hitLocal(const SceneItem& it, const render::Ray& local) {
+// rigid (rotation + translation), which is all the device model uses. `normal`: of the surface
+// there, local frame.
+std::optional<float> hitLocal(const SceneItem& it, const render::Ray& local, glm::vec3& normal) {
   switch (it.shape) {
-  case ItemShape::Box:
-    return render::hitBox(local, glm::min(it.a, it.b), glm::max(it.a, it.b));
-  case ItemShape::Capsule:
-    return render::hitCapsule(local, it.a, it.b, it.radius);
+  case ItemShape::Box: {
+    const glm::vec3 lo = glm::min(it.a, it.b), hi = glm::max(it.a, it.b);
+    auto t = render::hitBox(local, lo, hi);
+    if (t) { // the face nearest to the hit point
+      const glm::vec3 p = local.at(*t);
+      float best = std::numeric_limits<float>::infinity();
+      for (int k = 0; k < 3; ++k)
+        for (int side = 0; side < 2; ++side) {
+          const float d = std::abs(p[k] - (side ? hi[k] : lo[k]));
+          if (d < best) {
+            best = d;
+            normal = glm::vec3(0.0f);
+            normal[k] = side ? 1.0f : -1.0f;
+          }
+        }
+    }
+    return t;
+  }
+  case ItemShape::Capsule: {
+    auto t = render::hitCapsule(local, it.a, it.b, it.radius);
+    if (t) {
+      const glm::vec3 p = local.at(*t), ab = it.b - it.a;
+      const float l2 = glm::dot(ab, ab);
+      const float u = l2 > 0 ? glm::clamp(glm::dot(p - it.a, ab) / l2, 0.0f, 1.0f) : 0.0f;
+      const glm::vec3 r = p - (it.a + u * ab);
+      normal = glm::length(r) > 1e-6f ? glm::normalize(r) : -local.dir;
+    }
+    return t;
+  }
   case ItemShape::Polytope:
   case ItemShape::Mesh: {
     std::optional<float> best;
     for (const auto& t : it.triangles) {
-      auto h = render::hitTriangle(local, it.vertices[size_t(t[0])], it.vertices[size_t(t[1])],
-                                   it.vertices[size_t(t[2])]);
-      if (h && (!best || *h < *best)) best = h;
+      const glm::vec3 &a = it.vertices[size_t(t[0])], &b = it.vertices[size_t(t[1])],
+                      &c = it.vertices[size_t(t[2])];
+      auto h = render::hitTriangle(local, a, b, c);
+      if (h && (!best || *h < *best)) {
+        best = h;
+        normal = glm::cross(b - a, c - a);
+      }
     }
+    if (best) normal = glm::length(normal) > 0 ? glm::normalize(normal) : -local.dir;
     return best;
   }
   }
@@ -173,13 +207,17 @@ PickHit pick(const Scene& scene, const render::Ray& ray) {
     render::Ray local;
     local.origin = glm::vec3(inv * glm::vec4(ray.origin, 1.0f));
     local.dir = glm::normalize(glm::vec3(inv * glm::vec4(ray.dir, 0.0f)));
-    auto t = hitLocal(it, local);
+    glm::vec3 n(0.0f, 0.0f, 1.0f);
+    auto t = hitLocal(it, local, n);
     if (!t) continue;
     PickHit& best = it.transparent ? glass : opaque;
     if (!best || *t < best.t) {
       best.item = int(i);
       best.t = *t;
       best.point = ray.at(*t);
+      glm::vec3 w = glm::normalize(glm::mat3(it.transform) * n);
+      if (glm::dot(w, ray.dir) > 0.0f) w = -w; // facing the viewer (a glass wall seen from inside)
+      best.normal = w;
     }
   }
   return opaque ? opaque : glass;

@@ -107,6 +107,7 @@ struct PickHit {
   int item = -1; // index into Scene::items; -1: nothing hit
   float t = 0.0f;
   glm::vec3 point{0.0f};
+  glm::vec3 normal{0.0f, 0.0f, 1.0f}; // world, unit: of the face hit, facing the ray
   explicit operator bool() const { return item >= 0; }
 };
 

@@ -23,6 +23,14 @@ void clickSelect(AppState& s, const PickHit& hit, bool additive) {
   selectComponent(s, owner, additive);
 }
 
+void clickMeasure(AppState& s, const PickHit& hit) {
+  if (!addMeasurePoint(s.measure, hit)) {
+    s.setStatus("Measure: click on a part or a wall");
+    return;
+  }
+  s.setStatus(s.measure.complete() ? "Distance: " + s.measure.text() : "Measure: click the second point");
+}
+
 } // namespace
 
 bool handlePointer(AppState& s, WorkspaceInput& in, const PointerState& p, const Rect& ws,
@@ -35,7 +43,8 @@ bool handlePointer(AppState& s, WorkspaceInput& in, const PointerState& p, const
     const glm::vec3 axis = axisVector(in.drag.axis);
     if (p.delta != glm::vec2(0.0f) && axisParameter(rayAt(s, p.pos, ws), s.gizmo.origin, axis, t)) {
       // The gizmo follows the part; measure from where the press was, in a fixed frame.
-      updateHandleDrag(s, in.drag, t + glm::dot(s.gizmo.origin - in.dragOrigin, axis));
+      updateHandleDrag(s, in.drag, t + glm::dot(s.gizmo.origin - in.dragOrigin, axis), 0.5f,
+                       s.view.snap && !p.alt);
       changed = true;
     }
     if (p.released[0] || !p.down[0]) {
@@ -61,7 +70,11 @@ bool handlePointer(AppState& s, WorkspaceInput& in, const PointerState& p, const
     }
     if (p.released[in.button] || !p.down[in.button]) {
       if (in.button == 0 && in.travel <= opt.clickSlop && !s.anim.active) {
-        clickSelect(s, pick(s.scene, rayAt(s, in.pressPos, ws)), in.shift);
+        const PickHit hit = pick(s.scene, rayAt(s, in.pressPos, ws));
+        if (s.tool == Tool::Measure)
+          clickMeasure(s, hit);
+        else
+          clickSelect(s, hit, in.shift);
         changed = true;
       }
       in.gesture = Gesture::None;

@@ -1,7 +1,7 @@
 // Mouse gestures on the workspace: left-drag orbits, right- or middle-drag (or shift + left) pans,
-// the wheel zooms, a left click without a drag picks. Input reaches here only when ImGui does not
-// want the mouse (io.WantCaptureMouse, per the ImGui FAQ), which the caller reports in `captured`.
-// Pure logic: the frame loop fills PointerState from ImGui's IO.
+// the wheel zooms, a left click without a drag picks (with the Measure tool: a measuring point). Input
+// reaches here only when ImGui does not want the mouse (io.WantCaptureMouse, per the ImGui FAQ), which the
+// caller reports in `captured`. Pure logic: the frame loop fills PointerState from ImGui's IO.
 #pragma once
 
 #include "ui/scene/layout.h"
@@ -20,6 +20,7 @@ struct PointerState {
   bool released[3] = {false, false, false}; // went up this frame
   float wheel = 0.0f;                       // notches, > 0 away from the user
   bool shift = false;
+  bool alt = false;      // held: a dragged part does not snap this time
   bool captured = false; // ImGui wants the mouse (over a window, or a drag that began on one)
 };
 

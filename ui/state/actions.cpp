@@ -22,7 +22,7 @@ const std::array<ActionInfo, size_t(Action::Count)> kInfo = {{
     {"Quit", "Close Mountwise", ctrl('Q'), "Ctrl+Q"},
     {"Undo", "Undo the last edit", ctrl('Z'), "Ctrl+Z"},
     {"Redo", "Redo the last undone edit", ctrlShift('Z'), "Ctrl+Shift+Z"},
-    {"Delete", "Remove the selected component", key(261), "Del"},
+    {"Delete", "Remove the selected parts", key(261), "Del"},
     {"Select", "Pick parts in the workspace", key('Q'), "Q"},
     {"Move", "Translate the selected part with the widget", key('W'), "W"},
     {"Rotate", "Turn the selected part by quarter turns", key('E'), "E"},
@@ -49,6 +49,19 @@ const std::array<ActionInfo, size_t(Action::Count)> kInfo = {{
      key('V'), "V"},
     {"Controls", "Mouse and keyboard controls", Shortcut{}, ""},
     {"About Mountwise", "Version and renderer", Shortcut{}, ""},
+    {"Back", "Look along -y", ctrl('1'), "Ctrl+1"},
+    {"Left", "Look along +x (from the left)", ctrl('3'), "Ctrl+3"},
+    {"Right", "Look along -x (from the right)", key('3'), "3"},
+    {"Bottom", "Look up the z axis", ctrl('7'), "Ctrl+7"},
+    {"Orthographic", "Orthographic projection (parallel lines stay parallel), or perspective", key('5'), "5"},
+    {"Measure", "Click two points on parts or walls: their distance in mm", key('M'), "M"},
+    {"Snap", "A moved part snaps to walls and the faces of other parts within 3 mm (hold Alt: no snap)",
+     key('S'), "S"},
+    {"Duplicate", "Copies of the selected parts next to them", ctrl('D'), "Ctrl+D"},
+    {"Copy", "Copy the selected parts", ctrl('C'), "Ctrl+C"},
+    {"Paste", "Paste the copied parts next to where they were", ctrl('V'), "Ctrl+V"},
+    {"Select All", "Select every part", ctrl('A'), "Ctrl+A"},
+    {"Export BOM...", "Write the bill of materials (parts, counts, screws by size) as CSV", Shortcut{}, ""},
 }};
 
 } // namespace
@@ -56,6 +69,40 @@ const std::array<ActionInfo, size_t(Action::Count)> kInfo = {{
 const ActionInfo& actionInfo(Action a) {
   MW_ASSERT(a != Action::Count, "actionInfo(Action::Count)");
   return kInfo[size_t(a)];
+}
+
+bool isTextEditingChord(int key, bool ctrl, bool shift) {
+  if (!ctrl) return false;
+  switch (key) {
+  case 'A':
+  case 'C':
+  case 'V':
+  case 'X':
+  case 'Y':
+    return !shift;
+  case 'Z':
+    return true;
+  default:
+    return false;
+  }
+}
+
+std::vector<ControlRow> controlRows() {
+  std::vector<ControlRow> rows = {{"Left drag", "Orbit"},
+                                  {"Right or middle drag, Shift + left drag", "Pan"},
+                                  {"Wheel", "Zoom"},
+                                  {"Click", "Select a part (Shift: add or remove)"},
+                                  {"Drag an arrow of the selected part", "Move it (Alt: no snapping)"},
+                                  {"Click a ring (Rotate tool)", "Turn a quarter turn"},
+                                  {"Drag from the palette", "Add a part"}};
+  for (size_t i = 0; i < kInfo.size(); ++i) {
+    const ActionInfo& a = kInfo[i];
+    if (a.shortcutText[0] == '\0') continue;
+    std::string what = a.label;
+    while (!what.empty() && what.back() == '.') what.pop_back(); // "Open..." -> "Open"
+    rows.push_back({a.shortcutText, what + ": " + a.tooltip});
+  }
+  return rows;
 }
 
 Action actionForShortcut(int key, bool ctrl, bool shift) {

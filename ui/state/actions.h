@@ -2,6 +2,9 @@
 // emit actions, the controller applies them, so each is testable without a window.
 #pragma once
 
+#include <string>
+#include <vector>
+
 namespace mw::ui {
 
 enum class Action {
@@ -33,6 +36,19 @@ enum class Action {
   ViewToggleSweeps, // the swept volume of a blocked insertion on the selected or hovered red part
   HelpControls,
   HelpAbout,
+  // Issue 16: the views a CAD user expects, the measuring tool, the Edit menu, the BOM.
+  ViewBack,
+  ViewLeft,
+  ViewRight,
+  ViewBottom,
+  ViewToggleOrtho, // perspective or orthographic projection
+  ToolMeasure,     // click two points: their distance in mm, shown in the view
+  ViewToggleSnap,  // a moved part snaps to walls and the faces of other parts (Alt: not this time)
+  EditDuplicate,   // copies of the selected parts, next to them
+  EditCopy,
+  EditPaste,
+  EditSelectAll,
+  ExportBom, // the bill of materials as CSV
   Count
 };
 
@@ -55,5 +71,15 @@ const ActionInfo& actionInfo(Action a);
 
 // The action bound to a chord, or Action::Count.
 Action actionForShortcut(int key, bool ctrl, bool shift);
+
+// A chord a focused text field uses itself (select all, copy, paste, cut, undo, redo): while one
+// has the keyboard it never reaches the app's actions.
+bool isTextEditingChord(int key, bool ctrl, bool shift);
+
+// Help > Controls: every mouse gesture and every action with a shortcut, as (keys, what it does).
+struct ControlRow {
+  std::string keys, what;
+};
+std::vector<ControlRow> controlRows();
 
 } // namespace mw::ui

@@ -11,11 +11,13 @@
 #include "ui/jobs/export_runner.h"
 #include "ui/scene/animation.h"
 #include "ui/scene/gizmo.h"
+#include "ui/scene/measure.h"
 #include "ui/scene/part_library.h"
 #include "ui/scene/scene.h"
 #include "ui/state/actions.h"
 #include "ui/state/autosave.h"
 #include "ui/state/document.h"
+#include "ui/state/file_browser.h"
 #include "ui/state/undo_history.h"
 
 #include <optional>
@@ -24,7 +26,7 @@
 
 namespace mw::ui {
 
-enum class Tool { Select, Move, Rotate };
+enum class Tool { Select, Move, Rotate, Measure };
 
 // Automatic design mode (the optimizer job).
 enum class AutoState { Idle, Running, Paused };
@@ -34,14 +36,23 @@ struct ViewSettings {
   bool paths = true;
   bool enclosure = true;
   bool sweeps = true; // the colliding swept volume of the selected or hovered red part
+  bool snap = true;   // a dragged part snaps to walls and the faces of other parts (Alt: not now)
 };
 
-// A path typed into the Open / Save As / Export dialog (ImGui has no native file dialog).
+// A copied part (Edit > Copy): the component as the device has it and its pose.
+struct ClipboardPart {
+  Component component;
+  ComponentState state;
+};
+
+// The Open / Save As / Export dialog: the in-app file browser and what it is for.
 struct PathPrompt {
   Action purpose = Action::Count; // Count: closed
-  std::string path;
-  std::string error; // shown under the field after a failed attempt
+  FileBrowser browser;
+  std::string error;     // shown under the field after a failed attempt
+  std::string overwrite; // a Save over this existing file was asked once: the next one replaces it
   bool isOpen() const { return purpose != Action::Count; }
+  std::string path() const { return chosenPath(browser); }
 };
 
 struct Selection {
@@ -138,9 +149,14 @@ struct AppState {
 
   render::Camera camera;
   PartLibrary library;
+  std::vector<ClipboardPart> clipboard; // Edit > Copy
+  Measurement measure;                  // the Measure tool's picks
   PathPrompt prompt;
-  Action confirmDiscard = Action::Count; // New/Open/Quit waiting for "discard unsaved changes?"
+  RecentFiles recent;                    // File > Open's recent files (the GUI loads them at start)
+  Action confirmDiscard = Action::Count; // New/Open/Quit waiting for "save unsaved changes?"
+  Action afterSave = Action::Count;      // ... answered Save on a never-saved design: done after Save As
 
+  std::string paletteFilter; // the parts palette's filter text
   std::string status = "Ready";
   bool statusIsError = false;
   bool showAbout = false;

@@ -1,5 +1,7 @@
 #include "ui/state/controller.h"
 
+#include "core/io/bom.h"
+#include "core/io/file_io.h"
 #include "ui/jobs/jobs.h"
 #include "ui/state/editing.h"
 
@@ -7,6 +9,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <utility>
 
 namespace mw::ui {
 namespace {
@@ -28,42 +31,94 @@ void startNewDocument(AppState& s, const DocumentServices& services) {
   s.setStatus("New design: drag an enclosure from the palette into the workspace");
 }
 
+std::string stemOf(const std::string& path) {
+  std::string n = std::filesystem::path(path).filename().string();
+  for (const char* suf : {".design.json", ".device.json", ".json", ".csv"}) {
+    const std::string x(suf);
+    if (n.size() > x.size() && n.compare(n.size() - x.size(), x.size(), x) == 0)
+      return n.substr(0, n.size() - x.size());
+  }
+  return n;
+}
+
 void openPrompt(AppState& s, Action purpose) {
+  s.prompt = PathPrompt{};
   s.prompt.purpose = purpose;
-  s.prompt.error.clear();
-  if (purpose == Action::ExportStl) {
-    const std::string base = s.document && !s.document->path.empty()
-                                 ? std::filesystem::path(s.document->path).parent_path().string()
-                                 : std::string(".");
-    s.prompt.path = (std::filesystem::path(base) / "export").string();
-  } else if (purpose == Action::FileSaveAs) {
-    s.prompt.path = s.document && !s.document->path.empty() ? s.document->path : std::string("design.json");
-  } else if (s.prompt.path.empty()) {
-    s.prompt.path = s.library.assetsDir.empty() ? std::string() : s.library.assetsDir + "/devices/";
+  FileBrowser& b = s.prompt.browser;
+  const std::string project = s.document ? s.document->path : std::string();
+  const std::string examples = s.library.assetsDir.empty() ? std::string() : s.library.assetsDir + "/devices";
+  const std::string docName = s.document && !project.empty() ? stemOf(project)
+                              : s.document && s.document->name != "Untitled" && !s.document->name.empty()
+                                  ? s.document->name
+                                  : std::string("design");
+  switch (purpose) {
+  case Action::FileOpen:
+    b.mode = BrowseMode::OpenFile;
+    b.types = {{"Mountwise projects and devices (*.json)", {".json"}}, {"All files", {}}};
+    browseTo(b, defaultFolder(project, s.recent, examples));
+    break;
+  case Action::FileSaveAs:
+    b.mode = BrowseMode::SaveFile;
+    b.types = {{"Mountwise project (*.design.json + *.device.json)", {".design.json"}}};
+    browseTo(b, defaultFolder(project, s.recent));
+    b.name = docName + ".design.json";
+    break;
+  case Action::ExportStl:
+    b.mode = BrowseMode::ChooseFolder;
+    browseTo(b, defaultFolder(project, s.recent));
+    b.name = "export"; // a folder of its own: enclosure.stl, lid_K.stl, print.3mf
+    break;
+  case Action::ExportBom:
+    b.mode = BrowseMode::SaveFile;
+    b.types = {{"CSV (*.csv)", {".csv"}}};
+    browseTo(b, defaultFolder(project, s.recent));
+    b.name = docName + "-bom.csv";
+    break;
+  default:
+    break;
   }
   s.requestRedraw();
 }
 
-void saveTo(AppState& s, const DocumentServices& services, const std::string& path) {
+void perform(AppState& s, const DocumentServices& services, Action a);
+
+bool saveTo(AppState& s, const DocumentServices& services, const std::string& requested) {
+  const std::string path = normalizeDesignPath(requested); // "robot" -> robot.design.json + robot.device.json
   Status st = services.save(*s.document, path);
   if (!st) {
     s.prompt.error = st.message();
     s.setStatus(st.message(), true);
-    return;
+    return false;
   }
   if (s.document->path != path) dropAutosave(s, s.document->path); // also the untitled one
   dropAutosave(s, path); // the project is now newer than any autosave of it
   s.autosavePath.clear();
   s.document->path = path;
-  s.document->name = std::filesystem::path(path).stem().string();
+  s.document->name = stemOf(path);
   s.document->dirty = false;
   s.prompt = PathPrompt{};
-  s.setStatus("Saved " + path);
+  rememberRecent(s.recent, path);
+  s.setStatus("Saved " + path + " (and " + std::filesystem::path(devicePathFor(path)).filename().string() +
+              ")");
+  if (s.afterSave != Action::Count) { // the unsaved-changes question was answered Save
+    const Action next = std::exchange(s.afterSave, Action::Count);
+    perform(s, services, next);
+  }
+  return true;
 }
 
 void setView(AppState& s, float yawDeg, float pitchDeg) {
   s.camera.setAngles(glm::radians(yawDeg), glm::radians(pitchDeg));
   frameScene(s);
+  updateGizmo(s); // screen-sized handles
+}
+
+void setTool(AppState& s, Tool t) {
+  s.tool = t;
+  if (t != Tool::Measure) s.measure = Measurement{};
+  updateGizmo(s); // the selected part's widget follows the tool at once (issue 16, item 5)
+  s.requestRedraw(true);
+  if (t == Tool::Measure) s.setStatus("Measure: click two points on parts or walls");
 }
 
 // Performs an action whose unsaved-changes question, if any, has been answered.
@@ -104,6 +159,12 @@ const char* disabledReason(const AppState& s, const DocumentServices& sv, Action
   case Action::ViewTop:
   case Action::ViewFront:
   case Action::ViewIso:
+  case Action::ViewBack:
+  case Action::ViewLeft:
+  case Action::ViewRight:
+  case Action::ViewBottom:
+  case Action::ViewToggleOrtho:
+  case Action::ViewToggleSnap:
   case Action::ViewToggleGrid:
   case Action::ViewTogglePaths:
   case Action::ViewToggleEnclosure:
@@ -111,6 +172,22 @@ const char* disabledReason(const AppState& s, const DocumentServices& sv, Action
   case Action::HelpControls:
   case Action::HelpAbout:
     return "";
+  case Action::ToolMeasure:
+    return hasDoc(s) && s.document->device ? "" : "Add an enclosure first: there is nothing to measure";
+  case Action::EditCopy:
+    return s.selection.components.empty() ? "Select parts first" : "";
+  case Action::EditDuplicate:
+    if (running) return busy;
+    return s.selection.components.empty() ? "Select parts first" : "";
+  case Action::EditPaste:
+    if (running) return busy;
+    if (s.clipboard.empty()) return "Copy parts first (Ctrl+C)";
+    return hasDoc(s) && s.document->device ? "" : "Add an enclosure first";
+  case Action::EditSelectAll:
+    return hasDoc(s) && s.document->componentCount() > 0 ? "" : "Add components first";
+  case Action::ExportBom:
+    if (!hasDoc(s) || !s.document->device) return noDoc;
+    return s.document->componentCount() > 0 ? "" : "Add components first";
   case Action::FileOpen:
     return sv.open ? "" : "Reading device files is not connected in this build yet";
   case Action::FileSave:
@@ -148,7 +225,7 @@ const char* disabledReason(const AppState& s, const DocumentServices& sv, Action
     return s.automatic == AutoState::Idle ? "Start automatic design first" : "";
   case Action::Delete:
     if (running) return busy;
-    return selectedComponent(s) >= 0 ? "" : "Select a component first";
+    return s.selection.components.empty() ? "Select a component first" : "";
   case Action::Plan:
     if (!hasDoc(s)) return noDoc;
     if (running) return busy;
@@ -177,6 +254,12 @@ bool isChecked(const AppState& s, Action a) {
     return s.tool == Tool::Move;
   case Action::ToolRotate:
     return s.tool == Tool::Rotate;
+  case Action::ToolMeasure:
+    return s.tool == Tool::Measure;
+  case Action::ViewToggleOrtho:
+    return s.camera.orthographic();
+  case Action::ViewToggleSnap:
+    return s.view.snap;
   case Action::Automatic:
     return s.automatic != AutoState::Idle;
   case Action::PauseResume:
@@ -242,13 +325,13 @@ void apply(AppState& s, const DocumentServices& sv, Action a) {
     return;
   }
   case Action::ToolSelect:
-    s.tool = Tool::Select;
-    return;
   case Action::ToolMove:
-    s.tool = Tool::Move;
-    return;
   case Action::ToolRotate:
-    s.tool = Tool::Rotate;
+  case Action::ToolMeasure:
+    setTool(s, a == Action::ToolSelect   ? Tool::Select
+               : a == Action::ToolMove   ? Tool::Move
+               : a == Action::ToolRotate ? Tool::Rotate
+                                         : Tool::Measure);
     return;
   case Action::Automatic: {
     Status st = startAutomatic(s);
@@ -270,7 +353,22 @@ void apply(AppState& s, const DocumentServices& sv, Action a) {
     s.setStatus("Stopped the optimizer: its best design so far is in the workspace (Undo brings back yours)");
     return;
   case Action::Delete:
-    removeComponent(s, selectedComponent(s));
+    removeComponents(s, s.selection.components);
+    return;
+  case Action::EditCopy:
+    copySelection(s);
+    return;
+  case Action::EditPaste:
+    pasteClipboard(s);
+    return;
+  case Action::EditDuplicate:
+    duplicateSelection(s);
+    return;
+  case Action::EditSelectAll:
+    selectAll(s);
+    return;
+  case Action::ExportBom:
+    openPrompt(s, Action::ExportBom);
     return;
   case Action::Plan: {
     if (s.checkPending) documentChanged(s);
@@ -317,6 +415,31 @@ void apply(AppState& s, const DocumentServices& sv, Action a) {
   case Action::ViewIso:
     setView(s, -60.0f, 28.0f);
     return;
+  case Action::ViewBack:
+    setView(s, 90.0f, 0.0f);
+    return;
+  case Action::ViewLeft:
+    setView(s, 180.0f, 0.0f);
+    return;
+  case Action::ViewRight:
+    setView(s, 0.0f, 0.0f);
+    return;
+  case Action::ViewBottom:
+    setView(s, -90.0f, -89.0f);
+    return;
+  case Action::ViewToggleOrtho:
+    s.camera.setOrthographic(!s.camera.orthographic());
+    updateGizmo(s);
+    s.requestRedraw(true);
+    s.setStatus(s.camera.orthographic() ? "Orthographic view (5: perspective)"
+                                        : "Perspective view (5: orthographic)");
+    return;
+  case Action::ViewToggleSnap:
+    s.view.snap = !s.view.snap;
+    s.setStatus(s.view.snap
+                    ? "Snapping on: moved parts go flush with walls and parts within 3 mm (Alt: not now)"
+                    : "Snapping off");
+    return;
   case Action::ViewToggleGrid:
     s.view.grid = !s.view.grid;
     s.sceneDirty = true;
@@ -346,9 +469,18 @@ void apply(AppState& s, const DocumentServices& sv, Action a) {
 
 void submitPrompt(AppState& s, const DocumentServices& sv) {
   const Action purpose = s.prompt.purpose;
-  const std::string path = s.prompt.path;
+  const std::string path = s.prompt.path();
+  std::error_code ec;
   if (path.empty()) {
-    s.prompt.error = "Type a path";
+    s.prompt.error = purpose == Action::FileOpen ? "Pick a file" : "Type a name";
+    s.requestRedraw();
+    return;
+  }
+  // A folder typed or picked in a file dialog: go there.
+  if (purpose != Action::ExportStl && std::filesystem::is_directory(path, ec)) {
+    browseTo(s.prompt.browser, path);
+    s.prompt.browser.name.clear();
+    s.prompt.error.clear();
     s.requestRedraw();
     return;
   }
@@ -370,15 +502,39 @@ void submitPrompt(AppState& s, const DocumentServices& sv) {
     stopAnimation(s);
     s.prompt = PathPrompt{};
     s.planNotice = PlanNotice{};
+    rememberRecent(s.recent, path);
     refreshScene(s, sv);
     frameScene(s);
-    s.setStatus("Opened " + path);
+    s.setStatus("Opened " + path + (s.document->openNotice.empty() ? "" : "; " + s.document->openNotice),
+                !s.document->openNotice.empty());
     offerRecovery(s);
     return;
   }
   case Action::FileSaveAs:
-    if (sv.save && s.document) saveTo(s, sv, path);
+  case Action::ExportBom: {
+    if (!s.document) return;
+    // Replacing another file is asked once (the document's own file is simply saved again).
+    const bool own = purpose == Action::FileSaveAs && path == s.document->path;
+    if (!own && std::filesystem::exists(path, ec) && s.prompt.overwrite != path) {
+      s.prompt.overwrite = path;
+      s.prompt.error = std::filesystem::path(path).filename().string() + " exists: press " +
+                       (purpose == Action::ExportBom ? "Export" : "Save") + " again to replace it";
+      s.requestRedraw();
+      return;
+    }
+    if (purpose == Action::FileSaveAs) {
+      if (sv.save) saveTo(s, sv, path);
+      return;
+    }
+    Status st = exportBom(s, path);
+    if (!st) {
+      s.prompt.error = st.message();
+      s.setStatus(st.message(), true);
+      return;
+    }
+    s.prompt = PathPrompt{};
     return;
+  }
   case Action::ExportStl: {
     if (!s.document) return;
     Status st = startExport(s, path);
@@ -399,17 +555,44 @@ void submitPrompt(AppState& s, const DocumentServices& sv) {
 void cancelPrompt(AppState& s) {
   s.prompt.purpose = Action::Count;
   s.prompt.error.clear();
+  s.afterSave = Action::Count; // the action that waited for this save is off too
   s.requestRedraw();
 }
 
-void answerDiscard(AppState& s, const DocumentServices& sv, bool discard) {
+void answerUnsaved(AppState& s, const DocumentServices& sv, UnsavedAnswer answer) {
   const Action a = s.confirmDiscard;
   s.confirmDiscard = Action::Count;
   s.requestRedraw();
-  if (!discard || a == Action::Count) return;
+  if (answer == UnsavedAnswer::Cancel || a == Action::Count) return;
+  if (answer == UnsavedAnswer::Save) {
+    if (!s.document || !s.document->device) { // nothing that can be saved: nothing is lost either
+      perform(s, sv, a);
+      return;
+    }
+    if (s.document->path.empty()) { // Save As first, then the action
+      s.afterSave = a;
+      openPrompt(s, Action::FileSaveAs);
+      return;
+    }
+    if (sv.save && saveTo(s, sv, s.document->path)) perform(s, sv, a);
+    return;
+  }
   // Discarded on purpose: the autosave of these changes must not come back at the next start.
   if (s.document) dropAutosave(s, s.document->path);
   perform(s, sv, a);
+}
+
+void answerDiscard(AppState& s, const DocumentServices& sv, bool discard) {
+  answerUnsaved(s, sv, discard ? UnsavedAnswer::Discard : UnsavedAnswer::Cancel);
+}
+
+Status exportBom(AppState& s, const std::string& path) {
+  if (!s.document || !s.document->device) return Status::badInput("Add an enclosure and parts first");
+  Status st = writeFileAtomic(path, bomCsv(billOfMaterials(*s.document->device)));
+  if (!st) return st;
+  rememberRecent(s.recent, path);
+  s.setStatus("Wrote the bill of materials to " + path);
+  return Status::ok();
 }
 
 void dropPart(AppState& s, const DocumentServices& sv, const PartInfo& part, const glm::vec3& where) {

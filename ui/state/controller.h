@@ -21,8 +21,14 @@ void apply(AppState& state, const DocumentServices& services, Action action);
 // The path dialog's OK and Cancel.
 void submitPrompt(AppState& state, const DocumentServices& services);
 void cancelPrompt(AppState& state);
-// The "discard unsaved changes?" dialog's answer.
-void answerDiscard(AppState& state, const DocumentServices& services, bool discard);
+// The "unsaved changes" dialog's answer. Save: saves (through Save As when the design was never
+// saved) and then does what was asked (New, Open, Quit); Discard: drops the changes and does it;
+// Cancel: nothing.
+enum class UnsavedAnswer { Save, Discard, Cancel };
+void answerUnsaved(AppState& state, const DocumentServices& services, UnsavedAnswer answer);
+void answerDiscard(AppState& state, const DocumentServices& services, bool discard); // Discard or Cancel
+// File > Export BOM: the bill of materials of the document as CSV (core/io/bom.h), atomically.
+Status exportBom(AppState& state, const std::string& path);
 
 // A palette part dropped on the workspace at `where` (world, on the ground plane). Starts a new
 // document when none is open.

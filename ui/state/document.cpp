@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -168,6 +169,23 @@ std::string devicePathFor(const std::string& designPath) {
   return designPath + ".device.json";
 }
 
+std::string normalizeDesignPath(const std::string& path) {
+  if (path.empty() || endsWith(path, ".design.json")) return path;
+  if (endsWith(path, ".device.json")) return path.substr(0, path.size() - 12) + ".design.json";
+  if (endsWith(path, ".json")) return path.substr(0, path.size() - 5) + ".design.json";
+  return path + ".design.json";
+}
+
+Status designBelongsTo(const Design& design, const Device& device, const std::string& designPath) {
+  if (!design.device.empty() && !device.name.empty() && design.device != device.name)
+    return Status::badInput(designPath + ": device: the design is for device '" + design.device + "', not '" +
+                            device.name + "'");
+  if (design.placements.size() != device.components.size())
+    return Status::badInput(designPath + ": placements: " + std::to_string(design.placements.size()) +
+                            " for a device of " + std::to_string(device.components.size()) + " components");
+  return Status::ok();
+}
+
 Result<Document> openDocument(const std::string& path) {
   auto text = readFile(path);
   if (!text) return text.status();
@@ -177,8 +195,8 @@ Result<Document> openDocument(const std::string& path) {
   const std::string format = fmt && fmt->isString() ? fmt->asString() : std::string();
   Document doc;
   std::error_code ec;
-  std::string designPath;
   if (format == "design/1") {
+    // A design opened on purpose must have its own device: one that does not match is an error.
     std::string devPath = devicePathFor(path);
     if (!fs::exists(devPath, ec)) {
       const json::Value* name = root->find("device");
@@ -188,21 +206,29 @@ Result<Document> openDocument(const std::string& path) {
     auto dev = readDeviceFile(devPath);
     if (!dev) return Status::badInput("the device of design '" + path + "': " + dev.message());
     doc.device = std::make_shared<Device>(std::move(dev).value());
-    designPath = path;
+    auto des = parseDesign(root.value(), *doc.device);
+    if (!des) return Status::badInput(path + ": " + des.message());
+    if (Status st = designBelongsTo(des.value(), *doc.device, path); !st)
+      return Status::badInput(st.message() + " (" + fs::path(devPath).filename().string() + ")");
+    doc.state = stateFromDesign(*doc.device, des.value());
+    doc.path = path;
   } else {
     auto dev = parseDevice(root.value());
     if (!dev) return Status::badInput(path + ": " + dev.message());
     doc.device = std::make_shared<Device>(std::move(dev).value());
+    // The sibling design only when it is this device's: else the device opens alone, and says so.
     const std::string sibling = designPathFor(path);
-    if (fs::exists(sibling, ec)) designPath = sibling;
-  }
-  if (!designPath.empty()) {
-    auto des = readDesignFile(designPath, *doc.device);
-    if (!des) return Status::badInput(designPath + ": " + des.message());
-    doc.state = stateFromDesign(*doc.device, des.value());
-    doc.path = designPath;
-  } else {
     doc.state = initialState(*doc.device);
+    if (fs::exists(sibling, ec)) {
+      auto des = readDesignFile(sibling, *doc.device);
+      Status fits = des ? designBelongsTo(des.value(), *doc.device, sibling) : des.status();
+      if (fits) {
+        doc.state = stateFromDesign(*doc.device, des.value());
+        doc.path = sibling;
+      } else {
+        doc.openNotice = "not using " + fs::path(sibling).filename().string() + ": " + fits.message();
+      }
+    }
   }
   doc.name = doc.device->name.empty() ? displayName(path) : doc.device->name;
   doc.enclosureName = "from " + fs::path(path).filename().string();
@@ -210,8 +236,9 @@ Result<Document> openDocument(const std::string& path) {
   return doc;
 }
 
-Status saveDocument(const Document& doc, const std::string& path) {
+Status saveDocument(const Document& doc, const std::string& requested) {
   if (!doc.device) return Status::badInput("nothing to save: add an enclosure first");
+  const std::string path = normalizeDesignPath(requested);
   Device dev = *doc.device;
   if (dev.name.empty()) dev.name = displayName(path);
   Design design = realizeDesign(dev, doc.state);
@@ -225,8 +252,19 @@ Status saveDocument(const Document& doc, const std::string& path) {
 }
 
 void addBuiltinEnclosures(PartLibrary& lib) {
+  // One palette entry per shape: a built-in shape the library already has a case of (the same
+  // first word: "Owl" and "Owl", "Hexagonal prism" and "Hexagonal prism R62 x 70") is left out.
+  auto firstWord = [](const std::string& name) {
+    std::string w = name.substr(0, name.find(' '));
+    for (char& c : w) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return w;
+  };
+  std::set<std::string> have;
+  for (const auto& p : lib.parts)
+    if (p.kind == PartKind::Enclosure) have.insert(firstWord(p.name));
   std::vector<PartInfo> b;
-  for (const auto& e : kBuiltins) b.push_back(builtinInfo(e));
+  for (const auto& e : kBuiltins)
+    if (!have.count(firstWord(e.name))) b.push_back(builtinInfo(e));
   lib.parts.insert(lib.parts.begin(), b.begin(), b.end());
 }
 
@@ -280,10 +318,13 @@ Result<int> addComponent(Document& doc, Component c, const glm::vec3& where) {
     const double lo = inner.lo[k] - local.lo[k] + 0.5, hi = inner.hi[k] - local.hi[k] - 0.5;
     pos[k] = lo <= hi ? std::clamp(pos[k], lo, hi) : 0.5 * (lo + hi);
   }
-  // Rest on the floor of the inner volume (parts sit on the bottom unless moved up).
+  // Rest on the floor of the inner volume, or on the part it was dropped on (where.z above the
+  // floor), as high as the inner volume allows.
   {
-    const double lo = inner.lo.z() - local.lo.z() + 0.5;
-    pos.z() = lo;
+    const double floorZ = inner.lo.z() - local.lo.z() + 0.5;
+    const double topZ = inner.hi.z() - local.hi.z() - 0.5;
+    const double onZ = double(where.z) - local.lo.z();
+    pos.z() = onZ > floorZ ? std::min(onZ, std::max(floorZ, topZ)) : floorZ;
   }
   cs.position = pos;
   const int index = int(dev->components.size());
@@ -295,6 +336,42 @@ Result<int> addComponent(Document& doc, Component c, const glm::vec3& where) {
   doc.device = std::move(dev);
   doc.syncFlags();
   return index;
+}
+
+Aabb innerBounds(const Enclosure& e) { return innerBox(e); }
+
+Result<std::vector<int>> addComponentCopies(Document& doc, const std::vector<Component>& comps,
+                                            const std::vector<ComponentState>& states, const Vec3& offset) {
+  if (!doc.device) return Status::badInput("Add an enclosure first: components go inside it");
+  if (comps.size() != states.size()) return Status::badInput("copies: one pose per component");
+  auto dev = std::make_shared<Device>(*doc.device);
+  const Aabb inner = innerBox(dev->enclosure);
+  std::vector<int> added;
+  for (size_t i = 0; i < comps.size(); ++i) {
+    Component c = comps[i];
+    c.id = uniqueId(*dev, c.id);
+    c.lock.x.reset();
+    c.lock.y.reset();
+    c.lock.z.reset();
+    ComponentState cs = states[i];
+    const Aabb local = axisRotation(cs.rotation).apply(c.insideBounds());
+    Vec3 pos = cs.position + offset;
+    for (int k = 0; k < 3; ++k) {
+      const double lo = inner.lo[k] - local.lo[k], hi = inner.hi[k] - local.hi[k];
+      pos[k] = lo <= hi ? std::clamp(pos[k], lo, hi) : 0.5 * (lo + hi);
+    }
+    cs.position = pos;
+    const int index = int(dev->components.size());
+    dev->components.push_back(std::move(c));
+    doc.state.components.resize(dev->components.size());
+    doc.state.components[size_t(index)] = cs;
+    applyLocks(*dev, index, doc.state.components[size_t(index)]);
+    doc.state.order.push_back(index);
+    added.push_back(index);
+  }
+  doc.device = std::move(dev);
+  doc.syncFlags();
+  return added;
 }
 
 Result<int> addPart(Document& doc, const PartInfo& part, const glm::vec3& where) {

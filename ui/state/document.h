@@ -36,6 +36,7 @@ struct Document {
   std::shared_ptr<const Device> device; // null until an enclosure is added
   DesignState state;                    // indexed by device->components
   std::string enclosureName;            // "Box 120 x 80 x 50", for the inspector
+  std::string openNotice;               // why a file next to the opened one was not used ("" none)
 
   int componentCount() const { return device ? int(device->components.size()) : 0; }
   void syncFlags() {
@@ -59,12 +60,20 @@ Analysis analyze(const Document& doc);
 
 // ---- Files -------------------------------------------------------------------------------------
 
-// Opens a device file (and its "<stem>.design.json" sibling when there is one), or a design file
-// (with its "<stem>.device.json" sibling). A device without a design starts from initialState.
+// Opens a device file (and its "<stem>.design.json" sibling when that design is this device's:
+// same device name, a placement per component; otherwise the device opens alone and openNotice
+// says why), or a design file (with its "<stem>.device.json" sibling, which must match it: an
+// error naming the field otherwise). A device without a design starts from initialState.
 Result<Document> openDocument(const std::string& path);
 // "x.design.json" -> "x.device.json"; "x.json" -> "x.device.json".
 std::string devicePathFor(const std::string& designPath);
-// Writes both files atomically (writeFileAtomic); the design path is `path`.
+// The design file a save writes: "robot", "robot.json" and "robot.device.json" all become
+// "robot.design.json" (next to "robot.device.json"), so the pair always opens together.
+std::string normalizeDesignPath(const std::string& path);
+// Whether `design` is one of `device` (the same device name when both have one, a placement per
+// component); the message names the field.
+Status designBelongsTo(const Design& design, const Device& device, const std::string& designPath);
+// Writes both files atomically (writeFileAtomic): normalizeDesignPath(path) and its device file.
 Status saveDocument(const Document& doc, const std::string& path);
 
 // ---- The palette -------------------------------------------------------------------------------
@@ -81,8 +90,17 @@ Result<Enclosure> loadEnclosure(const std::string& path, std::string* name = nul
 // gets a unique id and is placed with its centre near `where` (world), pulled inside the inner
 // volume, inserted from the main lid, last in the assembly order. Returns the new component index
 // (or -1 for an enclosure).
+// `where` is the point the part was dropped on: its footprint is centred there, and it rests on
+// the floor of the inner volume, or at where.z when that is higher (dropped on another part).
 Result<int> addPart(Document& doc, const PartInfo& part, const glm::vec3& where);
 Result<int> addComponent(Document& doc, Component c, const glm::vec3& where);
+// Copies of components (Edit > Paste, Duplicate) posed as `states` shifted by `offset`, pulled
+// inside the inner volume: new unique ids, no position locks (a copy locked onto its original
+// could never move off it), last in the assembly order. Returns the new indices.
+Result<std::vector<int>> addComponentCopies(Document& doc, const std::vector<Component>& components,
+                                            const std::vector<ComponentState>& states, const Vec3& offset);
+// The inner volume's bounding box.
+Aabb innerBounds(const Enclosure& enclosure);
 
 // ---- Assembly planning -------------------------------------------------------------------------
 

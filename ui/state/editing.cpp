@@ -4,10 +4,12 @@
 #include "ui/jobs/jobs.h"
 #include "ui/scene/scene_builder.h"
 #include "ui/state/controller.h"
+#include "ui/state/snapping.h"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 namespace mw::ui {
 namespace {
@@ -179,6 +181,7 @@ bool setRotation(AppState& s, int c, int r) {
     cs.position = pos;
     applyLocks(*d.device, c, cs);
   });
+  s.setStatus("Turned " + componentLabel(*s.document, c) + " to rotation #" + std::to_string(r));
   return true;
 }
 
@@ -187,8 +190,15 @@ bool rotateAbout(AppState& s, int c, int axis, int turns) {
   const Component& comp = s.document->device->components[size_t(c)];
   const Mat3 cur = axisRotation(s.document->state.components[size_t(c)].rotation).matrix();
   for (int k = 0; k < 3; ++k) { // the requested turn, else the next quarter turns in that sense
-    const int r = axisRotationIndex(quarterTurn(axis, turns + k * (turns >= 0 ? 1 : -1)) * cur);
-    if (r >= 0 && isAllowed(comp.rotations, r) && !comp.lock.rotation) return setRotation(s, c, r);
+    const int q = turns + k * (turns >= 0 ? 1 : -1);
+    const int r = axisRotationIndex(quarterTurn(axis, q) * cur);
+    if (r >= 0 && isAllowed(comp.rotations, r) && !comp.lock.rotation) {
+      if (!setRotation(s, c, r)) return false;
+      static const char* axisNames[] = {"x", "y", "z"};
+      s.setStatus("Turned " + componentLabel(*s.document, c) + " " + std::to_string(90 * std::abs(q)) +
+                  " degrees about " + axisNames[axis] + " (rotation #" + std::to_string(r) + ")");
+      return true;
+    }
   }
   static const char* names[] = {"x", "y", "z"};
   s.setStatus(componentLabel(*s.document, c) +
@@ -272,6 +282,129 @@ void removeComponent(AppState& s, int c) {
   });
 }
 
+void removeComponents(AppState& s, std::vector<int> cs) {
+  cs.erase(std::remove_if(cs.begin(), cs.end(), [&](int c) { return !validComponent(s, c); }), cs.end());
+  std::sort(cs.begin(), cs.end());
+  cs.erase(std::unique(cs.begin(), cs.end()), cs.end());
+  if (cs.empty()) return;
+  if (cs.size() == 1) {
+    const std::string name = componentLabel(*s.document, cs.front());
+    removeComponent(s, cs.front());
+    s.setStatus("Removed " + name + " (Ctrl+Z brings it back)");
+    return;
+  }
+  const std::string label = "Remove " + std::to_string(cs.size()) + " parts";
+  s.selection.clear();
+  commitEdit(s, label, [&](Document& d) {
+    auto dev = std::make_shared<Device>(*d.device);
+    std::vector<int> newIndex(dev->components.size(), -1);
+    std::vector<Component> keep;
+    std::vector<ComponentState> keepState;
+    for (size_t i = 0; i < dev->components.size(); ++i) {
+      if (std::binary_search(cs.begin(), cs.end(), int(i))) continue;
+      newIndex[i] = int(keep.size());
+      keep.push_back(dev->components[i]);
+      keepState.push_back(d.state.components[i]);
+    }
+    std::vector<int> order;
+    for (int k : d.state.order)
+      if (k >= 0 && size_t(k) < newIndex.size() && newIndex[size_t(k)] >= 0)
+        order.push_back(newIndex[size_t(k)]);
+    dev->components = std::move(keep);
+    d.state.components = std::move(keepState);
+    d.state.order = std::move(order);
+    d.device = std::move(dev);
+    d.syncFlags();
+  });
+  s.setStatus("Removed " + std::to_string(cs.size()) + " parts (Ctrl+Z brings them back)");
+}
+
+namespace {
+
+std::vector<ClipboardPart> partsOf(const AppState& s, std::vector<int> cs) {
+  std::sort(cs.begin(), cs.end());
+  std::vector<ClipboardPart> out;
+  for (int c : cs)
+    if (validComponent(s, c))
+      out.push_back(
+          ClipboardPart{s.document->device->components[size_t(c)], s.document->state.components[size_t(c)]});
+  return out;
+}
+
+// Beside the group along +x, -x, +y or -y (the first where it fits inside), else a small step.
+Vec3 pasteOffset(const Device& dev, const std::vector<ClipboardPart>& parts) {
+  Aabb group;
+  group.lo = Vec3::Constant(std::numeric_limits<double>::infinity());
+  group.hi = -group.lo;
+  for (const ClipboardPart& p : parts) {
+    const Aabb b = axisRotation(p.state.rotation).apply(p.component.insideBounds());
+    group.lo = group.lo.cwiseMin(b.lo + p.state.position);
+    group.hi = group.hi.cwiseMax(b.hi + p.state.position);
+  }
+  const Aabb inner = innerBounds(dev.enclosure);
+  const double gap = 4.0;
+  const Vec3 size = group.hi - group.lo;
+  for (const Vec3& off : {Vec3(size.x() + gap, 0, 0), Vec3(-size.x() - gap, 0, 0), Vec3(0, size.y() + gap, 0),
+                          Vec3(0, -size.y() - gap, 0)}) {
+    const Vec3 lo = group.lo + off, hi = group.hi + off;
+    if ((lo.array() >= inner.lo.array()).all() && (hi.array() <= inner.hi.array()).all()) return off;
+  }
+  return Vec3(10, 10, 0);
+}
+
+void pasteParts(AppState& s, const std::vector<ClipboardPart>& parts, const std::string& verb) {
+  if (!s.document || !s.document->device || parts.empty()) return;
+  const Vec3 off = pasteOffset(*s.document->device, parts);
+  std::vector<Component> comps;
+  std::vector<ComponentState> states;
+  for (const ClipboardPart& p : parts) {
+    comps.push_back(p.component);
+    states.push_back(p.state);
+  }
+  std::vector<int> added;
+  Status failed = Status::ok();
+  const std::string label =
+      verb + " " +
+      (parts.size() == 1 ? (parts[0].component.name.empty() ? parts[0].component.id : parts[0].component.name)
+                         : std::to_string(parts.size()) + " parts");
+  commitEdit(s, label, [&](Document& d) {
+    auto r = addComponentCopies(d, comps, states, off);
+    if (r)
+      added = r.value();
+    else
+      failed = r.status();
+  });
+  if (!failed) {
+    s.setStatus(failed.message(), true);
+    return;
+  }
+  s.selection.clear();
+  s.selection.components = added;
+  updateGizmo(s);
+  refreshHighlights(s);
+  s.setStatus(label + (s.analysis.valid ? "" : "  (red parts are in conflict: move the copies)"));
+}
+
+} // namespace
+
+void copySelection(AppState& s) {
+  s.clipboard = partsOf(s, s.selection.components);
+  s.setStatus("Copied " + std::to_string(s.clipboard.size()) +
+              (s.clipboard.size() == 1 ? " part" : " parts"));
+}
+
+void pasteClipboard(AppState& s) { pasteParts(s, s.clipboard, "Paste"); }
+
+void duplicateSelection(AppState& s) { pasteParts(s, partsOf(s, s.selection.components), "Duplicate"); }
+
+void selectAll(AppState& s) {
+  s.selection.clear();
+  for (int c = 0; s.document && c < s.document->componentCount(); ++c) s.selection.components.push_back(c);
+  updateGizmo(s);
+  refreshHighlights(s);
+  s.setStatus("Selected " + std::to_string(s.selection.components.size()) + " parts");
+}
+
 void selectComponent(AppState& s, int c, bool additive) {
   if (!additive) s.selection.clear();
   if (c >= 0) {
@@ -294,7 +427,8 @@ void updateGizmo(AppState& s) {
   const int c = selectedComponent(s);
   const int hot = s.gizmo.hot;
   s.gizmo = Gizmo{};
-  if (c < 0 || !validComponent(s, c) || s.runner.running() || s.anim.active) return;
+  if (c < 0 || !validComponent(s, c) || s.runner.running() || s.anim.active || s.tool == Tool::Measure)
+    return;
   glm::vec3 lo, hi;
   if (!componentBounds(s.scene, c, lo, hi)) return;
   s.gizmo = makeGizmo(s.camera, s.tool == Tool::Rotate ? GizmoKind::Rotate : GizmoKind::Translate, c,
@@ -315,12 +449,21 @@ void beginHandleDrag(AppState& s, HandleDrag& d, int c, int axis, float t) {
   s.history.record("Move " + componentLabel(*s.document, c) + " along " + names[axis], *s.document);
 }
 
-void updateHandleDrag(AppState& s, const HandleDrag& d, float t, float snap) {
+void updateHandleDrag(AppState& s, HandleDrag& d, float t, float step, bool snap) {
   if (!d.active || !validComponent(s, d.component)) return;
   double delta = double(t - d.startT);
-  if (snap > 0) delta = std::round(delta / snap) * snap;
+  if (step > 0) delta = std::round(delta / step) * step;
   Vec3 p = d.startPosition;
   p[d.axis] += delta;
+  d.snappedTo.clear();
+  if (snap) {
+    const SnapResult r =
+        snapAlongAxis(*s.document->device, s.document->state, d.component, d.axis, p[d.axis]);
+    if (r.snapped) {
+      p[d.axis] = r.coordinate;
+      d.snappedTo = r.target;
+    }
+  }
   if ((p - s.document->state.components[size_t(d.component)].position).norm() < 1e-9) return;
   setPosition(s, d.component, p, false);
 }
@@ -334,7 +477,7 @@ void endHandleDrag(AppState& s, HandleDrag& d) {
     char buf[128];
     std::snprintf(buf, sizeof buf, "Moved %s to (%.1f, %.1f, %.1f)",
                   componentLabel(*s.document, d.component).c_str(), p.x(), p.y(), p.z());
-    s.setStatus(buf);
+    s.setStatus(std::string(buf) + (d.snappedTo.empty() ? "" : ", flush with " + d.snappedTo));
   }
 }
 
@@ -397,6 +540,7 @@ void pollAutomatic(AppState& s) {
     const JobState js = s.runner.status().jobState;
     DesignState result = s.runner.result();
     const std::string notice = s.runner.status().notice;
+    const double elapsed = s.runner.status().elapsed;
     s.runner.stop();
     s.automatic = AutoState::Idle;
     if (s.document && result.components.size() == s.document->state.components.size()) {
@@ -404,10 +548,14 @@ void pollAutomatic(AppState& s) {
     } else if (s.document) {
       documentChanged(s);
     }
+    // Runs under a second never show the progress panel for long: the time goes in the message.
+    char took[48];
+    std::snprintf(took, sizeof took, elapsed < 10.0 ? " in %.2f s" : " in %.1f s", elapsed);
     s.setStatus(js == JobState::Converged
-                    ? (s.analysis.valid ? "Automatic design found a valid design"
-                                        : "The optimizer converged; the check still reports issues")
-                    : notice,
+                    ? (s.analysis.valid ? std::string("Automatic design found a valid design") + took
+                                        : std::string("The optimizer converged") + took +
+                                              "; the check still reports issues")
+                    : notice + " (after" + std::string(took).substr(3) + ")",
                 js != JobState::Converged);
     return;
   }

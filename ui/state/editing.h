@@ -47,6 +47,16 @@ void setApproachFromLid(AppState& s, int component, int face);
 // Moves the part at `from` in the assembly order to position `to`.
 void moveInOrder(AppState& s, int from, int to);
 void removeComponent(AppState& s, int component);
+// All of them in one undoable step ("Remove 3 parts").
+void removeComponents(AppState& s, std::vector<int> components);
+
+// ---- Edit menu: copy, paste, duplicate, select all ----------------------------------------------
+void copySelection(AppState& s); // into s.clipboard
+// The clipboard's parts as new ones next to where they were (beside the group, where it fits),
+// one undoable step; the copies become the selection.
+void pasteClipboard(AppState& s);
+void duplicateSelection(AppState& s); // copy and paste, leaving the clipboard alone
+void selectAll(AppState& s);
 
 // ---- Selection ---------------------------------------------------------------------------------
 void selectComponent(AppState& s, int component, bool additive = false); // -1 clears
@@ -61,10 +71,13 @@ struct HandleDrag {
   int axis = 0;
   float startT = 0.0f; // axis parameter of the press
   Vec3 startPosition = Vec3::Zero();
+  std::string snappedTo; // what the last update snapped to ("" none)
 };
 // Records undo once at the press.
 void beginHandleDrag(AppState& s, HandleDrag& d, int component, int axis, float t);
-void updateHandleDrag(AppState& s, const HandleDrag& d, float t, float snapMm = 0.5f);
+// Moves in `stepMm` steps; with `snap`, a face within 3 mm of a wall or of another part's face
+// goes flush with it (ui/state/snapping.h).
+void updateHandleDrag(AppState& s, HandleDrag& d, float t, float stepMm = 0.5f, bool snap = false);
 void endHandleDrag(AppState& s, HandleDrag& d);
 
 // ---- Automatic mode and animation ---------------------------------------------------------------

@@ -133,6 +133,16 @@ void drawExportPanel(PanelContext& ctx) {
       else
         ImGui::TextColored(kOrangeText, "%d pieces", b.pieces);
     }
+    for (const ExportFileRow& f : otherExportFiles(p)) { // print.3mf
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(f.name.c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("%.1f KB", double(f.bytes) / 1024.0);
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("%s", f.what.c_str());
+      ImGui::TableNextColumn();
+    }
     ImGui::EndTable();
   }
   if (!p.warnings.empty()) {

@@ -10,6 +10,8 @@
 #include "render/gl.h"
 #include "render/png_writer.h"
 #include "ui/jobs/jobs.h"
+#include "ui/scene/drop_target.h"
+#include "ui/scene/scene_builder.h"
 #include "ui/scene/workspace_input.h"
 #include "ui/state/controller.h"
 #include "ui/state/editing.h"
@@ -29,6 +31,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <thread>
 
@@ -72,9 +75,11 @@ void openInitial(AppState& st, const DocumentServices& sv, const GuiOptions& opt
   refreshScene(st, sv);
   frameScene(st);
   st.setStatus(std::string("Opened ") + path +
-               (st.analysis.valid ? "  (valid)"
-                                  : "  (" + std::to_string(st.analysis.report.issues.size()) +
-                                        " issue(s): red parts, hover for why)"));
+                   (st.analysis.valid ? "  (valid)"
+                                      : "  (" + std::to_string(st.analysis.report.issues.size()) +
+                                            " issue(s): red parts, hover for why)") +
+                   (st.document->openNotice.empty() ? "" : "; " + st.document->openNotice),
+               !st.document->openNotice.empty());
   offerRecovery(st, mayAsk);
 }
 
@@ -111,35 +116,48 @@ void applyScript(AppState& st, const GuiOptions& opt) {
 // ImGui, swap, glFinish) and the time the UI thread spends taking the workers' results.
 struct FrameBench {
   std::vector<double> frameMs, pollMs, logicMs; // logic: everything before the GL draw
+  std::vector<double> cpuMs;                    // process CPU time per frame (all threads: llvmpipe's too)
+  std::vector<ViewPhases> phases;
+  std::vector<double> imguiMs;
+  int imguiVertices = 0; // of the last frame
   int runningFrames = 0, snapshots = 0, restarts = 0;
+  static double processCpuMs() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return 1e3 * double(t.tv_sec) + 1e-6 * double(t.tv_nsec);
+  }
   static double quantile(std::vector<double> v, double q) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
     return v[size_t(std::min<double>(double(v.size() - 1), std::floor(q * double(v.size() - 1) + 0.5)))];
   }
-  void print(const char* mode, int components) const {
-    std::printf("frame_bench mode=%s components=%d frames=%zu median_ms=%.2f p95_ms=%.2f max_ms=%.2f "
-                "logic_median_ms=%.2f poll_median_ms=%.3f poll_max_ms=%.3f optimizer_running_frames=%d "
-                "optimizer_restarts=%d\n",
-                mode, components, frameMs.size(), quantile(frameMs, 0.5), quantile(frameMs, 0.95),
-                quantile(frameMs, 1.0), quantile(logicMs, 0.5), quantile(pollMs, 0.5), quantile(pollMs, 1.0),
-                runningFrames, restarts);
+  void print(const char* mode, int components, int width, int height, int samples) const {
+    // mode: idle or running (the optimizer), then orbit or still (the camera)
+    std::printf(
+        "frame_bench mode=%s components=%d size=%dx%d samples=%d frames=%zu median_ms=%.2f p95_ms=%.2f "
+        "max_ms=%.2f cpu_median_ms=%.2f logic_median_ms=%.2f poll_median_ms=%.3f poll_max_ms=%.3f "
+        "optimizer_running_frames=%d optimizer_restarts=%d\n",
+        mode, components, width, height, samples, frameMs.size(), quantile(frameMs, 0.5),
+        quantile(frameMs, 0.95), quantile(frameMs, 1.0), quantile(cpuMs, 0.5), quantile(logicMs, 0.5),
+        quantile(pollMs, 0.5), quantile(pollMs, 1.0), runningFrames, restarts);
+    if (!phases.empty()) {
+      auto med = [&](double ViewPhases::*f) {
+        std::vector<double> v;
+        for (const auto& p : phases) v.push_back(p.*f);
+        return quantile(v, 0.5);
+      };
+      std::printf("frame_phases backdrop_ms=%.2f opaque_ms=%.2f grid_ms=%.2f lines_ms=%.2f glass_ms=%.2f "
+                  "overlay_ms=%.2f blit_ms=%.2f imgui_ms=%.2f imgui_vertices=%d\n",
+                  med(&ViewPhases::backdrop), med(&ViewPhases::opaque), med(&ViewPhases::grid),
+                  med(&ViewPhases::lines), med(&ViewPhases::glass), med(&ViewPhases::overlay),
+                  med(&ViewPhases::blit), quantile(imguiMs, 0.5), imguiVertices);
+    }
     std::fflush(stdout);
   }
 };
 
 glm::vec3 dropPoint(const AppState& st, const Rect& ws, glm::vec2 pos) {
-  const render::Ray ray = st.camera.screenRay(pos.x - ws.x, pos.y - ws.y);
-  // On the ray where it crosses the enclosure (the far half so the part lands inside), else on
-  // the horizontal plane through the camera target.
-  const PickHit hit = pick(st.scene, ray);
-  if (hit) return hit.point + 10.0f * ray.dir;
-  const float z = st.camera.target().z;
-  if (std::abs(ray.dir.z) > 1e-4f) {
-    const float t = (z - ray.origin.z) / ray.dir.z;
-    if (t > 0) return ray.at(t);
-  }
-  return st.camera.target();
+  return dropTarget(st, st.camera.screenRay(pos.x - ws.x, pos.y - ws.y)).point;
 }
 
 // MW_GUI_TRACE=FILE: the end-to-end test reads where things are and what state the app is in
@@ -186,6 +204,54 @@ void writeTrace(const std::string& path, const AppState& st, const PanelContext&
   std::snprintf(buf, sizeof buf, "imgui %d %d %d\n", ImGui::GetIO().WantCaptureKeyboard ? 1 : 0,
                 ImGui::GetIO().WantTextInput ? 1 : 0, ImGui::GetIO().WantCaptureMouse ? 1 : 0);
   t += buf;
+  // Issue 16: the filter text and field, the tool and gizmo, the camera, the selection and the
+  // clipboard, the measurement, the file dialog, and where the floor's corners are on screen.
+  t += "filter " + st.paletteFilter + "\n";
+  if (ctx.filterCentre) {
+    std::snprintf(buf, sizeof buf, "filterpos %.0f %.0f\n", ctx.filterCentre->x, ctx.filterCentre->y);
+    t += buf;
+  }
+  std::snprintf(buf, sizeof buf, "tool %d\ngizmo %d %d\n", int(st.tool), st.gizmo.visible ? 1 : 0,
+                st.gizmo.kind == GizmoKind::Rotate ? 1 : 0);
+  t += buf;
+  const glm::vec3 f = st.camera.forward();
+  std::snprintf(buf, sizeof buf, "camera %d %.3f %.3f %.3f\n", st.camera.orthographic() ? 1 : 0, f.x, f.y,
+                f.z);
+  t += buf;
+  std::snprintf(buf, sizeof buf, "selection %zu\nclipboard %zu\nundo %zu\n", st.selection.components.size(),
+                st.clipboard.size(), st.history.undoCount());
+  t += buf;
+  std::snprintf(buf, sizeof buf, "measure %zu %.2f %.2f\n", st.measure.points.size(), st.measure.distance(),
+                st.measure.facesParallel() ? st.measure.faceGap() : -1.0f);
+  t += buf;
+  if (st.prompt.isOpen())
+    t += "promptfolder " + st.prompt.browser.folder + "\npromptname " + st.prompt.browser.name + "\n";
+  if (st.document && st.document->device) {
+    const Aabb in = innerBounds(st.document->device->enclosure);
+    for (int k = 0; k < 4; ++k) { // inner floor corners: x lo/hi, y lo/hi
+      const glm::vec3 w(float(k & 1 ? in.hi.x() : in.lo.x()), float(k & 2 ? in.hi.y() : in.lo.y()),
+                        float(in.lo.z()));
+      const glm::vec3 p = st.camera.project(w);
+      std::snprintf(buf, sizeof buf, "floor %d %.1f %.1f %.1f %.1f\n", k, w.x, w.y, p.x + ws.x, p.y + ws.y);
+      t += buf;
+    }
+  }
+  for (int c = 0; st.document && c < st.document->componentCount(); ++c) {
+    glm::vec3 lo, hi; // where to click it: the middle of its top, on screen
+    if (componentBounds(st.scene, c, lo, hi)) {
+      const glm::vec3 q = st.camera.project(glm::vec3(0.5f * (lo.x + hi.x), 0.5f * (lo.y + hi.y), hi.z));
+      std::snprintf(buf, sizeof buf, "partpx %d %.1f %.1f\n", c, q.x + ws.x, q.y + ws.y);
+      t += buf;
+    }
+    const Vec3 p = st.document->state.components[size_t(c)].position;
+    std::snprintf(buf, sizeof buf, "part %d %s %.3f %.3f %.3f %d\n", c,
+                  st.document->device->components[size_t(c)].id.c_str(), p.x(), p.y(), p.z(),
+                  std::find(st.infeasibleComponents.begin(), st.infeasibleComponents.end(), c) !=
+                          st.infeasibleComponents.end()
+                      ? 1
+                      : 0);
+    t += buf;
+  }
   const std::string tmp = path + ".tmp";
   if (FILE* f = std::fopen(tmp.c_str(), "w")) {
     std::fputs(t.c_str(), f);
@@ -217,7 +283,10 @@ void openDroppedFiles(AppState& state, const DocumentServices& services,
       state.planNotice = PlanNotice{};
       refreshScene(state, services);
       frameScene(state);
-      state.setStatus("Opened " + p);
+      state.setStatus("Opened " + p +
+                          (state.document->openNotice.empty() ? "" : "; " + state.document->openNotice),
+                      !state.document->openNotice.empty());
+      rememberRecent(state.recent, p);
       offerRecovery(state, recover);
     } else if (loadEnclosure(p)) {
       dropPart(state, services, enclosureFromFile(p), glm::vec3(0.0f));
@@ -236,6 +305,7 @@ std::unique_ptr<AppState> startState(const GuiOptions& opt, const DocumentServic
   state.runner.options.threads =
       opt.threads > 0 ? opt.threads : int(std::max(1u, std::min(2u, std::thread::hardware_concurrency())));
   state.runner.options.stallSeconds = opt.stallSeconds;
+  state.recent = loadRecentFiles();
   state.library = loadPartLibrary(findAssets());
   addBuiltinEnclosures(state.library);
   state.camera.setAngles(glm::radians(-60.0f), glm::radians(28.0f));
@@ -291,13 +361,15 @@ PointerState pointerFromImGui() {
   }
   ptr.wheel = io.MouseWheel;
   ptr.shift = io.KeyShift;
+  ptr.alt = io.KeyAlt;
   ptr.captured = io.WantCaptureMouse || ImGui::GetDragDropPayload() != nullptr;
   return ptr;
 }
 
 // ---- Draw: clear the window, the 3-D workspace, then ImGui on top.
-void drawFrame(Window& window, WorkspaceView& view, ImGuiLayer& layer, AppState& state,
-               const Layout& layout) {
+// `imguiMs`: the time of ImGui's draw (with `finishImGui`, its GL work included).
+void drawFrame(Window& window, WorkspaceView& view, ImGuiLayer& layer, AppState& state, const Layout& layout,
+               bool finishImGui, double& imguiMs) {
   const glm::ivec2 fb = window.framebufferSize();
   const glm::vec2 winSize = window.windowSize();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
@@ -309,7 +381,10 @@ void drawFrame(Window& window, WorkspaceView& view, ImGuiLayer& layer, AppState&
     std::fprintf(stderr, "mountwise gui: %s\n", s.message().c_str());
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, fb.x, fb.y);
+  const auto t0 = std::chrono::steady_clock::now();
   layer.endFrame();
+  if (finishImGui) glFinish();
+  imguiMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
 // --bench-frames with --auto: the bench measures frames with the optimizer at work, so it starts
@@ -374,33 +449,45 @@ Result<GuiResources> createResources(const GuiOptions& opt) {
   auto layer = ImGuiLayer::create(r.window.handle(), r.uiScale);
   if (!layer) return layer.status();
   r.layer = std::move(layer).value();
-  auto view = WorkspaceView::create();
+  auto view = WorkspaceView::create(opt.samples);
   if (!view) return view.status();
   r.view = std::move(view).value();
+  // The bench times the drawing itself: every frame draws the 3-D view, as while orbiting.
+  r.view->setAlwaysRedraw(opt.benchFrames > 0);
   return r;
 }
 
 // Wall time of one frame: its start, the hand-over from the workers, everything before the draw.
 struct FrameTimes {
   std::chrono::steady_clock::time_point start;
-  double pollMs = 0.0, logicMs = 0.0;
+  double cpuStart = 0.0; // process CPU time at the start (ms)
+  double pollMs = 0.0, logicMs = 0.0, imguiMs = 0.0;
 };
 
 // ---- --bench-frames: the frame is finished with glFinish (its GL work counts, not the next
 // one's) and recorded after the warm-up frames; true after the last one, when the figures are
 // printed.
 bool benchFrameDone(Window& window, const AppState& state, const GuiOptions& opt, const FrameTimes& t,
-                    int frame, FrameBench& bench) {
+                    const ViewPhases& phases, int samples, int frame, FrameBench& bench) {
   glFinish();
   window.swapBuffers();
   if (frame > opt.frames) {
     bench.frameMs.push_back(msSince(t.start));
+    bench.cpuMs.push_back(FrameBench::processCpuMs() - t.cpuStart);
     bench.pollMs.push_back(t.pollMs);
     bench.logicMs.push_back(t.logicMs);
     bench.runningFrames += state.runner.running() ? 1 : 0;
+    if (opt.benchPhases) {
+      bench.phases.push_back(phases);
+      bench.imguiMs.push_back(t.imguiMs);
+      if (const ImDrawData* dd = ImGui::GetDrawData()) bench.imguiVertices = dd->TotalVtxCount;
+    }
   }
   if (frame < opt.frames + opt.benchFrames) return false;
-  bench.print(opt.automatic ? "running" : "idle", state.document ? state.document->componentCount() : 0);
+  const glm::ivec2 fb = window.framebufferSize();
+  const std::string mode =
+      std::string(opt.automatic ? "running" : "idle") + (opt.benchStill ? "-still" : "-orbit");
+  bench.print(mode.c_str(), state.document ? state.document->componentCount() : 0, fb.x, fb.y, samples);
   return true;
 }
 
@@ -430,65 +517,91 @@ int runGui(const GuiOptions& opt) {
   auto last = std::chrono::steady_clock::now();
   int exitCode = 0;
   bool wasRunning = false;
+  ViewPhases phases;
+  if (bench && opt.benchPhases) resources->view->setPhaseTimer(&phases);
+  {
+    const glm::vec2 c = window.cursorPos(), size = window.windowSize();
+    resources->layer.setInitialCursor(c, c.x >= 0 && c.y >= 0 && c.x < size.x && c.y < size.y);
+  }
+  glm::vec2 lastWindowSize = window.windowSize();
   while (!window.shouldClose() && !state.quitRequested) {
-    // ---- Events: sleep while nothing moves, otherwise poll.
-    FrameTimes times{std::chrono::steady_clock::now()};
-    const bool busy = shot || bench || trace || state.runner.active() || state.anim.playing ||
-                      state.framesOwed > 0 || backgroundBusy(state);
-    if (busy)
+    // ---- Events. A frame is drawn only for input, a running optimizer or animation, finished
+    // background work or an owed redraw (requestRedraw); otherwise the loop sleeps in
+    // glfwWaitEventsTimeout and the idle window costs nothing (issue 16, item 11). The waits are
+    // short while a worker computes, so its result shows promptly; the 1 s wake-up keeps the
+    // autosave clock going.
+    const bool scripted = shot || bench;
+    if (scripted || state.runner.active() || state.anim.playing || state.framesOwed > 0 ||
+        window.inputPending())
       window.pollEvents();
     else
-      window.waitEvents(0.25);
-    openDroppedFiles(state, services, window.takeDroppedPaths(), opt.recover);
-    const auto now = std::chrono::steady_clock::now();
-    const double dt = std::min(0.1, std::chrono::duration<double>(now - last).count());
-    last = now;
-
-    resources->layer.beginFrame();
-    const glm::vec2 winSize = window.windowSize();
-    const Layout layout = computeLayout(winSize.x, winSize.y, uiScale);
-    if (state.camera.viewport() != glm::vec2(layout.workspace.w, layout.workspace.h)) {
-      state.camera.setViewport(layout.workspace.w, layout.workspace.h);
-      updateGizmo(state);
-    }
-    PanelContext ctx{state, services, layout, resources->layer.fonts(), uiScale, glInfo, {}, std::nullopt,
-                     false, {},       {}};
-    ctx.keyPresses = window.takeKeyPresses();
-    drawPanels(ctx);
-    applyPanelRequests(state, services, ctx);
-    handlePointer(state, input, pointerFromImGui(), layout.workspace);
-    if (trace) writeTrace(trace, state, ctx, layout.workspace, frame);
-
-    // ---- The workers' results (the optimizer's snapshot and events, the background jobs), the
-    // animation clock.
-    const auto pollStart = std::chrono::steady_clock::now();
+      window.waitEvents(backgroundBusy(state) ? 0.05 : 1.0);
+    const std::vector<std::string> dropped = window.takeDroppedPaths();
+    const glm::vec2 sizeNow = window.windowSize();
+    if (window.inputPending() || !dropped.empty() || sizeNow != lastWindowSize) state.requestRedraw(true);
+    lastWindowSize = sizeNow;
+    // ---- The workers' results (the optimizer's snapshot and events, the background jobs): at
+    // every wake-up; they request a redraw when something arrived.
+    FrameTimes times{std::chrono::steady_clock::now()};
+    times.cpuStart = bench ? FrameBench::processCpuMs() : 0.0;
     pollAutomatic(state);
     pollBackground(state);
-    times.pollMs = msSince(pollStart);
+    times.pollMs = msSince(times.start);
     if (wasRunning && !state.runner.active()) {
       frameScene(state);
       if (bench && opt.automatic && frame < opt.frames + opt.benchFrames)
         restartAutomaticForBench(state, services, benchStats);
     }
     wasRunning = state.runner.active();
+    // Autosave a dirty, saved-before project at most every 30 s to its sidecar (on a worker).
+    if (!shot)
+      tickAutosave(
+          state, std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count());
+    if (!scripted && !state.runner.active() && !state.anim.playing && state.framesOwed <= 0) {
+      last = std::chrono::steady_clock::now(); // the animation clock does not jump after a sleep
+      continue;
+    }
+    openDroppedFiles(state, services, dropped, opt.recover);
+    const auto now = std::chrono::steady_clock::now();
+    const double dt = std::min(0.1, std::chrono::duration<double>(now - last).count());
+    last = now;
+
+    // ---- This frame's input (InputQueue: a short press is never lost), the panels, the pointer.
+    const std::vector<InputEvent> events = window.takeFrameInput();
+    resources->layer.beginFrame(events);
+    const glm::vec2 winSize = window.windowSize();
+    const Layout layout = computeLayout(winSize.x, winSize.y, uiScale);
+    if (state.camera.viewport() != glm::vec2(layout.workspace.w, layout.workspace.h)) {
+      state.camera.setViewport(layout.workspace.w, layout.workspace.h);
+      updateGizmo(state);
+    }
+    PanelContext ctx{state,   services, layout, resources->layer.fonts(),
+                     uiScale, glInfo,   {},     std::nullopt,
+                     false,   {},       {},     std::nullopt};
+    ctx.keyPresses = keyPresses(events);
+    drawPanels(ctx);
+    applyPanelRequests(state, services, ctx);
+    handlePointer(state, input, pointerFromImGui(), layout.workspace);
     tickAnimation(state, dt);
+    if (bench && !opt.benchStill) state.camera.orbit(2.0f, 0.0f); // as a user orbiting the view
+    if (trace) writeTrace(trace, state, ctx, layout.workspace, frame);
 
     times.logicMs = msSince(times.start);
-    drawFrame(window, *resources->view, resources->layer, state, layout);
+    drawFrame(window, *resources->view, resources->layer, state, layout, bench && opt.benchPhases,
+              times.imguiMs);
     ++frame;
     if (state.framesOwed > 0) --state.framesOwed;
+    if (resources->view->refinePending()) state.framesOwed = std::max(state.framesOwed, 1); // anti-aliased
 
     if (bench) {
-      if (benchFrameDone(window, state, opt, times, frame, benchStats)) break;
+      if (benchFrameDone(window, state, opt, times, phases, resources->view->samples(), frame, benchStats))
+        break;
       continue;
     }
     if (shot && frame >= opt.frames &&
         screenshotTaken(window, state, opt, msSince(shotStart) / 1000.0, exitCode))
       break;
     window.swapBuffers();
-
-    // Autosave a dirty, saved-before project at most every 30 s to its sidecar (on a worker).
-    if (!shot) tickAutosave(state, std::chrono::duration<double>(now.time_since_epoch()).count());
   }
   stopAutomatic(state, false);
   if (!opt.saveOnExit.empty() && state.document && state.document->device) {

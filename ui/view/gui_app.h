@@ -31,6 +31,10 @@ struct GuiOptions {
   std::string exportPreview;  // export the STL files into this folder on start and show them
   bool insertionMap = false;  // open the insertion-direction map of the selected part (--select)
   int benchFrames = 0;        // > 0: time this many frames after `frames` warm-up ones, print, exit
+  bool benchPhases = false;   // with benchFrames: also time each drawing phase (glFinish after each)
+  bool benchStill = false;    // with benchFrames: a still camera (the anti-aliased picture each
+                              // frame) instead of orbiting 2 px a frame (the moving picture)
+  int samples = -1;           // MSAA samples of the 3-D view; -1: the default (WorkspaceViewOptions)
   bool recover = true;        // offer a newer autosave for recovery (never in scripted runs)
   int threads = 0;            // optimizer chain threads; 0: min(2, hardware threads)
 };

@@ -204,6 +204,16 @@ void drawActionIcon(ImDrawList* dl, ImVec2 p, float s, Action a, ImU32 col, bool
     dl->AddCircleFilled(at(p, s, 0.5f, 0.5f), s * 0.08f, col, 12);
     break;
   }
+  case Action::ToolMeasure: { // a ruler with ticks
+    const ImVec2 a = at(p, s, 0.10f, 0.62f), b = at(p, s, 0.62f, 0.10f), c = at(p, s, 0.90f, 0.38f),
+                 d = at(p, s, 0.38f, 0.90f);
+    dl->AddQuad(a, b, c, d, col, t);
+    for (int k = 1; k <= 4; ++k) {
+      const float u = 0.10f + 0.104f * float(k), v = 0.62f - 0.104f * float(k), l = k % 2 ? 0.10f : 0.16f;
+      dl->AddLine(at(p, s, u, v), at(p, s, u + l, v + l), col, t);
+    }
+    break;
+  }
   default:
     dl->AddCircleFilled(at(p, s, 0.5f, 0.5f), s * 0.12f, col, 12);
     break;

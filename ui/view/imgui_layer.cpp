@@ -7,6 +7,9 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include <algorithm>
+#include <cfloat>
+#include <cstdint>
 #include <sys/stat.h>
 #include <utility>
 
@@ -111,7 +114,8 @@ Result<ImGuiLayer> ImGuiLayer::create(GLFWwindow* window, float uiScale) {
     layer.fonts_.large = io.Fonts->AddFontDefault(&cfg);
   }
   applyTheme(uiScale);
-  if (!ImGui_ImplGlfw_InitForOpenGL(window, true)) {
+  // No backend callbacks: the window queues every event and beginFrame hands them to ImGui.
+  if (!ImGui_ImplGlfw_InitForOpenGL(window, false)) {
     ImGui::DestroyContext();
     return Status::error(ErrorKind::Internal, "ImGui: the GLFW backend did not start");
   }
@@ -130,6 +134,9 @@ ImGuiLayer& ImGuiLayer::operator=(ImGuiLayer&& other) noexcept {
   if (this != &other) {
     active_ = std::exchange(other.active_, false);
     fonts_ = other.fonts_;
+    mouse_ = other.mouse_;
+    mouseInside_ = other.mouseInside_;
+    std::copy(std::begin(other.mouseDown_), std::end(other.mouseDown_), std::begin(mouseDown_));
   }
   return *this;
 }
@@ -141,10 +148,65 @@ ImGuiLayer::~ImGuiLayer() {
   ImGui::DestroyContext();
 }
 
-void ImGuiLayer::beginFrame() {
+void ImGuiLayer::setInitialCursor(glm::vec2 cursor, bool inside) {
+  mouse_ = cursor;
+  mouseInside_ = inside;
+}
+
+void ImGuiLayer::beginFrame(const std::vector<InputEvent>& input) {
   ImGui_ImplOpenGL3_NewFrame();
-  ImGui_ImplGlfw_NewFrame();
+  ImGui_ImplGlfw_NewFrame(); // display size, time, cursor shape (its polled pointer is replaced below)
+  ImGuiIO& io = ImGui::GetIO();
+  for (const InputEvent& e : input) {
+    switch (e.kind) {
+    case InputKind::Key:
+      if (e.code >= 0 && e.code < int(IM_ARRAYSIZE(io.KeysDown)) && e.action != kInputRepeat)
+        io.KeysDown[e.code] = e.action == kInputPress;
+      break;
+    case InputKind::Char:
+      io.AddInputCharacter(unsigned(e.code));
+      break;
+    case InputKind::MouseButton:
+      if (e.code >= 0 && e.code < 5 && e.action != kInputRepeat) mouseDown_[e.code] = e.action == kInputPress;
+      break;
+    case InputKind::CursorPos:
+      mouse_ = glm::vec2(float(e.x), float(e.y));
+      mouseInside_ = true;
+      break;
+    case InputKind::Scroll:
+      io.MouseWheelH += float(e.x);
+      io.MouseWheel += float(e.y);
+      break;
+    case InputKind::CursorEnter: {
+      const bool held = std::any_of(std::begin(mouseDown_), std::end(mouseDown_), [](bool d) { return d; });
+      mouseInside_ = e.code != 0 || held; // a drag keeps the pointer (X grabs it)
+      break;
+    }
+    case InputKind::Focus:
+      io.AddFocusEvent(e.code != 0);
+      if (e.code == 0) std::fill(std::begin(mouseDown_), std::end(mouseDown_), false);
+      break;
+    }
+  }
+  io.KeyCtrl = io.KeysDown[GLFW_KEY_LEFT_CONTROL] || io.KeysDown[GLFW_KEY_RIGHT_CONTROL];
+  io.KeyShift = io.KeysDown[GLFW_KEY_LEFT_SHIFT] || io.KeysDown[GLFW_KEY_RIGHT_SHIFT];
+  io.KeyAlt = io.KeysDown[GLFW_KEY_LEFT_ALT] || io.KeysDown[GLFW_KEY_RIGHT_ALT];
+  io.KeySuper = io.KeysDown[GLFW_KEY_LEFT_SUPER] || io.KeysDown[GLFW_KEY_RIGHT_SUPER];
+  io.MousePos = mouseInside_ ? ImVec2(mouse_.x, mouse_.y) : ImVec2(-FLT_MAX, -FLT_MAX);
+  for (int b = 0; b < 5; ++b) io.MouseDown[b] = mouseDown_[b];
   ImGui::NewFrame();
+  if (!fontFilterSet_ && io.Fonts->TexID) {
+    // Every ImGui primitive samples the font atlas (shapes use its white texel). Glyphs sit on
+    // whole pixels at their rasterized size, so nearest sampling looks the same as linear, and
+    // software GL does it at a fraction of the cost.
+    GLint previous = 0;
+    glGetIntegerv(GL_TEXTURE_BINDING_2D, &previous);
+    glBindTexture(GL_TEXTURE_2D, GLuint(reinterpret_cast<intptr_t>(io.Fonts->TexID)));
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glBindTexture(GL_TEXTURE_2D, GLuint(previous));
+    fontFilterSet_ = true;
+  }
 }
 
 void ImGuiLayer::endFrame() {

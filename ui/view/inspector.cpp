@@ -5,6 +5,7 @@
 #include "core/model/rotation.h"
 #include "ui/state/controller.h"
 #include "ui/state/editing.h"
+#include "ui/state/issue_text.h"
 #include "ui/view/analysis_panels.h"
 #include "ui/view/panel_style.h"
 
@@ -95,14 +96,27 @@ void drawInspector(PanelContext& ctx) {
   } else {
     ImGui::TextColored(kRedText, "%zu issue(s)", st.analysis.report.issues.size());
     ImGui::PushTextWrapPos(0.0f);
-    int shown = 0;
-    for (const auto& i : st.analysis.report.issues) {
-      if (++shown > 6) {
-        ImGui::TextDisabled("...");
-        break;
-      }
-      const std::string who = componentLabel(doc, i.component);
-      ImGui::BulletText("%s: %s", who.c_str(), i.reason.empty() ? i.message.c_str() : i.reason.c_str());
+    // The same reason once with a count; each entry's full messages on hover, and the ones that
+    // do not fit listed under "... N more".
+    const std::vector<IssueGroup> groups = groupIssues(doc, st.analysis);
+    const size_t shown = std::min<size_t>(groups.size(), 6);
+    auto hoverMessages = [](const std::vector<std::string>& msgs) {
+      if (!ImGui::IsItemHovered()) return;
+      ImGui::BeginTooltip();
+      ImGui::PushTextWrapPos(ImGui::GetFontSize() * 40.0f);
+      for (const auto& l : tooltipLines(msgs, TooltipOptions{12})) ImGui::TextUnformatted(l.c_str());
+      ImGui::PopTextWrapPos();
+      ImGui::EndTooltip();
+    };
+    for (size_t k = 0; k < shown; ++k) {
+      ImGui::BulletText("%s", groups[k].text.c_str());
+      hoverMessages(groups[k].messages);
+    }
+    if (groups.size() > shown) {
+      ImGui::TextDisabled("... %zu more (hover)", groups.size() - shown);
+      std::vector<std::string> rest;
+      for (size_t k = shown; k < groups.size(); ++k) rest.push_back(groups[k].text);
+      hoverMessages(rest);
     }
     ImGui::PopTextWrapPos();
   }
@@ -183,13 +197,15 @@ void drawInspector(PanelContext& ctx) {
     }
     if (ImGui::IsItemDeactivatedAfterEdit()) setApproach(st, c, ab[0] * kPi / 180.0, ab[1] * kPi / 180.0);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("alpha (elevation; -90 is straight down), beta (heading)");
-    if (ImGui::Button("Remove part")) removeComponent(st, c);
+    if (ImGui::Button("Remove part")) removeComponents(st, {c});
     ImGui::EndDisabled();
     // Why it is red.
     const auto issues = st.analysis.issuesOf(c);
     if (!issues.empty() && !running) {
       ImGui::PushTextWrapPos(0.0f);
-      for (const auto* i : issues) ImGui::TextColored(kRedText, "%s", i->message.c_str());
+      std::vector<std::string> msgs;
+      for (const auto* i : issues) msgs.push_back(i->message);
+      for (const auto& l : tooltipLines(msgs)) ImGui::TextColored(kRedText, "%s", l.c_str());
       ImGui::PopTextWrapPos();
     }
   } else if (doc.componentCount() > 0) {

@@ -33,7 +33,8 @@ struct PanelContext {
   std::optional<PartDrop> drop;                      // filled by drawWorkspaceOverlay
   bool rescanLibrary = false;                        // the palette's Rescan button
   std::vector<std::pair<int, glm::vec2>> rowCentres; // palette rows drawn this frame (tests' trace)
-  std::vector<std::pair<int, int>> keyPresses;       // (GLFW key, modifier bits) since the last frame
+  std::vector<std::pair<int, int>> keyPresses;       // (GLFW key, modifier bits) in this frame's input
+  std::optional<glm::vec2> filterCentre;             // the palette's filter field (tests' trace)
 };
 
 // The name ImGui drag-and-drop uses for palette parts (payload: int index).

@@ -3,6 +3,8 @@
 #include "ui/jobs/jobs.h"
 #include "ui/state/controller.h"
 #include "ui/state/editing.h"
+#include "ui/state/issue_text.h"
+#include "ui/view/file_dialog.h"
 #include "ui/view/icons.h"
 #include "ui/view/inspector.h"
 
@@ -151,6 +153,10 @@ void partRow(PanelContext& ctx, int index) {
     ImGui::TextDisabled("Drag into the workspace, or double-click");
     ImGui::EndTooltip();
   }
+  if (!ImGui::IsItemVisible()) { // scrolled out: nothing to draw (the icons are many triangles)
+    ImGui::PopID();
+    return;
+  }
   ImDrawList* dl = ImGui::GetWindowDrawList();
   drawPartIcon(dl, ImVec2(p.x + 4.0f * s, p.y + 0.5f * (rowH - icon)), icon,
                partIconFor(part.category, part.id));
@@ -211,12 +217,59 @@ void axesGizmo(PanelContext& ctx, ImDrawList* dl) {
   }
 }
 
+// The Measure tool's points, the line between them and the distance, over the 3-D view.
+void drawMeasurement(PanelContext& ctx, ImDrawList* dl) {
+  const AppState& st = ctx.state;
+  if (st.tool != Tool::Measure || st.measure.points.empty()) return;
+  const Rect& ws = ctx.layout.workspace;
+  const float s = ctx.uiScale;
+  dl->PushClipRect(ImVec2(ws.x, ws.y), ImVec2(ws.right(), ws.bottom()), true);
+  std::vector<ImVec2> px;
+  for (const MeasurePoint& m : st.measure.points) {
+    const glm::vec3 p = st.camera.project(m.point);
+    if (p.z < -1.0f || p.z > 1.0f) {
+      dl->PopClipRect();
+      return;
+    }
+    px.emplace_back(ws.x + p.x, ws.y + p.y);
+  }
+  const ImU32 ink = IM_COL32(255, 214, 90, 255), shadow = IM_COL32(10, 12, 16, 200);
+  if (px.size() == 2) {
+    dl->AddLine(px[0], px[1], shadow, 4.0f * s);
+    dl->AddLine(px[0], px[1], ink, 2.0f * s);
+  }
+  for (const ImVec2& q : px) {
+    dl->AddCircleFilled(q, 5.0f * s, shadow, 16);
+    dl->AddCircleFilled(q, 3.5f * s, ink, 16);
+  }
+  if (px.size() == 2) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.1f mm", double(st.measure.distance()));
+    std::string label = buf;
+    if (st.measure.facesParallel()) {
+      std::snprintf(buf, sizeof buf, "  (faces %.1f mm apart)", double(st.measure.faceGap()));
+      label += buf;
+    }
+    ImFont* font = ctx.fonts.large;
+    const ImVec2 ts = font->CalcTextSizeA(font->FontSize, 1e9f, 0.0f, label.c_str());
+    const ImVec2 mid(0.5f * (px[0].x + px[1].x), 0.5f * (px[0].y + px[1].y) - 18.0f * s);
+    const ImVec2 a(mid.x - 0.5f * ts.x - 8.0f * s, mid.y - 0.5f * ts.y - 4.0f * s);
+    const ImVec2 b(mid.x + 0.5f * ts.x + 8.0f * s, mid.y + 0.5f * ts.y + 4.0f * s);
+    dl->AddRectFilled(a, b, IM_COL32(20, 22, 26, 220), 5.0f * s);
+    dl->AddRect(a, b, ink, 5.0f * s, 0, 1.2f * s);
+    dl->AddText(font, font->FontSize, ImVec2(mid.x - 0.5f * ts.x, mid.y - 0.5f * ts.y), ink, label.c_str());
+  }
+  dl->PopClipRect();
+}
+
 } // namespace
 
 void drawToolPanel(PanelContext& ctx) {
   AppState& st = ctx.state;
   placeWindow(ctx.layout.left);
-  ImGui::Begin("Tools", nullptr, kPanelFlags | ImGuiWindowFlags_MenuBar);
+  // No background: the frame starts by clearing the window to WindowBg, and a full-height fill
+  // blended by software GL costs as much as the backdrop (issue 16, item 12).
+  ImGui::Begin("Tools", nullptr, kPanelFlags | ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_NoBackground);
   if (ImGui::BeginMenuBar()) {
     if (ImGui::BeginMenu("File")) {
       menuItem(ctx, Action::FileNew);
@@ -226,6 +279,7 @@ void drawToolPanel(PanelContext& ctx) {
       menuItem(ctx, Action::FileSaveAs);
       ImGui::Separator();
       menuItem(ctx, Action::ExportStl);
+      menuItem(ctx, Action::ExportBom);
       ImGui::Separator();
       menuItem(ctx, Action::Quit);
       ImGui::EndMenu();
@@ -235,13 +289,28 @@ void drawToolPanel(PanelContext& ctx) {
       const std::string redo = st.history.canRedo() ? "Redo " + st.history.redoLabel() : "Redo";
       menuItem(ctx, Action::Undo, undo.c_str());
       menuItem(ctx, Action::Redo, redo.c_str());
+      ImGui::Separator();
+      menuItem(ctx, Action::EditCopy);
+      menuItem(ctx, Action::EditPaste);
+      menuItem(ctx, Action::EditDuplicate);
+      menuItem(ctx, Action::Delete);
+      menuItem(ctx, Action::EditSelectAll);
+      ImGui::Separator();
+      menuItem(ctx, Action::ViewToggleSnap, "Snap to Walls and Parts");
       ImGui::EndMenu();
     }
     if (ImGui::BeginMenu("View")) {
       menuItem(ctx, Action::ViewFit);
       menuItem(ctx, Action::ViewIso);
-      menuItem(ctx, Action::ViewTop);
+      ImGui::Separator();
       menuItem(ctx, Action::ViewFront);
+      menuItem(ctx, Action::ViewBack);
+      menuItem(ctx, Action::ViewLeft);
+      menuItem(ctx, Action::ViewRight);
+      menuItem(ctx, Action::ViewTop);
+      menuItem(ctx, Action::ViewBottom);
+      ImGui::Separator();
+      menuItem(ctx, Action::ViewToggleOrtho);
       ImGui::Separator();
       menuItem(ctx, Action::ViewToggleGrid);
       menuItem(ctx, Action::ViewTogglePaths);
@@ -261,6 +330,7 @@ void drawToolPanel(PanelContext& ctx) {
   toolButton(ctx, Action::ToolSelect);
   toolButton(ctx, Action::ToolMove);
   toolButton(ctx, Action::ToolRotate);
+  toolButton(ctx, Action::ToolMeasure);
   sectionLabel("AUTOMATIC DESIGN");
   toolButton(ctx, Action::Automatic);
   const bool paused = st.automatic == AutoState::Paused;
@@ -280,7 +350,7 @@ void drawPartsPanel(PanelContext& ctx) {
   const PartLibrary& lib = st.library;
   const float s = ctx.uiScale;
   placeWindow(ctx.layout.right);
-  ImGui::Begin("Parts", nullptr, kPanelFlags);
+  ImGui::Begin("Parts", nullptr, kPanelFlags | ImGuiWindowFlags_NoBackground); // as the tool panel
   ImGui::PushFont(ctx.fonts.large);
   ImGui::TextUnformatted("Parts");
   ImGui::PopFont();
@@ -289,9 +359,13 @@ void drawPartsPanel(PanelContext& ctx) {
   if (ImGui::SmallButton("Rescan")) ctx.rescanLibrary = true;
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Read %s/enclosures and /components again", lib.assetsDir.c_str());
-  static std::string filter; // UI-only text: no one else needs it
+  std::string& filter = st.paletteFilter;
   ImGui::SetNextItemWidth(-1.0f);
   ImGui::InputTextWithHint("##filter", "Filter by name or category", &filter);
+  if (ImGui::IsItemVisible()) {
+    const ImVec2 mn = ImGui::GetItemRectMin(), mx = ImGui::GetItemRectMax();
+    ctx.filterCentre = glm::vec2(0.5f * (mn.x + mx.x), 0.5f * (mn.y + mx.y));
+  }
   ImGui::Spacing();
 
   ImGui::BeginChild("##list", ImVec2(0, 0), false);
@@ -353,7 +427,10 @@ void drawStatusBar(PanelContext& ctx) {
   else
     ImGui::TextUnformatted(st.status.c_str());
 
-  const char* tool = st.tool == Tool::Select ? "Select" : st.tool == Tool::Move ? "Move" : "Rotate";
+  const char* tool = st.tool == Tool::Select   ? "Select"
+                     : st.tool == Tool::Move   ? "Move"
+                     : st.tool == Tool::Rotate ? "Rotate"
+                                               : "Measure";
   std::string right = std::string("Tool: ") + tool;
   if (st.automatic != AutoState::Idle)
     right += st.automatic == AutoState::Running ? "  |  Optimizing" : "  |  Paused";
@@ -418,6 +495,7 @@ void drawWorkspaceOverlay(PanelContext& ctx) {
     }
   }
   axesGizmo(ctx, dl);
+  drawMeasurement(ctx, dl);
 
   // Why a red part is red: the checker's short reasons for the part under the pointer.
   if (!dragging && overWorkspace && st.hoveredItem >= 0 && size_t(st.hoveredItem) < st.scene.items.size() &&
@@ -432,21 +510,21 @@ void drawWorkspaceOverlay(PanelContext& ctx) {
       const auto tools = st.automatic == AutoState::Running ? std::vector<const ToolAccessIssue*>{}
                                                             : st.extras.data.toolIssuesOf(owner);
       ImGui::BeginTooltip();
+      ImGui::PushTextWrapPos(ImGui::GetFontSize() * 36.0f); // never wider than the screen
       ImGui::TextUnformatted(componentLabel(*st.document, owner).c_str());
       if (lp) ImGui::TextColored(ImVec4(0.98f, 0.86f, 0.30f, 1.0f), "%s", looseText(*lp, true).c_str());
-      for (const auto* t : tools)
-        ImGui::TextColored(ImVec4(1.0f, 0.70f, 0.30f, 1.0f), "%s", t->message.c_str());
+      std::vector<std::string> toolText;
+      for (const auto* t : tools) toolText.push_back(t->message);
+      for (const auto& l : tooltipLines(toolText))
+        ImGui::TextColored(ImVec4(1.0f, 0.70f, 0.30f, 1.0f), "%s", l.c_str());
       if (issues.empty()) {
         if (!lp && tools.empty())
           ImGui::TextDisabled(st.automatic == AutoState::Running ? "optimizing" : "no conflict");
       } else {
-        for (const auto* i : issues) {
-          std::string text = i->reason.empty() ? i->message : i->reason;
-          if (i->component != owner && i->component >= 0)
-            text = componentLabel(*st.document, i->component) + ": " + text;
-          ImGui::TextColored(kError, "%s", text.c_str());
-        }
+        for (const auto& l : tooltipLines(issueReasons(*st.document, st.analysis, owner)))
+          ImGui::TextColored(kError, "%s", l.c_str());
       }
+      ImGui::PopTextWrapPos();
       ImGui::EndTooltip();
     }
   }
@@ -457,62 +535,31 @@ void drawDialogs(PanelContext& ctx) {
   const float s = ctx.uiScale;
   const ImVec2 centre = ImGui::GetMainViewport()->GetCenter();
 
-  // Open / Save As / Export: one modal, titled by purpose.
-  if (st.prompt.isOpen()) {
-    const char* title = st.prompt.purpose == Action::FileOpen     ? "Open###prompt"
-                        : st.prompt.purpose == Action::FileSaveAs ? "Save As###prompt"
-                                                                  : "Export STL###prompt";
-    if (!ImGui::IsPopupOpen("###prompt")) ImGui::OpenPopup(title);
-    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
-    if (ImGui::BeginPopupModal(title, nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-      ImGui::TextUnformatted(st.prompt.purpose == Action::ExportStl ? "Folder for the STL files:" : "File:");
-      ImGui::SetNextItemWidth(520.0f * s);
-      if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-      bool submit = ImGui::InputText("##path", &st.prompt.path, ImGuiInputTextFlags_EnterReturnsTrue);
-      for (const auto& kp : ctx.keyPresses)
-        submit |= kp.first == 257 || kp.first == 335; // Enter, keypad Enter
-      if (st.prompt.purpose == Action::ExportStl) {
-        ImGui::TextDisabled("Writes enclosure.stl, lid_K.stl and print.3mf there (the folder is created).");
-        if (!st.analysis.valid) {
-          ImGui::TextColored(kError, "The check reports %zu issue(s).", st.analysis.report.issues.size());
-          ImGui::Checkbox("Export anyway", &st.exportAnyway);
-        }
-      }
-      if (!st.prompt.error.empty()) {
-        ImGui::PushTextWrapPos(520.0f * s);
-        ImGui::TextColored(kError, "%s", st.prompt.error.c_str());
-        ImGui::PopTextWrapPos();
-      }
-      ImGui::Spacing();
-      submit |= ImGui::Button(st.prompt.purpose == Action::FileOpen    ? "Open"
-                              : st.prompt.purpose == Action::ExportStl ? "Export"
-                                                                       : "Save",
-                              ImVec2(110.0f * s, 0));
-      ImGui::SameLine();
-      if (ImGui::Button("Cancel", ImVec2(110.0f * s, 0)) ||
-          ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape))) {
-        cancelPrompt(st);
-      } else if (submit) {
-        submitPrompt(st, ctx.services);
-      }
-      if (!st.prompt.isOpen()) ImGui::CloseCurrentPopup();
-      ImGui::EndPopup();
-    }
-  }
+  // Open / Save As / Export: the file browser, one modal titled by purpose (view/file_dialog.cpp).
+  drawFileDialog(ctx);
 
   if (st.confirmDiscard != Action::Count) {
     if (!ImGui::IsPopupOpen("Unsaved changes")) ImGui::OpenPopup("Unsaved changes");
     ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
     if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
       ImGui::Text("'%s' has unsaved changes.", st.document ? st.document->name.c_str() : "");
-      ImGui::TextDisabled("Discard them?");
+      ImGui::TextDisabled("Save them first?");
       ImGui::Spacing();
+      const bool save = ImGui::Button("Save", ImVec2(110.0f * s, 0));
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip(st.document && st.document->path.empty() ? "Choose where to save, then go on"
+                                                                   : "Save, then go on");
+      ImGui::SameLine();
       const bool discard = ImGui::Button("Discard", ImVec2(110.0f * s, 0));
       ImGui::SameLine();
-      const bool keep = ImGui::Button("Cancel", ImVec2(110.0f * s, 0));
-      if (discard || keep) {
-        answerDiscard(st, ctx.services, discard);
+      const bool keep = ImGui::Button("Cancel", ImVec2(110.0f * s, 0)) ||
+                        ImGui::IsKeyPressed(ImGui::GetKeyIndex(ImGuiKey_Escape));
+      if (save || discard || keep) {
         ImGui::CloseCurrentPopup();
+        answerUnsaved(st, ctx.services,
+                      save      ? UnsavedAnswer::Save
+                      : discard ? UnsavedAnswer::Discard
+                                : UnsavedAnswer::Cancel);
       }
       ImGui::EndPopup();
     }
@@ -565,19 +612,12 @@ void drawDialogs(PanelContext& ctx) {
                      ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoCollapse |
                          ImGuiWindowFlags_NoSavedSettings)) {
       if (ImGui::BeginTable("##controls", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV)) {
-        const char* rows[][2] = {{"Left drag", "Orbit"},
-                                 {"Right or middle drag, Shift + left drag", "Pan"},
-                                 {"Wheel", "Zoom"},
-                                 {"Click", "Select a part (Shift: add or remove)"},
-                                 {"Drag from the palette", "Add a part"},
-                                 {"F / 0 / 7 / 1", "Fit, isometric, top, front view"},
-                                 {"Q / W / E", "Select, move, rotate tool"}};
-        for (const auto& r : rows) {
+        for (const ControlRow& r : controlRows()) { // every shortcut the actions have (actions.cpp)
           ImGui::TableNextRow();
           ImGui::TableNextColumn();
-          ImGui::TextUnformatted(r[0]);
+          ImGui::TextUnformatted(r.keys.c_str());
           ImGui::TableNextColumn();
-          ImGui::TextDisabled("%s", r[1]);
+          ImGui::TextDisabled("%s", r.what.c_str());
         }
         ImGui::EndTable();
       }
@@ -588,15 +628,18 @@ void drawDialogs(PanelContext& ctx) {
 
 void collectShortcuts(PanelContext& ctx) {
   const ImGuiIO& io = ImGui::GetIO();
-  if (io.WantTextInput || ctx.state.prompt.isOpen() || ctx.state.confirmDiscard != Action::Count ||
-      ctx.state.recovery.open)
+  if (ctx.state.prompt.isOpen() || ctx.state.confirmDiscard != Action::Count || ctx.state.recovery.open)
     return;
+  // A text field has the keyboard when ImGui said so last frame, or when a widget became active in
+  // this very frame (the click that focused the filter and the first letter can share a frame).
+  const bool typing = io.WantTextInput || io.WantCaptureKeyboard || ImGui::IsAnyItemActive();
   for (const auto& [key, mods] : ctx.keyPresses) {
     const bool ctrl = (mods & 0x0002) != 0, shift = (mods & 0x0001) != 0; // GLFW_MOD_CONTROL, GLFW_MOD_SHIFT
     const Action a = actionForShortcut(key, ctrl, shift);
     if (a == Action::Count) continue;
-    // Plain keys belong to a focused widget when ImGui wants the keyboard; chords never do.
-    if (!ctrl && io.WantCaptureKeyboard) continue;
+    // Plain keys and the editing chords (Ctrl+A, C, V, X, Z) belong to a focused field; the other
+    // chords (Ctrl+S, Ctrl+O ...) never do.
+    if (typing && (!ctrl || isTextEditingChord(key, ctrl, shift))) continue;
     ctx.actions.push_back(a);
   }
 }

@@ -18,7 +18,7 @@ namespace {
 
 std::string gLastGlfwError;
 std::vector<std::string> gDropped; // UI thread only: GLFW calls back from glfwPollEvents
-std::vector<std::pair<int, int>> gKeys;
+InputQueue gInput;
 
 void onGlfwError(int code, const char* description) {
   gLastGlfwError =
@@ -29,18 +29,36 @@ void bump(GLFWwindow* w) {
   if (auto* c = static_cast<unsigned long long*>(glfwGetWindowUserPointer(w))) ++*c;
 }
 
-// Ours are installed before ImGui's backend, which saves and chains them: both see every event.
+// The only input callbacks: ImGui's backend installs none (ImGuiLayer feeds it from the queue).
 void installCallbacks(GLFWwindow* w) {
-  glfwSetCursorPosCallback(w, [](GLFWwindow* win, double, double) { bump(win); });
-  glfwSetMouseButtonCallback(w, [](GLFWwindow* win, int, int, int) { bump(win); });
-  glfwSetScrollCallback(w, [](GLFWwindow* win, double, double) { bump(win); });
-  glfwSetKeyCallback(w, [](GLFWwindow* win, int key, int, int action, int mods) {
-    if (action == GLFW_PRESS || action == GLFW_REPEAT) gKeys.emplace_back(key, mods);
+  glfwSetCursorPosCallback(w, [](GLFWwindow* win, double x, double y) {
+    gInput.push(InputEvent::cursor(x, y));
     bump(win);
   });
-  glfwSetCharCallback(w, [](GLFWwindow* win, unsigned int) { bump(win); });
-  glfwSetCursorEnterCallback(w, [](GLFWwindow* win, int) { bump(win); });
-  glfwSetWindowFocusCallback(w, [](GLFWwindow* win, int) { bump(win); });
+  glfwSetMouseButtonCallback(w, [](GLFWwindow* win, int button, int action, int mods) {
+    gInput.push(InputEvent::button(button, action, mods));
+    bump(win);
+  });
+  glfwSetScrollCallback(w, [](GLFWwindow* win, double dx, double dy) {
+    gInput.push(InputEvent::scroll(dx, dy));
+    bump(win);
+  });
+  glfwSetKeyCallback(w, [](GLFWwindow* win, int key, int, int action, int mods) {
+    gInput.push(InputEvent::key(key, action, mods));
+    bump(win);
+  });
+  glfwSetCharCallback(w, [](GLFWwindow* win, unsigned int c) {
+    gInput.push(InputEvent::character(c));
+    bump(win);
+  });
+  glfwSetCursorEnterCallback(w, [](GLFWwindow* win, int entered) {
+    gInput.push(InputEvent{InputKind::CursorEnter, entered, 0, 0, 0, 0});
+    bump(win);
+  });
+  glfwSetWindowFocusCallback(w, [](GLFWwindow* win, int focused) {
+    gInput.push(InputEvent{InputKind::Focus, focused, 0, 0, 0, 0});
+    bump(win);
+  });
   glfwSetFramebufferSizeCallback(w, [](GLFWwindow* win, int, int) { bump(win); });
   glfwSetWindowRefreshCallback(w, [](GLFWwindow* win) { bump(win); });
   glfwSetDropCallback(w, [](GLFWwindow* win, int n, const char** paths) {
@@ -61,10 +79,11 @@ Result<Window> Window::create(const WindowOptions& o) {
   glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
-  // The 3-D view is multisampled offscreen and blitted in; a multisampled window would make that
-  // blit illegal, and ImGui anti-aliases by itself.
+  // The still 3-D view is multisampled offscreen and blitted in; a multisampled window would make
+  // that blit illegal, and ImGui anti-aliases by itself. A moving view is drawn straight into the
+  // window: it needs a depth buffer.
   glfwWindowHint(GLFW_SAMPLES, 0);
-  glfwWindowHint(GLFW_DEPTH_BITS, 0);
+  glfwWindowHint(GLFW_DEPTH_BITS, 24);
   glfwWindowHint(GLFW_SCALE_TO_MONITOR, GLFW_TRUE);
   GLFWwindow* w = glfwCreateWindow(o.width, o.height, o.title.c_str(), nullptr, nullptr);
   if (!w) {
@@ -134,10 +153,14 @@ std::vector<std::string> Window::takeDroppedPaths() {
   return out;
 }
 
-std::vector<std::pair<int, int>> Window::takeKeyPresses() {
-  std::vector<std::pair<int, int>> out;
-  out.swap(gKeys);
-  return out;
+std::vector<InputEvent> Window::takeFrameInput() { return gInput.takeFrame(); }
+
+bool Window::inputPending() const { return !gInput.empty(); }
+
+glm::vec2 Window::cursorPos() const {
+  double x = 0, y = 0;
+  glfwGetCursorPos(window_, &x, &y);
+  return glm::vec2(float(x), float(y));
 }
 
 bool Window::pollEvents() {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/base/result.h"
+#include "ui/scene/input_queue.h"
 
 #include <glm/vec2.hpp>
 
@@ -42,9 +43,12 @@ public:
   bool pollEvents();
   // Files dropped onto the window since the last call (GLFW drop callback).
   std::vector<std::string> takeDroppedPaths();
-  // Key presses since the last call, as (GLFW key, GLFW modifier bits). Shortcuts use these rather
-  // than ImGui's per-frame key state, which misses a press and release within one slow frame.
-  std::vector<std::pair<int, int>> takeKeyPresses();
+  // Keys, text, buttons, pointer and wheel from the event callbacks, one frame's worth at a time
+  // (InputQueue::takeFrame: a press shorter than a frame is never lost).
+  std::vector<InputEvent> takeFrameInput();
+  bool inputPending() const; // events wait for a later frame
+  // Window pixels of the pointer now (for the first frame, before any event).
+  glm::vec2 cursorPos() const;
 
 private:
   GLFWwindow* window_ = nullptr;

@@ -6,6 +6,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <chrono>
 #include <cmath>
 #include <map>
 
@@ -99,7 +100,7 @@ glm::vec4 axisColor(int axis, bool hot, bool locked) {
 
 } // namespace
 
-Result<std::unique_ptr<WorkspaceView>> WorkspaceView::create() {
+Result<std::unique_ptr<WorkspaceView>> WorkspaceView::create(int samples) {
   auto v = std::make_unique<WorkspaceView>();
   auto m = render::MeshRenderer::create();
   if (!m) return m.status();
@@ -113,35 +114,108 @@ Result<std::unique_ptr<WorkspaceView>> WorkspaceView::create() {
   auto b = render::Backdrop::create();
   if (!b) return b.status();
   v->backdrop_ = std::move(b).value();
-  auto t = render::Framebuffer::create(64, 64, render::FramebufferOptions{4});
-  if (!t) return t.status();
-  v->target_ = std::move(t).value();
+  auto still = render::Framebuffer::create(
+      64, 64, render::FramebufferOptions{samples > 0 ? samples : kDefaultSamples});
+  if (!still) return still.status();
+  v->still_ = std::move(still).value();
   return v;
 }
 
+bool WorkspaceView::ViewKey::operator==(const ViewKey& o) const {
+  return geometry == o.geometry && scene == o.scene && sphere == o.sphere && viewProj == o.viewProj &&
+         width == o.width && height == o.height && gizmo == o.gizmo && gizmoKind == o.gizmoKind &&
+         gizmoHot == o.gizmoHot && gizmoOrigin == o.gizmoOrigin && gizmoLength == o.gizmoLength &&
+         toggles == o.toggles && selection == o.selection;
+}
+
+WorkspaceView::ViewKey WorkspaceView::keyOf(const AppState& s, int w, int h) const {
+  ViewKey k;
+  k.geometry = s.scene.geometryRevision;
+  k.scene = s.scene.revision;
+  glm::vec3 c(0.0f);
+  float r = 0.0f;
+  const bool sphere = insertionSphereFrame(s, c, r);
+  k.sphere = sphere ? s.insertion.sphereRevision * 1315423911u + uint64_t(std::lround(r * 100.0f)) +
+                          uint64_t(std::lround((c.x + 3.0f * c.y + 7.0f * c.z) * 100.0f))
+                    : 0;
+  k.viewProj = s.camera.viewProjection();
+  k.width = w;
+  k.height = h;
+  k.gizmo = s.gizmo.visible;
+  k.gizmoKind = int(s.gizmo.kind);
+  k.gizmoHot = s.gizmo.hot;
+  k.gizmoOrigin = s.gizmo.origin;
+  k.gizmoLength = s.gizmo.length;
+  k.toggles = (s.view.grid ? 1u : 0u) | (s.view.paths ? 2u : 0u) | (s.view.enclosure ? 4u : 0u) |
+              (s.anim.active ? 8u : 0u) | (s.gizmo.locked[0] ? 16u : 0u) | (s.gizmo.locked[1] ? 32u : 0u) |
+              (s.gizmo.locked[2] ? 64u : 0u);
+  k.selection = 0;
+  for (int c2 : s.selection.components) k.selection = k.selection * 31 + size_t(c2) + 1;
+  return k;
+}
+
 Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHeight) {
+  using Clock = std::chrono::steady_clock;
+  auto mark = Clock::now();
+  auto phase = [&](double ViewPhases::*field) { // with the timer on: finish the GL work, book it
+    if (!phases_) return;
+    glFinish();
+    const auto now = Clock::now();
+    phases_->*field = std::chrono::duration<double, std::milli>(now - mark).count();
+    mark = now;
+  };
+  if (phases_) *phases_ = ViewPhases{};
   const int w = std::max(1, int(std::lround(ws.w * scale))), h = std::max(1, int(std::lround(ws.h * scale)));
-  if (target_.width() != w || target_.height() != h) {
-    Status st = target_.resize(w, h);
+  if (still_.width() != w || still_.height() != h) {
+    Status st = still_.resize(w, h);
     if (!st) return st;
+    haveDrawn_ = stillValid_ = false;
   }
+  const int x = int(std::lround(ws.x * scale));
+  const int y = fbHeight - int(std::lround((ws.y + ws.h) * scale));
+  const ViewKey key = keyOf(s, w, h);
+  const bool same = haveDrawn_ && key == drawn_;
+  if (same && stillValid_ && !alwaysRedraw_) { // nothing changed: show the still picture again
+    still_.blitToWindow(x, y);
+    phase(&ViewPhases::blit);
+    return render::glStatus("workspace view");
+  }
+  // Changed since the last frame: straight into the window's back buffer, single-sampled (no
+  // copy either); unchanged since (the motion stopped): the still picture, multisampled, kept.
+  const bool direct = !same;
+  if (direct) {
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(x, y, w, h);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(x, y, w, h);
+    lastSamples_ = 1;
+  } else {
+    still_.bind();
+    lastSamples_ = still_.samples();
+  }
+  if (phases_) phases_->rendered = true;
   Scene& scene = s.scene;
   if (cachedGeometry_ != scene.geometryRevision || cache_.size() != scene.items.size()) {
     cache_.clear();
+    edges_.clear();
     for (const auto& it : scene.items) cache_.push_back(render::Mesh::upload(meshOf(it)));
     cachedGeometry_ = scene.geometryRevision;
     ++uploads_;
   }
+  // Feature edges once per geometry, on first use (they walk every triangle).
+  auto edgesOf = [&](size_t item) -> const std::vector<glm::vec3>& {
+    auto it = edges_.find(item);
+    if (it == edges_.end()) it = edges_.emplace(item, featureEdges(scene.items[item])).first;
+    return it->second;
+  };
   const render::Camera& cam = s.camera;
-  target_.bind();
   glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_TRUE);
   glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
   glClearDepth(1.0);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  backdrop_.draw(glm::vec3(0.30f, 0.33f, 0.38f), glm::vec3(0.13f, 0.14f, 0.16f));
 
-  // Opaque parts.
+  // Opaque parts, then the backdrop only where they left the depth buffer clear.
   meshes_.begin(cam);
   for (size_t i = 0; i < scene.items.size(); ++i) {
     const SceneItem& it = scene.items[i];
@@ -149,14 +223,20 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
     meshes_.submit(cache_[i], it.transform, styleOf(it));
   }
   meshes_.flush();
+  phase(&ViewPhases::opaque);
+  backdrop_.draw(glm::vec3(0.30f, 0.33f, 0.38f), glm::vec3(0.13f, 0.14f, 0.16f), true);
+  phase(&ViewPhases::backdrop);
 
   if (s.view.grid) {
     render::GridOptions g;
     g.height = scene.floorZ() - 0.05f;
     glm::vec3 lo, hi;
-    if (scene.bounds(lo, hi)) g.fadeRadius = std::max(300.0f, 2.5f * glm::length(hi - lo));
+    // Faded out at 1.5 diagonals: the floor near the device, not to the horizon (each grid pixel is
+    // shaded in software GL).
+    if (scene.bounds(lo, hi)) g.fadeRadius = std::max(250.0f, 1.5f * glm::length(hi - lo));
     grid_.draw(cam, g);
   }
+  phase(&ViewPhases::grid);
 
   // Outlines, paths.
   lines_.clear();
@@ -174,9 +254,11 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
     lines_.addSegments(render::boxEdges(glm::min(it.a, it.b) + off, glm::max(it.a, it.b) + off), col, width);
   }
   // What a shown sweep runs into, when it is a mount (a polytope): its edges, bright.
-  for (const auto& it : scene.items)
+  for (size_t i = 0; i < scene.items.size(); ++i) {
+    const SceneItem& it = scene.items[i];
     if (it.visible && it.highlight == Highlight::Blocking && it.shape == ItemShape::Polytope)
-      lines_.addSegments(featureEdges(it), glm::vec4(1.0f, 0.90f, 0.84f, 1.0f), 2.6f);
+      lines_.addSegments(edgesOf(i), glm::vec4(1.0f, 0.90f, 0.84f, 1.0f), 2.6f);
+  }
   if (s.view.paths && !s.anim.active) {
     for (const auto& p : scene.paths) {
       glm::vec4 col = p.color;
@@ -185,6 +267,7 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
     }
   }
   if (!lines_.empty()) lineRenderer_.draw(lines_, cam);
+  phase(&ViewPhases::lines);
 
   // Glass enclosure, and the insertion-direction sphere around the selected part.
   glm::vec3 sphereCentre(0.0f);
@@ -208,19 +291,22 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
     meshes_.submit(sphere_, model, st);
   }
   meshes_.flush();
+  phase(&ViewPhases::glass);
 
   // Enclosure feature edges (not the triangulation), so the hull reads where the glass is faint.
   overlay_.clear();
-  for (const auto& it : scene.items) {
+  for (size_t i = 0; i < scene.items.size(); ++i) {
+    const SceneItem& it = scene.items[i];
     if (it.role != ItemRole::Enclosure || !it.visible) continue;
-    overlay_.addSegments(featureEdges(it), glm::vec4(0.80f, 0.88f, 0.98f, 0.55f), 1.4f);
+    overlay_.addSegments(edgesOf(i), glm::vec4(0.80f, 0.88f, 0.98f, 0.55f), 1.4f);
   }
   // Colliding sweeps: darker edges on the translucent red solid, so its shape reads.
   const glm::vec4 sweepEdge(0.50f, 0.03f, 0.03f, 0.95f);
-  for (const auto& it : scene.items) {
+  for (size_t i = 0; i < scene.items.size(); ++i) {
+    const SceneItem& it = scene.items[i];
     if (it.role != ItemRole::Sweep || !it.visible) continue;
     if (it.shape == ItemShape::Polytope)
-      overlay_.addSegments(featureEdges(it), sweepEdge, 1.8f);
+      overlay_.addSegments(edgesOf(i), sweepEdge, 1.8f);
     else if (it.shape == ItemShape::Capsule)
       overlay_.add(it.a, it.b, sweepEdge, 1.8f);
     else if (it.shape == ItemShape::Box)
@@ -271,10 +357,17 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
     lineRenderer_.draw(overlay_, cam, ls);
   }
 
+  phase(&ViewPhases::overlay);
   glDisable(GL_DEPTH_TEST);
-  const int x = int(std::lround(ws.x * scale));
-  const int y = fbHeight - int(std::lround((ws.y + ws.h) * scale));
-  target_.blitToWindow(x, y);
+  if (direct) {
+    glDisable(GL_SCISSOR_TEST);
+  } else {
+    still_.blitToWindow(x, y);
+  }
+  phase(&ViewPhases::blit);
+  drawn_ = key;
+  haveDrawn_ = true;
+  stillValid_ = !direct;
   return render::glStatus("workspace view");
 }
 

@@ -57,3 +57,25 @@ TEST_CASE("automatic mode: the worker improves the design while the UI polls, th
   CHECK(s.analysis.valid);
   CHECK(s.history.canUndo());
 }
+
+TEST_CASE("the final automatic-design message says how long it took, also for a run under a second") {
+  auto s = test::openState(test::assetPath("devices/example-n8.device.json"));
+  s->runner.options.threads = 1;
+  // Start from the example's valid design: the optimizer converges at once.
+  apply(*s, defaultServices(), Action::Automatic);
+  const auto t0 = std::chrono::steady_clock::now();
+  while (s->runner.active() && std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120)) {
+    pollAutomatic(*s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  REQUIRE(s->automatic == AutoState::Idle);
+  INFO(s->status);
+  // "Automatic design found a valid design in 0.42 s" (or the notice "... (after 0.42 s)").
+  const auto in = s->status.find(" in ");
+  const auto after = s->status.find("(after ");
+  REQUIRE((in != std::string::npos || after != std::string::npos));
+  CHECK(s->status.back() == (after != std::string::npos ? ')' : 's'));
+  const std::string number = s->status.substr(in != std::string::npos ? in + 4 : after + 7);
+  CHECK(std::atof(number.c_str()) >= 0.0);
+  CHECK(number.find(" s") != std::string::npos);
+}

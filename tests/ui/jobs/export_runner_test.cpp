@@ -37,7 +37,7 @@ TEST_CASE("Export STL runs on a worker, writes the files and shows them; an edit
   const std::string dir = test::uiTempDir("export");
   apply(*s, defaultServices(), Action::ExportStl);
   REQUIRE(s->prompt.purpose == Action::ExportStl);
-  s->prompt.path = dir + "/out";
+  s->prompt.browser.name = dir + "/out"; // a typed path
   submitPrompt(*s, defaultServices());
   CHECK_FALSE(s->prompt.isOpen());
   CHECK(s->exporter.active());

@@ -187,7 +187,7 @@ TEST_CASE("an unsaved project is autosaved to the state directory and offered at
     // Saving it somewhere makes the untitled autosave obsolete.
     const std::string project = dir + "/kept.design.json";
     apply(s, defaultServices(), Action::FileSave); // never saved: asks where
-    s.prompt.path = project;
+    s.prompt.browser.name = project;               // a typed path
     submitPrompt(s, defaultServices());
     CHECK(s.document->path == project);
     CHECK_FALSE(s.document->dirty);

@@ -72,3 +72,73 @@ TEST_CASE("save writes the device and design pair atomically; the check agrees")
   }
   std::filesystem::remove_all(dir);
 }
+
+// ---- Issue 16, item 4: names without extensions, files that do not belong together -------------
+
+TEST_CASE("Save As 'robot' writes robot.design.json and robot.device.json, which open together") {
+  const std::string dir = test::uiTempDir("robot");
+  auto s = test::openExample();
+  const DocumentServices sv = defaultServices();
+  s->recent = RecentFiles{};
+  setPosition(*s, 2, s->document->state.components[2].position + Vec3(0, 1.5, 0));
+  apply(*s, sv, Action::FileSaveAs);
+  REQUIRE(s->prompt.purpose == Action::FileSaveAs);
+  browseTo(s->prompt.browser, dir);
+  s->prompt.browser.name = "robot"; // typed without an extension
+  submitPrompt(*s, sv);
+  CHECK_FALSE(s->prompt.isOpen());
+  CHECK(test::exists(dir + "/robot.design.json"));
+  CHECK(test::exists(dir + "/robot.device.json"));
+  CHECK_FALSE(test::exists(dir + "/robot")); // never a file without its extension
+  CHECK(s->document->path == dir + "/robot.design.json");
+  CHECK(s->document->name == "robot");
+  CHECK_FALSE(s->document->dirty);
+  // Opening either file gives the saved layout, valid, nothing piled in the middle.
+  for (const std::string& p : {dir + "/robot.device.json", dir + "/robot.design.json"}) {
+    auto doc = openDocument(p);
+    REQUIRE(doc);
+    CHECK(doc->openNotice.empty());
+    for (size_t c = 0; c < doc->state.components.size(); ++c)
+      CHECK(doc->state.components[c].position.isApprox(s->document->state.components[c].position, 1e-9));
+    CHECK(analyze(*doc).valid == s->analysis.valid);
+  }
+  // The other spellings land on the same pair.
+  CHECK(normalizeDesignPath("robot") == "robot.design.json");
+  CHECK(normalizeDesignPath("robot.json") == "robot.design.json");
+  CHECK(normalizeDesignPath("robot.device.json") == "robot.design.json");
+  CHECK(normalizeDesignPath("robot.design.json") == "robot.design.json");
+  // saveDocument itself never writes an extensionless file either.
+  REQUIRE(saveDocument(*s->document, dir + "/other"));
+  CHECK(test::exists(dir + "/other.design.json"));
+  CHECK_FALSE(test::exists(dir + "/other"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("a design next to a device that is not its own is never paired with it") {
+  const std::string dir = test::uiTempDir("pairs");
+  auto example = test::openExample();
+  REQUIRE(saveDocument(*example->document, dir + "/a.design.json"));
+  // b.device.json: crusher; b.design.json: the example's design (another device, other parts).
+  auto crusher = openDocument(test::assetPath("devices/crusher.json"));
+  REQUIRE(crusher);
+  {
+    std::ifstream in(test::assetPath("devices/crusher.json"));
+    std::ofstream(dir + "/b.device.json") << in.rdbuf();
+    std::ifstream d(dir + "/a.design.json");
+    std::ofstream(dir + "/b.design.json") << d.rdbuf();
+  }
+  auto dev = openDocument(dir + "/b.device.json"); // the device opens alone, and says why
+  REQUIRE(dev);
+  CHECK(dev->path.empty());
+  CHECK(dev->openNotice.find("b.design.json") != std::string::npos);
+  CHECK(dev->componentCount() == crusher->componentCount());
+  auto des = openDocument(dir + "/b.design.json"); // the design names its device: an error
+  REQUIRE_FALSE(des);
+  CHECK(des.status().kind() == ErrorKind::BadInput);
+  // A design of the same device but missing parts does not belong either.
+  Design partial = example->analysis.design;
+  partial.placements.pop_back();
+  CHECK_FALSE(designBelongsTo(partial, *example->document->device, "x.design.json"));
+  CHECK(designBelongsTo(example->analysis.design, *example->document->device, "x.design.json"));
+  std::filesystem::remove_all(dir);
+}

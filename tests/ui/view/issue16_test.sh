@@ -1,0 +1,174 @@
+#!/usr/bin/env bash
+# Issue 16 through the real window (Xvfb + Mesa software GL, xdotool), replaying a new user's
+# steps and asserting on what the app reports (MW_GUI_TRACE: positions, files, state):
+#   1  typing "bat" in the parts filter starts nothing (the A is text, not Automatic)
+#   2  12 BackSpace presses of 120 ms each all reach the filter
+#   3  a battery dropped on the free floor at the back lands there, in the isometric view
+#   4  Save As "robot" writes robot.design.json + robot.device.json, which open together
+#   5  E and W switch the selected part's widget at once
+#  11  idle, the window draws no frames (and uses next to no CPU)
+#  13  1 / Ctrl+1 / 3 / Ctrl+3 / 7 / Ctrl+7 views, 5 orthographic
+#  14  M, two clicks: the distance
+#  16  Ctrl+A, Ctrl+C, Ctrl+V, Ctrl+Z, Ctrl+D, Delete
+#  10  `mountwise --no-recover` starts the app
+# Exit 77 (ctest: skipped) without xvfb-run or xdotool.
+set -euo pipefail
+: "${MOUNTWISE:?path to the mountwise binary}"
+for tool in xvfb-run xdotool python3; do
+  if ! command -v "$tool" >/dev/null 2>&1; then echo "SKIP: $tool is not installed"; exit 77; fi
+done
+HERE="$(cd "$(dirname "$0")" && pwd)"
+OUT="${MW_GUI_OUT:-$(mktemp -d)}/issue16"
+if [ -z "${MW_E2E_INNER:-}" ]; then
+  rm -rf "$OUT"; mkdir -p "$OUT"
+  export MW_E2E_INNER=1 LIBGL_ALWAYS_SOFTWARE=1 MW_GUI_OUT="${MW_GUI_OUT:-$(dirname "$OUT")}"
+  exec xvfb-run -a -s "-screen 0 1920x1080x24" bash "$0"
+fi
+TRACE="$OUT/trace.txt"
+export XDG_STATE_HOME="$OUT/state" # no autosave or recent file of an earlier run
+# shellcheck source=e2e_lib.sh
+. "$HERE/e2e_lib.sh"
+trap stop_app EXIT
+passed=0
+ok() { echo "ok   $*"; passed=$((passed + 1)); }
+parts() { grep '^part ' "$TRACE" | awk '{ print $2, $3, $4, $5, $6 }'; }
+
+# ---- 1, 2: the parts filter (the example has parts, so A would start Automatic) --------------
+start_app --size 1600x1000 --no-recover
+waitfor "the filter field" 20 grep -q '^filterpos' "$TRACE"
+read -r FX FY <<<"$(field filterpos)"
+BEFORE=$(parts)
+xdotool mousemove "$FX" "$FY"; sleep 0.3; xdotool click 1
+xdotool type --delay 40 "bat"
+waitfor "the filter text" 20 has filter bat
+sleep 1; poke
+has auto idle || fail "typing 'bat' in the filter started Automatic ($(field auto))"
+[ "$(parts)" = "$BEFORE" ] || fail "typing in the filter moved parts"
+[ "$(field undo)" = 0 ] || fail "typing in the filter made an edit (undo $(field undo))"
+ok "1: typing 'bat' in the filter: filter 'bat', Automatic idle, no part moved"
+xdotool type --delay 40 "teryholde"
+waitfor "12 characters" 20 has filter batteryholde
+for _ in $(seq 12); do xdotool keydown BackSpace; sleep 0.12; xdotool keyup BackSpace; sleep 0.05; done
+waitfor "an empty filter" 30 bash -c "awk '\$1 == \"filter\" && NF == 1 { f = 1 } END { exit !f }' '$TRACE'"
+ok "2: 12 BackSpace presses of 120 ms: all 12 registered (filter empty)"
+xdotool key Escape; sleep 0.5
+
+# ---- 11: idle, nothing is drawn -------------------------------------------------------------
+xdotool mousemove 800 500; sleep 2
+F0=$(frame_no); T0=$(awk '{ print $14 + $15 }' "/proc/$APP/stat")
+sleep 5
+F1=$(frame_no); T1=$(awk '{ print $14 + $15 }' "/proc/$APP/stat")
+CPU=$(python3 -c "print('%.1f' % (100.0 * ($T1 - $T0) / $(getconf CLK_TCK) / 5.0))")
+[ $((F1 - F0)) -le 1 ] || fail "idle for 5 s the window drew $((F1 - F0)) frames"
+ok "11: idle 5 s: $((F1 - F0)) frames drawn, ${CPU}% CPU"
+
+# ---- 5: the tool keys change the selected part's widget -------------------------------------
+read -r _ PX PY <<<"$(grep '^partpx 3 ' "$TRACE" | head -1)"
+xdotool mousemove "$PX" "$PY"; sleep 0.3; xdotool click 1
+waitfor "a selection" 20 bash -c "grep -q '^selected 3 ' '$TRACE'"
+waitfor "the move arrows" 10 has gizmo "1 0"
+xdotool key e
+waitfor "the rotate rings" 10 has gizmo "1 1"
+xdotool key w
+waitfor "the move arrows again" 10 has gizmo "1 0"
+ok "5: E and W switch the selected part's widget (rings, arrows)"
+
+# ---- 16: the Edit menu's keys ------------------------------------------------------------------
+xdotool key ctrl+a
+waitfor "everything selected" 10 has selection 8
+xdotool key ctrl+c
+waitfor "8 copied" 10 has clipboard 8
+xdotool key ctrl+v
+waitfor "8 pasted" 30 has components 16
+xdotool key ctrl+z
+waitfor "the paste undone" 30 has components 8
+xdotool mousemove "$PX" "$PY"; sleep 0.3; xdotool click 1
+waitfor "one selected" 10 has selection 1
+xdotool key ctrl+d
+waitfor "a duplicate" 30 has components 9
+xdotool key Delete
+waitfor "the duplicate deleted" 30 has components 8
+ok "16: Ctrl+A 8 selected, Ctrl+C, Ctrl+V 16 parts, Ctrl+Z 8, Ctrl+D 9, Delete 8"
+
+# ---- 13: the views --------------------------------------------------------------------------
+view() { # KEY FORWARD
+  xdotool key "$1"
+  waitfor "view $1" 10 bash -c "awk -v w='$2' '\$1 == \"camera\" { split(w, f, \" \"); if ((\$3 - f[1])^2 + (\$4 - f[2])^2 + (\$5 - f[3])^2 < 0.01) ok = 1 } END { exit !ok }' '$TRACE'"
+}
+view 1 "0 1 0"; view ctrl+1 "0 -1 0"; view 3 "-1 0 0"; view ctrl+3 "1 0 0"; view 7 "0 0 -1"; view ctrl+7 "0 0 1"
+xdotool key 5
+waitfor "orthographic" 10 bash -c "grep -q '^camera 1 ' '$TRACE'"
+xdotool key 5
+waitfor "perspective" 10 bash -c "grep -q '^camera 0 ' '$TRACE'"
+ok "13: front, back, right, left, top, bottom views; 5 toggles orthographic"
+
+# ---- 14: measure between two parts ---------------------------------------------------------
+xdotool key 0; sleep 1; poke
+read -r _ AX AY <<<"$(grep '^partpx 1 ' "$TRACE" | head -1)"
+read -r _ BX BY <<<"$(grep '^partpx 6 ' "$TRACE" | head -1)"
+xdotool key m
+waitfor "the measure tool" 10 has tool 3
+xdotool mousemove "$AX" "$AY"; sleep 0.3; xdotool click 1; sleep 0.8
+xdotool mousemove "$BX" "$BY"; sleep 0.3; xdotool click 1
+waitfor "a measurement" 20 bash -c "awk '\$1 == \"measure\" && \$2 == 2 && \$3 > 1 { f = 1 } END { exit !f }' '$TRACE'"
+D=$(awk '$1 == "measure" { print $3; exit }' "$TRACE")
+grep -q "^status Distance: " "$TRACE" || fail "no distance in the status line"
+ok "14: M and two clicks: ${D} mm between part01 and part06"
+xdotool key q; sleep 0.5
+stop_app
+
+# ---- 3: drop on the free floor at the back -------------------------------------------------
+start_app --empty --size 1600x1000 --no-recover
+read -r BX BY <<<"$(row box)"
+drag "$BX" "$BY" 800 470
+waitfor "the box" 30 has enclosure 1
+poke
+# A part at the front first (y -25), then the battery onto the free floor at the back (y +25).
+read -r HX HY <<<"$(row holder_4xaa)"
+read -r DX DY <<<"$(floor_px 0 -25)"
+drag "$HX" "$HY" "$DX" "$DY"
+waitfor "the first part" 30 has components 1
+poke
+read -r AX2 AY2 <<<"$(row holder_2xaa)"
+read -r DX DY <<<"$(floor_px 0 25)"
+drag "$AX2" "$AY2" "$DX" "$DY"
+waitfor "the battery" 30 has components 2
+waitfor "its check" 30 has pending 0
+poke
+read -r _ _ X2 Y2 _ RED <<<"$(grep '^part 1 ' "$TRACE")"
+python3 -c "import sys; sys.exit(0 if $Y2 > 5 else 1)" || fail "the battery dropped at the back (y 25) landed at y $Y2"
+[ "$RED" = 0 ] || fail "the battery dropped on free floor is in conflict"
+ok "3: dropped at the back floor (0, 25): landed at ($X2, $Y2), not red"
+
+# ---- 4: Save As 'robot' ---------------------------------------------------------------------
+xdotool key ctrl+shift+s
+waitfor "the save dialog" 20 has prompt 1
+xdotool keydown ctrl keydown a; sleep 0.6; xdotool keyup a keyup ctrl; sleep 0.3
+xdotool type --delay 30 "$OUT/robot"; sleep 0.3
+xdotool key Return
+waitfor "the saved project" 30 test -s "$OUT/robot.design.json"
+waitfor "a clean document" 20 has dirty 0
+[ -s "$OUT/robot.device.json" ] || fail "no robot.device.json next to robot.design.json"
+[ ! -e "$OUT/robot" ] || fail "Save As 'robot' wrote a file named 'robot'"
+"$MOUNTWISE" check "$OUT/robot.device.json" "$OUT/robot.design.json" >/dev/null || [ $? = 1 ] || fail "check cannot read the pair"
+SAVED=$(parts)
+# Open robot.device.json again (Ctrl+O): the same two parts where they were.
+xdotool key ctrl+o
+waitfor "the open dialog" 20 has prompt 1
+xdotool keydown ctrl keydown a; sleep 0.6; xdotool keyup a keyup ctrl; sleep 0.3
+xdotool type --delay 30 "$OUT/robot.device.json"; sleep 0.3
+xdotool key Return
+waitfor "the reopened project" 30 bash -c "grep -q '^status Opened $OUT/robot.device.json' '$TRACE'"
+poke
+[ "$(parts)" = "$SAVED" ] || fail "robot.device.json reopened with other positions: $(parts) vs $SAVED"
+ok "4: Save As 'robot' wrote robot.design.json + robot.device.json; reopened with the same layout"
+stop_app
+
+# ---- 10: `mountwise --no-recover` is the app, not an unknown command --------------------------
+"$MOUNTWISE" --no-recover --screenshot "$OUT/norecover.png" --frames 2 --size 800x600 >"$OUT/norecover.log" 2>&1 ||
+  fail "mountwise --no-recover: $(cat "$OUT/norecover.log")"
+[ -s "$OUT/norecover.png" ] || fail "mountwise --no-recover wrote no screenshot"
+ok "10: mountwise --no-recover starts the app"
+
+trap - EXIT
+echo "$passed passed, 0 failed"
