@@ -28,30 +28,34 @@ uniform float uMajor;
 uniform vec4 uMinorColor, uMajorColor, uXColor, uYColor;
 out vec4 fragColor;
 // Coverage of the lines of spacing s at p, about `width` pixels wide, and how dense they are.
-float lines(vec2 p, float s, float width, out float density) {
+// `fw`: fwidth(p), computed once for every line set (derivatives are the costly part under
+// software GL).
+float lines(vec2 p, vec2 fw, float s, float width, out float density) {
   vec2 coord = p / s;
-  vec2 deriv = max(fwidth(coord), vec2(1e-6));
+  vec2 deriv = max(fw / s, vec2(1e-6));
   vec2 dist = abs(fract(coord - 0.5) - 0.5) / deriv; // pixels to the nearest line
   density = max(deriv.x, deriv.y);
   return 1.0 - clamp(min(dist.x, dist.y) - 0.5 * width + 0.5, 0.0, 1.0);
 }
-float axis(float v, float width) {
-  return 1.0 - clamp(abs(v) / max(fwidth(v), 1e-6) - 0.5 * width + 0.5, 0.0, 1.0);
+float axis(float v, float fw, float width) {
+  return 1.0 - clamp(abs(v) / max(fw, 1e-6) - 0.5 * width + 0.5, 0.0, 1.0);
 }
 void main() {
   vec2 p = vWorld.xy;
+  vec2 fw = fwidth(p); // before any discard: derivatives need the whole pixel quad
+  float fade = 1.0 - smoothstep(0.45 * uRadius, uRadius, length(p - uCentre.xy));
+  if (fade <= 0.0) discard;
   float dMinor, dMajor;
-  float minor = lines(p, uSpacing, 1.0, dMinor);
-  float major = lines(p, uSpacing * uMajor, 1.3, dMajor);
+  float minor = lines(p, fw, uSpacing, 1.0, dMinor);
+  float major = lines(p, fw, uSpacing * uMajor, 1.3, dMajor);
   minor *= 1.0 - smoothstep(0.12, 0.35, dMinor); // fewer than ~3 px apart: fade before moire
   major *= 1.0 - smoothstep(0.12, 0.35, dMajor);
   vec4 c = vec4(uMinorColor.rgb, uMinorColor.a * minor);
   c = mix(c, vec4(uMajorColor.rgb, uMajorColor.a), major);
-  float ax = axis(p.y, 1.8); // the x axis is the line y = 0
-  float ay = axis(p.x, 1.8);
+  float ax = axis(p.y, fw.y, 1.8); // the x axis is the line y = 0
+  float ay = axis(p.x, fw.x, 1.8);
   c = mix(c, uXColor, ax * uXColor.a);
   c = mix(c, uYColor, ay * uYColor.a);
-  float fade = 1.0 - smoothstep(0.45 * uRadius, uRadius, length(p - uCentre.xy));
   fragColor = vec4(c.rgb, c.a * fade);
   if (fragColor.a < 0.004) discard;
 }

@@ -8,6 +8,10 @@
 namespace mw::render {
 namespace {
 
+// Lighting per vertex (Gouraud): the parts are boxes, capsules and hulls with flat or smooth
+// normals, where per-pixel lighting looks the same, and software GL (llvmpipe) then shades each
+// pixel with one interpolated colour instead of two normalizations, the light terms and two
+// transcendental calls (issue 16, item 12).
 const char* kVertex = R"(#version 330 core
 layout(location = 0) in vec3 aPosition;
 layout(location = 1) in vec3 aNormal;
@@ -15,47 +19,42 @@ layout(location = 2) in vec4 aColor;
 uniform mat4 uModel;
 uniform mat4 uNormalMatrix;
 uniform mat4 uViewProj;
-out vec3 vWorld;
-out vec3 vNormal;
-out vec4 vColor;
-void main() {
-  vec4 world = uModel * vec4(aPosition, 1.0);
-  vWorld = world.xyz;
-  vNormal = mat3(uNormalMatrix) * aNormal;
-  vColor = aColor;
-  gl_Position = uViewProj * world;
-}
-)";
-
-const char* kFragment = R"(#version 330 core
-in vec3 vWorld;
-in vec3 vNormal;
-in vec4 vColor;
 uniform vec4 uColor;
 uniform int uVertexColors;
 uniform int uTransparent;
+uniform int uInside; // drawing the far (inner) side of a transparent hull: light its inside
 uniform vec4 uEmphasis;
 uniform vec3 uEye;
 uniform vec3 uKeyDir;
 uniform vec3 uFillDir;
 uniform float uAmbient, uGround, uKey, uFill, uSpecular, uShininess;
-out vec4 fragColor;
+out vec4 vShade;
 void main() {
-  vec4 base = uVertexColors != 0 ? vColor : uColor;
-  vec3 n = normalize(vNormal);
-  if (!gl_FrontFacing) n = -n; // inside of transparent hulls
-  vec3 v = normalize(uEye - vWorld);
+  vec4 world = uModel * vec4(aPosition, 1.0);
+  vec4 base = uVertexColors != 0 ? aColor : uColor;
+  vec3 n = normalize(mat3(uNormalMatrix) * aNormal);
+  if (uInside != 0) n = -n;
+  vec3 v = normalize(uEye - world.xyz);
   float hemi = mix(uGround, uAmbient, 0.5 + 0.5 * n.z);
   float key = max(dot(n, uKeyDir), 0.0);
   float fill = max(dot(n, uFillDir), 0.0);
-  float spec = pow(max(dot(n, normalize(uKeyDir + v)), 0.0), uShininess);
-  float rim = pow(1.0 - max(dot(n, v), 0.0), 2.0);
+  float h = max(dot(n, normalize(uKeyDir + v)), 0.0);
+  float spec = h / (uShininess - uShininess * h + h); // Schlick's approximation of h^s
+  float rim = 1.0 - max(dot(n, v), 0.0);
+  rim *= rim;
   vec3 rgb = base.rgb * (hemi + uKey * key + uFill * fill) + vec3(uSpecular * spec);
   rgb += uEmphasis.rgb * uEmphasis.a * (0.25 + 0.9 * rim);
   float alpha = base.a;
   if (uTransparent != 0) alpha = mix(base.a, min(1.0, 2.2 * base.a), rim); // glass: edges denser
-  fragColor = vec4(rgb, alpha);
+  vShade = vec4(rgb, alpha);
+  gl_Position = uViewProj * world;
 }
+)";
+
+const char* kFragment = R"(#version 330 core
+in vec4 vShade;
+out vec4 fragColor;
+void main() { fragColor = vShade; }
 )";
 
 } // namespace
@@ -120,6 +119,9 @@ void MeshRenderer::flush() {
   glDisable(GL_BLEND);
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
+  program_.set("uInside", 0);
+  // Near to far: the depth test then rejects hidden pixels before they are shaded.
+  std::sort(opaque_.begin(), opaque_.end(), [](const Draw& a, const Draw& b) { return a.depth < b.depth; });
   for (const Draw& d : opaque_) drawOne(d);
 
   if (!transparent_.empty()) {
@@ -129,9 +131,11 @@ void MeshRenderer::flush() {
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE, GL_ONE_MINUS_SRC_ALPHA);
     glDepthMask(GL_FALSE);
     for (const Draw& d : transparent_) {
-      glCullFace(GL_FRONT); // far side first
+      glCullFace(GL_FRONT); // far side first, lit from the inside
+      program_.set("uInside", 1);
       drawOne(d);
       glCullFace(GL_BACK);
+      program_.set("uInside", 0);
       drawOne(d);
     }
     glDepthMask(GL_TRUE);
