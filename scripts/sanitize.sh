@@ -11,11 +11,11 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
     -DMW_BUILD_BENCH=OFF >/dev/null
   cmake --build build-asan
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 ctest --test-dir build-asan --output-on-failure -E '^ui_(screenshots|end_to_end)$'
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 ctest --test-dir build-asan --output-on-failure -E '^ui_(screenshots|end_to_end|issue16)$'
   # The real window under Xvfb: Mesa's GL driver, unloaded at exit, leaves 112 bytes in 2
   # allocations that LeakSanitizer cannot attribute to any frame; every other ASan and UBSan check
   # stays on. The UI logic itself is leak checked above (ui_logic).
-  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ctest --test-dir build-asan --output-on-failure -R '^ui_(screenshots|end_to_end)$'
+  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 ctest --test-dir build-asan --output-on-failure -R '^ui_(screenshots|end_to_end|issue16)$'
 fi
 if [ "$what" = tsan ] || [ "$what" = all ]; then
   cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMW_SANITIZE=thread \
