@@ -195,6 +195,7 @@ void writeTrace(const std::string& path, const AppState& st, const PanelContext&
       st.anim.time, st.document && st.document->dirty ? 1 : 0, st.prompt.isOpen() ? 1 : 0);
   t += buf;
   t += "status " + st.status + "\n";
+  t += std::string("confirm ") + (st.confirmDiscard != Action::Count ? "1" : "0") + "\n"; // unsaved prompt
   std::snprintf(buf, sizeof buf,
                 "export %d\npreview %d\nimap %d %d\nloose %zu\ntools %zu\nrecovery %d\nbusy %d\n",
                 st.exporter.active() ? 1 : 0, st.preview.active ? 1 : 0, st.insertion.open ? 1 : 0,

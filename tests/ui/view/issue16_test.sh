@@ -10,7 +10,10 @@
 #  13  1 / Ctrl+1 / 3 / Ctrl+3 / 7 / Ctrl+7 views, 5 orthographic
 #  14  M, two clicks: the distance
 #  16  Ctrl+A, Ctrl+C, Ctrl+V, Ctrl+Z, Ctrl+D, Delete
+#   9  the Open dialog is a file browser; the unsaved-changes prompt comes up, Escape cancels it
 #  10  `mountwise --no-recover` starts the app
+# Screenshots of the measurement, the file browser and the unsaved prompt go to $OUT (the user
+# guide's pictures are taken from them).
 # Exit 77 (ctest: skipped) without xvfb-run or xdotool.
 set -euo pipefail
 : "${MOUNTWISE:?path to the mountwise binary}"
@@ -31,6 +34,9 @@ export XDG_STATE_HOME="$OUT/state" # no autosave or recent file of an earlier ru
 trap stop_app EXIT
 passed=0
 ok() { echo "ok   $*"; passed=$((passed + 1)); }
+shot() { import -window "${WID:-root}" "$OUT/$1.png" 2>/dev/null || echo "note: no screenshot $1 (ImageMagick import)"; }
+# A part's pixel, whole (xdotool ignores a mousemove with decimals).
+partpx() { awk -v c="$1" '$1 == "partpx" && $2 == c { printf "%.0f %.0f\n", $3, $4; exit }' "$TRACE"; }
 parts() { grep '^part ' "$TRACE" | awk '{ print $2, $3, $4, $5, $6 }'; }
 
 # ---- 1, 2: the parts filter (the example has parts, so A would start Automatic) --------------
@@ -63,7 +69,7 @@ CPU=$(python3 -c "print('%.1f' % (100.0 * ($T1 - $T0) / $(getconf CLK_TCK) / 5.0
 ok "11: idle 5 s: $((F1 - F0)) frames drawn, ${CPU}% CPU"
 
 # ---- 5: the tool keys change the selected part's widget -------------------------------------
-read -r _ PX PY <<<"$(grep '^partpx 3 ' "$TRACE" | head -1)"
+read -r PX PY <<<"$(partpx 3)"
 xdotool mousemove "$PX" "$PY"; sleep 0.3; xdotool click 1
 waitfor "a selection" 20 bash -c "grep -q '^selected 3 ' '$TRACE'"
 waitfor "the move arrows" 10 has gizmo "1 0"
@@ -104,8 +110,8 @@ ok "13: front, back, right, left, top, bottom views; 5 toggles orthographic"
 
 # ---- 14: measure between two parts ---------------------------------------------------------
 xdotool key 0; sleep 1; poke
-read -r _ AX AY <<<"$(grep '^partpx 1 ' "$TRACE" | head -1)"
-read -r _ BX BY <<<"$(grep '^partpx 6 ' "$TRACE" | head -1)"
+read -r AX AY <<<"$(partpx 1)"
+read -r BX BY <<<"$(partpx 6)"
 xdotool key m
 waitfor "the measure tool" 10 has tool 3
 xdotool mousemove "$AX" "$AY"; sleep 0.3; xdotool click 1; sleep 0.8
@@ -113,29 +119,37 @@ xdotool mousemove "$BX" "$BY"; sleep 0.3; xdotool click 1
 waitfor "a measurement" 20 bash -c "awk '\$1 == \"measure\" && \$2 == 2 && \$3 > 1 { f = 1 } END { exit !f }' '$TRACE'"
 D=$(awk '$1 == "measure" { print $3; exit }' "$TRACE")
 grep -q "^status Distance: " "$TRACE" || fail "no distance in the status line"
+sleep 0.5; poke; shot measure
 ok "14: M and two clicks: ${D} mm between part01 and part06"
 xdotool key q; sleep 0.5
 stop_app
 
 # ---- 3: drop on the free floor at the back -------------------------------------------------
 start_app --empty --size 1600x1000 --no-recover
+waitfor "the palette" 20 bash -c "grep -q '^row box ' '$TRACE'"
 read -r BX BY <<<"$(row box)"
 drag "$BX" "$BY" 800 470
 waitfor "the box" 30 has enclosure 1
 poke
 # A part at the front first (y -25), then the battery onto the free floor at the back (y +25).
-read -r HX HY <<<"$(row holder_4xaa)"
+read -r HX HY <<<"$(row arduino_nano)"
+[ -n "$HX" ] || fail "no arduino_nano row in the palette"
 read -r DX DY <<<"$(floor_px 0 -25)"
 drag "$HX" "$HY" "$DX" "$DY"
 waitfor "the first part" 30 has components 1
 poke
+# The holders are below the fold of the palette: filter it first, as a user would.
+read -r FX FY <<<"$(field filterpos)"
+xdotool mousemove "$FX" "$FY"; sleep 0.3; xdotool click 1; sleep 0.3
+xdotool type --delay 40 "battery holder"
+waitfor "the holder in the palette" 20 bash -c "grep -q '^row holder_2xaa ' '$TRACE'"
 read -r AX2 AY2 <<<"$(row holder_2xaa)"
 read -r DX DY <<<"$(floor_px 0 25)"
 drag "$AX2" "$AY2" "$DX" "$DY"
 waitfor "the battery" 30 has components 2
 waitfor "its check" 30 has pending 0
 poke
-read -r _ _ X2 Y2 _ RED <<<"$(grep '^part 1 ' "$TRACE")"
+read -r _ _ _ X2 Y2 _ RED <<<"$(grep '^part 1 ' "$TRACE")"
 python3 -c "import sys; sys.exit(0 if $Y2 > 5 else 1)" || fail "the battery dropped at the back (y 25) landed at y $Y2"
 [ "$RED" = 0 ] || fail "the battery dropped on free floor is in conflict"
 ok "3: dropped at the back floor (0, 25): landed at ($X2, $Y2), not red"
@@ -156,12 +170,26 @@ SAVED=$(parts)
 xdotool key ctrl+o
 waitfor "the open dialog" 20 has prompt 1
 xdotool keydown ctrl keydown a; sleep 0.6; xdotool keyup a keyup ctrl; sleep 0.3
-xdotool type --delay 30 "$OUT/robot.device.json"; sleep 0.3
+xdotool type --delay 30 "$OUT/robot.device.json"; sleep 0.5; poke
+grep -q "^promptfolder $OUT\$" "$TRACE" || fail "the Open dialog does not start in the project's folder ($(field promptfolder))"
+shot file-browser
 xdotool key Return
 waitfor "the reopened project" 30 bash -c "grep -q '^status Opened $OUT/robot.device.json' '$TRACE'"
 poke
 [ "$(parts)" = "$SAVED" ] || fail "robot.device.json reopened with other positions: $(parts) vs $SAVED"
 ok "4: Save As 'robot' wrote robot.design.json + robot.device.json; reopened with the same layout"
+
+# ---- 9: the unsaved-changes prompt ------------------------------------------------------------
+xdotool key ctrl+a; sleep 0.3; xdotool key Delete
+waitfor "an edit" 20 has dirty 1
+xdotool key ctrl+n
+waitfor "the unsaved-changes prompt" 20 has confirm 1
+sleep 0.5; poke; shot unsaved-changes
+xdotool key Escape
+waitfor "the prompt cancelled" 20 has confirm 0
+has dirty 1 || fail "Cancel in the unsaved prompt lost the edit"
+has enclosure 1 || fail "Cancel in the unsaved prompt closed the design"
+ok "9: Open starts in the project's folder; Ctrl+N on unsaved changes asks (Save/Discard/Cancel), Escape cancels"
 stop_app
 
 # ---- 10: `mountwise --no-recover` is the app, not an unknown command --------------------------
