@@ -1,7 +1,8 @@
 // `mountwise gui [DEVICE] [--screenshot PNG] [--frames N] [--size WxH] [--empty] [--select ID]
 //  [--move ID:X,Y,Z[;ID:X,Y,Z...]] [--animate FRACTION] [--auto] [--stall-seconds S]
 //  [--save-on-exit DESIGN] [--export-preview DIR] [--insertion-map] [--bench-frames N] [--threads K]
-//  [--no-recover] [--bench-phases] [--bench-still] [--samples N]`.
+//  [--no-recover] [--bench-phases] [--bench-still] [--samples N]
+//  [--edit-part PART.json|BOARD.kicad_pcb]`.
 #include "app/cli_args.h"
 
 #include <cstdio>
@@ -18,7 +19,7 @@ namespace mw::app {
 int cmdGui(int argc, char** argv, int first) {
   Args a(argc, argv, first,
          {"--screenshot", "--frames", "--size", "--select", "--move", "--animate", "--stall-seconds",
-          "--save-on-exit", "--export-preview", "--bench-frames", "--threads", "--samples"},
+          "--save-on-exit", "--export-preview", "--bench-frames", "--threads", "--samples", "--edit-part"},
          {"--empty", "--auto", "--insertion-map", "--no-recover", "--bench-phases", "--bench-still"});
   if (!a.error.empty()) return badInput(a.error);
   ui::GuiOptions opt;
@@ -59,6 +60,10 @@ int cmdGui(int argc, char** argv, int first) {
     if (opt.samples < 1 || opt.samples > 16) return badInput("--samples: expected 1 to 16 (MSAA samples)");
   }
   if (const auto* s = a.get("--save-on-exit")) opt.saveOnExit = *s;
+  if (const auto* s = a.get("--edit-part")) {
+    if (s->empty()) return badInput("--edit-part: expected a component file or a .kicad_pcb board");
+    opt.editPart = *s;
+  }
   if (const auto* s = a.get("--animate")) {
     double t = 0;
     if (!parseNumber(*s, t) || t < 0 || t > 1) return badInput("--animate: expected a fraction from 0 to 1");

@@ -27,6 +27,8 @@ add_library(mw_ui_logic STATIC
   state/editing.cpp
   state/file_browser.cpp
   state/issue_text.cpp
+  state/part_draft.cpp
+  state/part_editor.cpp
   state/snapping.cpp
   jobs/automatic.cpp
   jobs/design_analyses.cpp
@@ -39,7 +41,9 @@ add_library(mw_ui_logic STATIC
   scene/layout.cpp
   scene/measure.cpp
   scene/part_icon.cpp
+  scene/part_editor_input.cpp
   scene/part_library.cpp
+  scene/part_scene.cpp
   scene/scene.cpp
   scene/scene_builder.cpp
   scene/workspace_input.cpp
@@ -47,7 +51,6 @@ add_library(mw_ui_logic STATIC
 target_include_directories(mw_ui_logic PUBLIC ${MW_ROOT})
 # mw_render_math: the camera, rays and CPU meshes (render/math/, no GL).
 target_link_libraries(mw_ui_logic PUBLIC mw_core mw_render_math glm::glm)
-target_compile_definitions(mw_ui_logic PUBLIC MW_DEFAULT_ASSETS_DIR="${MW_ASSETS_DIR}")
 # The STL export (CGAL) when it is built: ui/jobs/export_runner.cpp runs mw::ExportJob. Without it the
 # GUI builds the same and File > Export STL says why it is unavailable.
 if(TARGET mw_export)
@@ -78,6 +81,7 @@ add_library(mw_ui STATIC
   view/imgui_layer.cpp
   view/inspector.cpp
   view/panels.cpp
+  view/part_editor_panel.cpp
   view/window.cpp
   view/workspace_view.cpp
 )

@@ -6,7 +6,7 @@
 // onto the walls) are fixed. A fastener whose tip lies in its component's mount binds the part
 // to it: head and tip move with the mount (bilateral), and a tightened screw also clamps the
 // rotation about its axis (option). A part is immobilized when every twist satisfying all
-// constraints gives it zero motion. The linear programs run on Clp (core/analysis/lp_solver.h):
+// constraints gives it zero motion. The linear programs run on Clp (core/base/lp_solver.h):
 //  1. the thesis's global test (eq. 3.19): maximize the total separation sum t_k, 0 <= t_k <= 1,
 //     B v >= t; zero, with [B; E] of full column rank (its rank test for motions tangent to every
 //     contact), means nothing moves at all;
@@ -26,6 +26,8 @@
 
 namespace mw {
 
+class CancelToken; // core/optim/cancel_token.h
+
 struct ContactSample {
   int a = -1, b = -1; // bodies: component index, or -1 for the fixed enclosure / mounts
   Vec3 point = Vec3::Zero();
@@ -37,11 +39,13 @@ struct ImmobilizationOptions {
   double contactTolerance = 0.1; // gap (mm) up to which two surfaces count as touching
   bool fastenersBind = true;     // false: judge the parts as if unscrewed (what would rattle)
   bool screwClampsRotation = true;
+  bool holdingsBind = true;   // a seated panel part and a part in a sound clip are fixed (component.h)
   double tipTolerance = 0.05; // a fastener tip this close to its mount counts as in it
   // A per-part program's optimum above this (LP units: twists are scaled to |v| <= 1) is a motion;
   // well above the solver's 1e-7 feasibility tolerance. The global separation test and the marking
   // of other parts moved by a solution use 100 times this.
   double motionEpsilon = 1e-5;
+  const CancelToken* cancel = nullptr; // checked between the linear programs; none: never cancelled
 };
 
 struct PartMobility {
@@ -50,6 +54,7 @@ struct PartMobility {
   bool canDrop = false; // ... with a downward (-z, gravity) translation
   int contacts = 0;     // contact samples on it
   int bindingFasteners = 0;
+  std::string heldBy;              // a holding that fixes it: "its panel nut in face 3", "its printed clip"
   Vec3 translation = Vec3::Zero(); // one free motion: velocity of the part's centre (mm per unit)
   Vec3 rotation = Vec3::Zero();    // and its angular velocity (rad per unit)
   std::string description;         // "free to translate along (0, 0, 1)", "held"
@@ -62,6 +67,7 @@ struct ImmobilizationReport {
   std::vector<PartMobility> parts; // by component (placed ones)
   std::vector<ContactSample> contacts;
   int variables = 0, constraints = 0, lpSolves = 0;
+  bool cancelled = false; // stopped by the token: `parts` is incomplete, do not use it
   double seconds = 0.0;
   bool immobilized() const;
   std::vector<int> movableParts() const;

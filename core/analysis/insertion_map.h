@@ -19,6 +19,8 @@
 
 namespace mw {
 
+class CancelToken; // core/optim/cancel_token.h
+
 enum class DirectionStatus : uint8_t {
   Free,  // collision-free straight insertion
   Wall,  // meets a solid wall
@@ -31,6 +33,7 @@ const char* directionStatusName(DirectionStatus s);
 struct DirectionVerdict {
   DirectionStatus status = DirectionStatus::Free;
   int blocker = -1; // the mount's owner or the part (-1: none)
+  int wall = -1;    // Wall: index into Enclosure::walls() (a keep-out wall K+ included); -1 otherwise
 };
 DirectionVerdict directionVerdict(const SweepHits& hits, const std::vector<char>& present);
 
@@ -39,12 +42,14 @@ struct DirectionCell {
   double alpha = 0.0, beta = 0.0; // radians
   DirectionStatus status = DirectionStatus::Free;
   int blocker = -1;
+  int wall = -1;     // Wall: index into Enclosure::walls(), so that a keep-out wall K+ can be named
   int clearance = 0; // grid steps to the nearest non-free cell (free cells; 0 otherwise)
 };
 
 struct InsertionMapOptions {
   double stepDeg = 2.0;
   InsertionWorldOptions world;
+  const CancelToken* cancel = nullptr; // checked between rows of directions; none: never cancelled
 };
 
 struct InsertionMap {
@@ -58,6 +63,7 @@ struct InsertionMap {
   std::vector<int> fastenerBlockers; // present parts on the fasteners' insertions
   bool fastenersFixedBlocked = false;
   double seconds = 0.0;
+  bool cancelled = false; // stopped by the token: the cells are incomplete, do not use them
 
   const DirectionCell& at(int row, int col) const { return cells[size_t(row * cols + col)]; }
   int freeCount() const;
@@ -75,7 +81,7 @@ InsertionMap insertionDirectionMap(const Device& device, const Design& layout, i
                                    const std::vector<int>& before, const InsertionMapOptions& opt = {});
 // Same on a world built once (the GUI keeps one per layout).
 InsertionMap insertionDirectionMap(const InsertionWorld& world, int component, const std::vector<int>& before,
-                                   double stepDeg = 2.0);
+                                   double stepDeg = 2.0, const CancelToken* cancel = nullptr);
 
 // The components inserted before `component` in the design's order.
 std::vector<int> partsBefore(const Design& design, int component);

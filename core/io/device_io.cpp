@@ -1,7 +1,9 @@
 #include "core/io/device_io.h"
 
+#include "core/geometry/signed_distance.h"
 #include "core/io/file_io.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -161,6 +163,25 @@ Status readAccess(const json::Value& v, const std::string& path, Access& out) {
   return Status::ok();
 }
 
+// The "balance" extension key (core/model/balance_goal.h).
+Result<BalanceGoal> parseBalance(const json::Value& v) {
+  if (!v.isObject()) return typeError("balance", "an object", v);
+  BalanceGoal g;
+  const json::Value* t;
+  MW_TRY(Field(v, "balance").need("target", t));
+  MW_TRY(readVec(*t, "balance.target", g.target));
+  if (const auto* a = v.find("axes")) {
+    MW_TRY(readVec(*a, "balance.axes", g.axes));
+    if ((g.axes.array() < 0).any()) return Status::badInput("balance.axes: weights must not be negative");
+    if (g.axes.maxCoeff() <= 0) return Status::badInput("balance.axes: at least one weight must be positive");
+  }
+  if (const auto* w = v.find("weight")) {
+    MW_TRY(readNumber(*w, "balance.weight", g.weight));
+    if (!(g.weight > 0)) return Status::badInput("balance.weight: must be positive");
+  }
+  return g;
+}
+
 std::string where(size_t i, const std::string& id) {
   return "components[" + std::to_string(i) + "] '" + id + "'";
 }
@@ -238,6 +259,13 @@ Result<Component> parseComponent(const json::Value& v, const std::string& path) 
         return Status::badInput(fp +
                                 ".length: must be positive (a zero-length fastener cannot hold anything)");
       if (fs.radius <= 0) return Status::badInput(fp + ".radius: must be positive");
+      // A screw that touches none of its part's boxes holds nothing: a slip in the numbers.
+      const Shape capsule = Shape::makeCapsule(fs.head, fs.tip(), fs.radius);
+      if (std::none_of(c.boxes.begin(), c.boxes.end(), [&](const ComponentBox& b) {
+            return signedDistance(Shape::makeBox(b.box), capsule) <= 1e-9;
+          }))
+        return Status::badInput(fp + ": outside every box of the part (a fastener must touch or pass "
+                                     "through one of them)");
       c.fasteners.push_back(fs);
     }
   }
@@ -286,9 +314,28 @@ Result<Component> parseComponent(const json::Value& v, const std::string& path) 
       c.lock.rotation = idx;
     }
   }
+  if (const auto* m = v.find("mass_g")) {
+    double g;
+    MW_TRY(readNumber(*m, p + ": mass_g", g));
+    if (!(g > 0)) return Status::badInput(p + ": mass_g: must be a positive number of grams");
+    c.massGrams = g;
+  }
   if (const auto* n = v.find("name"); n && n->isString()) c.name = n->asString();
   if (const auto* n = v.find("category"); n && n->isString()) c.category = n->asString();
   if (const auto* n = v.find("source"); n && n->isString()) c.source = n->asString();
+  // Our extension (core/model/component.h): how the real part is held.
+  if (const auto* h = v.find("holding")) {
+    if (!h->isString() || !parseHolding(h->asString(), c.holding))
+      return Status::badInput(p + ": holding: expected auto, screws, panel, clip, cradle or wedge");
+    if (c.holding == Holding::Screws && (c.fasteners.empty() || !c.mount))
+      return Status::badInput(p + ": holding: \"screws\" needs fasteners and \"mount\": true");
+    if (c.holding == Holding::Panel && !c.hasAccess())
+      return Status::badInput(p + ": holding: \"panel\" needs a port box with access (the part it passes "
+                                  "through the wall)");
+    if ((c.holding == Holding::Clip || c.holding == Holding::Cradle) && (!c.mount || !c.fasteners.empty()))
+      return Status::badInput(p + ": holding: \"" + std::string(holdingName(c.holding)) +
+                              "\" is for a part with \"mount\": true and no fasteners");
+  }
   return c;
 }
 
@@ -320,6 +367,11 @@ Result<Device> parseDevice(const json::Value& root) {
     if (!ids.insert(c->id).second)
       return Status::badInput("components[" + std::to_string(i) + "].id: duplicate id '" + c->id + "'");
     d.components.push_back(std::move(c).value());
+  }
+  if (const auto* b = root.find("balance")) {
+    auto g = parseBalance(*b);
+    if (!g) return g.status();
+    d.balance = *g;
   }
   (void)where;
   return d;
@@ -353,6 +405,8 @@ json::Value componentToJson(const Component& c) {
   if (!c.name.empty()) o.set("name", c.name);
   if (!c.category.empty()) o.set("category", c.category);
   if (!c.source.empty()) o.set("source", c.source);
+  if (c.holding != Holding::Auto) o.set("holding", holdingName(c.holding));
+  if (c.massGrams) o.set("mass_g", *c.massGrams);
   json::Value boxes = json::Value::array();
   for (const auto& b : c.boxes) {
     json::Value bo = json::Value::object();
@@ -427,6 +481,13 @@ json::Value deviceToJson(const Device& d) {
   json::Value comps = json::Value::array();
   for (const auto& c : d.components) comps.push(componentToJson(c));
   o.set("components", std::move(comps));
+  if (d.balance) {
+    json::Value b = json::Value::object();
+    b.set("target", vecToJson(d.balance->target));
+    b.set("axes", vecToJson(d.balance->axes));
+    b.set("weight", d.balance->weight);
+    o.set("balance", std::move(b));
+  }
   return o;
 }
 
@@ -553,6 +614,15 @@ json::Value designToJson(const Design& design, const Device& device) {
   if (design.stats.evaluations) st.set("evaluations", design.stats.evaluations);
   if (design.stats.threads > 0) st.set("threads", design.stats.threads);
   if (!design.stats.method.empty()) st.set("method", design.stats.method);
+  if (design.stats.centerOfMass) {
+    st.set("center_of_mass", vecToJson(*design.stats.centerOfMass));
+    st.set("mass_g", design.stats.massGrams);
+  }
+  if (design.stats.balanceDistance) st.set("balance_distance", *design.stats.balanceDistance);
+  if (design.stats.makerReady) { // `design --strict`: the maker-ready verdict and what failed
+    st.set("maker_ready", *design.stats.makerReady);
+    if (!design.stats.makerFailed.empty()) st.set("maker_failed", design.stats.makerFailed);
+  }
   o.set("stats", std::move(st));
   return o;
 }

@@ -341,6 +341,48 @@ Candidate cradleCandidate(const Enclosure& enc, const std::vector<Aabb>& own, co
   return c;
 }
 
+// A clip's two cheeks (Holding::Clip) beside the part, on opposite sides across one side axis of the
+// cradle's frame, each from `grip` above the cradle's face down to the cradle's wall (so each
+// reaches the wall itself). The first side axis whose two cheeks are both sound; empty if none.
+std::vector<MountPiece> clipCheeks(const Enclosure& enc, const std::vector<Aabb>& own, const Aabb& bounds,
+                                   const std::vector<Aabb>& corridors, int direction,
+                                   const MountOptions& opt) {
+  const int axis = direction / 2;
+  const double sgn = direction % 2 ? -1.0 : 1.0;
+  Frame f = screwFrame(Vec3::Unit(axis) * sgn);
+  double lu, hu, l1, h1, l2, h2;
+  project(bounds, f.u, lu, hu);
+  project(bounds, f.e1, l1, h1);
+  project(bounds, f.e2, l2, h2);
+  const double grip = std::min(opt.clipGrip, 0.5 * (hu - lu));
+  const double t = opt.clipThickness;
+  for (int side = 1; side <= 2; ++side) {
+    // Across e1 (side 1) or e2 (side 2); the cheeks span the cradle's fraction of the other axis.
+    const double lo = side == 1 ? l1 : l2, hi = side == 1 ? h1 : h2;
+    const double olo = side == 1 ? l2 : l1, ohi = side == 1 ? h2 : h1;
+    const double oc = 0.5 * (olo + ohi), os = 0.5 * (ohi - olo) * opt.cradleFraction;
+    std::vector<MountPiece> out;
+    for (double at : {hi, lo - t}) {
+      FrameBox box;
+      box.lo = Vec3(hu - grip, 0, 0);
+      box.hi = Vec3(hu + 1e-3, 0, 0);
+      box.lo[side] = at;
+      box.hi[side] = at + t;
+      box.lo[3 - side] = oc - os;
+      box.hi[3 - side] = oc + os;
+      const Vec3 from =
+          hu * f.u + (side == 1 ? (at + 0.5 * t) * f.e1 + oc * f.e2 : oc * f.e1 + (at + 0.5 * t) * f.e2);
+      Candidate c = extendToWall(enc, f, box, 0, 1.0, from, opt);
+      // Like every piece: out of its own part and of its own access corridors.
+      if (!c.valid || hitsOwnBoxes(c.piece, own) || blocksOwnCorridor(c.piece.solid.bounds, corridors)) break;
+      c.piece.direction = direction;
+      out.push_back(std::move(c.piece));
+    }
+    if (out.size() == 2) return out;
+  }
+  return {};
+}
+
 } // namespace
 
 ComponentMount buildMount(const Device& device, int component, const Vec3& position, int rotation,
@@ -367,7 +409,13 @@ ComponentMount buildMount(const Device& device, int component, const Vec3& posit
     }
     if (best.valid) {
       best.piece.fastener = -1;
+      const int d = best.piece.direction;
       m.pieces.push_back(std::move(best.piece));
+      if (comp.effectiveHolding() == Holding::Clip) {
+        // No room for the cheeks leaves the cradle alone: still a sound mount (spec rule 4), and
+        // immobilization then reports the part loose, so that the maker-ready test names it.
+        for (auto& p : clipCheeks(enc, own, bounds, corridors, d, opt)) m.pieces.push_back(std::move(p));
+      }
     } else {
       m.problem = "no solid wall can carry a cradle for it";
     }
@@ -413,6 +461,53 @@ ComponentMount buildMount(const Device& device, int component, const Vec3& posit
     m.pieces.push_back(std::move(best.piece));
   }
   return m;
+}
+
+namespace {
+
+bool sameVertices(const Polytope& a, const Polytope& b, double tol) {
+  if (a.vertices.size() != b.vertices.size()) return false;
+  for (const Vec3& v : a.vertices) {
+    bool found = false;
+    for (const Vec3& w : b.vertices) found = found || (v - w).norm() <= tol;
+    if (!found) return false;
+  }
+  return true;
+}
+
+} // namespace
+
+std::vector<uint8_t> recoverMountChoices(const Device& device, int component, const Vec3& position,
+                                         int rotation, const ComponentMount& saved, const MountOptions& opt) {
+  const Component& comp = device.components[size_t(component)];
+  std::vector<uint8_t> choices(comp.fasteners.size(), kMountAuto);
+  if (saved.pieces.empty() || comp.fasteners.empty()) return {};
+  auto matchesSaved = [&](const MountPiece& p) {
+    for (const MountPiece& s : saved.pieces)
+      if (sameVertices(p.solid, s.solid, 1e-6)) return true;
+    return false;
+  };
+  const ComponentMount automatic = buildMount(device, component, position, rotation, {}, opt);
+  bool anyChoice = false;
+  for (size_t k = 0; k < comp.fasteners.size(); ++k) {
+    auto autoPiece = std::find_if(automatic.pieces.begin(), automatic.pieces.end(),
+                                  [&](const MountPiece& p) { return p.fastener == int(k); });
+    if (autoPiece != automatic.pieces.end() && matchesSaved(*autoPiece)) continue; // auto rebuilds it
+    for (uint8_t d = 0; d < kMountDirections; ++d) {
+      std::vector<uint8_t> one(comp.fasteners.size(), kMountAuto);
+      one[k] = d;
+      const ComponentMount m = buildMount(device, component, position, rotation, one, opt);
+      auto piece = std::find_if(m.pieces.begin(), m.pieces.end(),
+                                [&](const MountPiece& p) { return p.fastener == int(k); });
+      if (piece != m.pieces.end() && piece->direction == d && matchesSaved(*piece)) {
+        choices[k] = d;
+        anyChoice = true;
+        break;
+      }
+    }
+  }
+  if (!anyChoice) return {};
+  return choices;
 }
 
 } // namespace mw

@@ -10,6 +10,7 @@ T=$(mktemp -d /tmp/mw_bad.XXXXXX)
 trap 'chmod -R u+rwx "$T"; rm -rf "$T"' EXIT
 fails=0
 pass=0
+skips=0
 
 # Commands that are built (a placeholder command says "not available").
 cmds="check design"
@@ -92,7 +93,7 @@ while IFS='|' read -r file pattern; do
   case $file in
   *.device.json) expect_bad "$C/$file" "$DES" "$pattern" "$file" ;;
   *.design.json) expect_bad "$DEV" "$C/$file" "$pattern" "$file" ;;
-  *.stl | *.gltf | *.glb) expect_bad_import "$C/$file" "$pattern" "$file" ;;
+  *.stl | *.obj | *.off | *.ply | *.gltf | *.glb) expect_bad_import "$C/$file" "$pattern" "$file" ;;
   *.kicad_pcb) expect_bad_board "$C/$file" "$pattern" "$file" ;;
   esac
 done <"$C/cases.txt"
@@ -107,8 +108,15 @@ expect_bad "$DEV" "$T" "is a directory" "directory as design"
 cp "$DEV" "$T/locked.json" && chmod 000 "$T/locked.json"
 if [ "$(id -u)" != 0 ]; then
   expect_bad "$T/locked.json" "$DES" "cannot open|permission" "unreadable device"
+elif command -v setpriv >/dev/null 2>&1; then
+  # Root reads everything: the unreadable file is opened as nobody instead.
+  chmod 711 "$T"
+  out=$(setpriv --reuid=65534 --regid=65534 --clear-groups "$MOUNTWISE" check "$T/locked.json" "$DES" 2>&1)
+  judge "unreadable device (check, as nobody)" "$?" "$out" "cannot open.*[Pp]ermission"
+  chmod 700 "$T"
 else
-  echo "SKIP unreadable file: root reads everything"
+  echo "SKIP unreadable file: running as root without setpriv (util-linux), which reads everything"
+  skips=$((skips + 1))
 fi
 printf '\xff\xfe{"format": 1}' >"$T/binary.json"
 expect_bad "$T/binary.json" "$DES" "malformed JSON" "binary junk"
@@ -132,5 +140,6 @@ expect_bad_board "$T" "is a directory" "directory as board"
 printf '\x7fELF\x02\x01' >"$T/binary.kicad_pcb"
 expect_bad_board "$T/binary.kicad_pcb" "line 1, column 1: expected '\(' to open the file's list, got byte 0x7f" "binary junk (board)"
 
-echo "bad-input corpus: $pass passed, $fails failed (commands: $cmds; $imports mesh cases through import; $boards boards through import-board)"
-[ "$fails" = 0 ]
+echo "bad-input corpus: $pass passed, $fails failed, $skips skipped (commands: $cmds; $imports mesh cases through import; $boards boards through import-board)"
+[ "$fails" = 0 ] || exit 1
+[ "$skips" = 0 ] || exit 77 # ctest: skipped

@@ -58,6 +58,26 @@ expect "unknown id" 2 "unknown component 'ghost'" -- "$MOUNTWISE" check "$A/exam
 expect "unknown command" 2 "unknown command" -- "$MOUNTWISE" frobnicate
 expect "unknown option" 2 "unknown option" -- "$MOUNTWISE" check "$A/example-n8.device.json" "$A/example-n8.design.json" --bogus
 
+# --help and --version: exit 0 on stdout. Every option a command's help lists is one it accepts
+# (given with four extra words, every command stops at its argument count before doing anything).
+expect "--version" 0 "^mountwise [0-9]+\.[0-9]+\.[0-9]+$" -- "$MOUNTWISE" --version
+expect "--help" 0 "mountwise COMMAND --help" -- "$MOUNTWISE" --help
+expect "help design" 0 "^usage: mountwise design DEVICE" -- "$MOUNTWISE" help design
+expect "help unknown" 2 "unknown command 'frobnicate'" -- "$MOUNTWISE" help frobnicate
+expect "app options --help" 0 "^usage: mountwise gui" -- "$MOUNTWISE" --no-recover --help
+for cmd in gui design check plan export import bom; do
+  expect "$cmd --help" 0 "^usage: mountwise $cmd" -- "$MOUNTWISE" "$cmd" --help
+  expect "$cmd -h" 0 "^usage: mountwise $cmd" -- "$MOUNTWISE" "$cmd" -h
+  # --help wins over everything else on the line, even a bad option.
+  expect "$cmd --bogus --help" 0 "^usage: mountwise $cmd" -- "$MOUNTWISE" "$cmd" --bogus --help
+  help_out=$("$MOUNTWISE" "$cmd" --help 2>/dev/null)
+  [ -z "$("$MOUNTWISE" "$cmd" --help 2>&1 >/dev/null)" ] && pass=$((pass + 1)) || { echo "FAIL $cmd --help wrote to stderr"; fails=$((fails + 1)); }
+  for opt in $(grep -oE '^  (-[a-z], )?--?[a-z0-9-]+' <<<"$help_out" | grep -oE -- '--?[a-z0-9-]+'); do
+    out=$("$MOUNTWISE" "$cmd" "$opt" v a b c 2>&1)
+    if grep -q "unknown option" <<<"$out"; then echo "FAIL $cmd --help lists $opt, which $cmd refuses"; fails=$((fails + 1)); else pass=$((pass + 1)); fi
+  done
+done
+
 # design: a valid design of the example, deterministic for a seed and thread count.
 expect "design example" 0 "valid design" -- "$MOUNTWISE" design "$A/example-n8.device.json" -o "$T/d1.json" --seed 7 --reproducible
 expect "check designed example" 0 "^VALID" -- "$MOUNTWISE" check "$A/example-n8.device.json" "$T/d1.json"
@@ -66,6 +86,10 @@ if cmp -s "$T/d1.json" "$T/d2.json"; then pass=$((pass + 1)); else echo "FAIL de
 "$MOUNTWISE" design "$A/chirpy.json" -o "$T/t1.json" --seed 3 --threads 2 --reproducible --quiet --time-limit 600
 "$MOUNTWISE" design "$A/chirpy.json" -o "$T/t2.json" --seed 3 --threads 2 --reproducible --quiet --time-limit 600
 if cmp -s "$T/t1.json" "$T/t2.json"; then pass=$((pass + 1)); else echo "FAIL determinism (2 threads): different files"; fails=$((fails + 1)); fi
+# The design does not depend on the thread count either: 1 and 3 threads give the same file.
+"$MOUNTWISE" design "$A/chirpy.json" -o "$T/t3.json" --seed 3 --threads 1 --reproducible --quiet --time-limit 600
+"$MOUNTWISE" design "$A/chirpy.json" -o "$T/t4.json" --seed 3 --threads 3 --reproducible --quiet --time-limit 600
+if cmp -s "$T/t1.json" "$T/t3.json" && cmp -s "$T/t1.json" "$T/t4.json"; then pass=$((pass + 1)); else echo "FAIL determinism (1, 2, 3 threads): different files"; fails=$((fails + 1)); fi
 expect "design time limit" 3 "no valid design" -- "$MOUNTWISE" design "$A/chirpy.json" -o "$T/tl.json" --time-limit 0.01
 grep -q '"valid": false' "$T/tl.json" && pass=$((pass + 1)) || { echo "FAIL time limit: design not written as invalid"; fails=$((fails + 1)); }
 expect "design needs -o" 2 "needs -o" -- "$MOUNTWISE" design "$A/example-n8.device.json"
@@ -147,6 +171,42 @@ expect "bom malformed" 2 "malformed JSON" -- "$MOUNTWISE" bom "$T/trunc.json"
 # value is the app's message, not "unknown command".
 expect "app options without gui" 2 "^error: (--size: expected WIDTHxHEIGHT|this build has no GUI)" -- "$MOUNTWISE" --no-recover --size 1x1
 
+# Automatic never buries a port: b's port turned to face the floor from 5 mm up with a reach of
+# 0.5 mm cannot be reached by a valid design, so design ends at its time limit (exit 3), and every
+# access issue `check` finds in what it wrote is named in design's own message.
+"${MW_PYTHON:-python3}" - "$A" "$T" <<'PY'
+import json, sys
+a, t = sys.argv[1], sys.argv[2]
+d = json.load(open(a + "/access-port.device.json"))
+port = next(c for c in d["components"] if c["id"] == "b")["boxes"][1]
+port["min"], port["max"] = [15, -4, 5], [19, 4, 8]
+port["access"] = {"dir": [0, 0, -1], "clearance": 1.0, "reach": 0.5}
+json.dump(d, open(t + "/floorport.device.json", "w"))
+PY
+expect "design: no valid design with a port that cannot be reached" 3 "^no valid design" -- \
+  "$MOUNTWISE" design "$T/floorport.device.json" -o "$T/floorport.design.json" --time-limit 2 --seed 1
+said=$("$MOUNTWISE" design "$T/floorport.device.json" -o "$T/floorport.design.json" --time-limit 2 --seed 1 2>&1)
+missing=0
+while IFS= read -r line; do
+  [ -z "$line" ] && continue
+  grep -qF -- "$line" <<<"$said" || { echo "FAIL design does not name: $line"; missing=1; }
+done < <("$MOUNTWISE" check "$T/floorport.device.json" "$T/floorport.design.json" | grep "access:" | sed 's/^ *//')
+[ $missing = 0 ] && pass=$((pass + 1)) || fails=$((fails + 1))
+
+# export (issues 11, 12, 14): the printability report, the access openings' rays, a keep-out device.
+if "$MOUNTWISE" export 2>&1 | grep -q "needs CGAL"; then
+  echo "SKIP export: this build has no mw_export"
+else
+  expect "export distance meter: printability" 0 "^  enclosure +open side up .* support +[0-9.]+ mm\^2" -- \
+    "$MOUNTWISE" export "$A/example.device.json" "$A/example.design.json" --out "$T/exp-meter"
+  expect "export distance meter: access rays" 0 "^access: 9 port\(s\) open to the outside, [0-9]+ rays cast from the port faces, 0 blocked" -- \
+    "$MOUNTWISE" export "$A/example.device.json" "$A/example.design.json" --out "$T/exp-meter"
+  expect "export keep-out L" 0 "wrote .*/print.3mf" -- \
+    "$MOUNTWISE" export "$A/keepout-l.device.json" "$A/keepout-l.design.json" --out "$T/exp-l"
+  expect "export bad access margin" 2 "--access-margin" -- \
+    "$MOUNTWISE" export "$A/keepout-l.device.json" "$A/keepout-l.design.json" --out "$T/exp-l" --access-margin -1
+fi
+
 # Agreement with the shared checker where it exists.
 V="${MW_SHARED_DIR:-}/tools/verify_design.py"
 PY="${MW_PYTHON:-}"
@@ -168,7 +228,39 @@ if [ -f "$V" ] && [ -n "$PY" ]; then
   expect "shared accepts the stored distance meter" 0 "^VALID" -- "$PY" "$V" "$A/example.device.json" "$A/example.design.json"
 else
   echo "SKIP shared-checker agreement: $V not found or no Python with numpy"
+  skipped=1
 fi
 
+# check --strict (maker-ready, issue 15): a block 10 mm under the lid rattles; filling the height it
+# is held. Plain check stays the spec's verdict on both.
+"${MW_PYTHON:-python3}" - "$T" <<'PY'
+import json, sys
+t = sys.argv[1]
+for name, h in (("rattle", 36), ("wedged", 46)):
+    dev = {"format": "device/1", "name": name,
+           "enclosure": {"hull": [[x, y, z] for x in (0, 100) for y in (0, 80) for z in (0, 50)],
+                         "wall_thickness": 2, "lids": [[0, 0, 1]]}, "margin": 1,
+           "components": [{"id": "block", "boxes": [{"min": [0, 0, 0], "max": [96, 76, h]}], "mount": False,
+                           "rotations": "none"}]}
+    des = {"format": "design/1", "device": name, "mounts": [],
+           "placements": [{"id": "block", "position": [2, 2, 2], "rotation": [[1, 0, 0], [0, 1, 0], [0, 0, 1]],
+                           "path": [[2, 2, 60], [2, 2, 2]]}]}
+    json.dump(dev, open(f"{t}/{name}.device.json", "w"))
+    json.dump(des, open(f"{t}/{name}.design.json", "w"))
+PY
+expect "plain check of a rattling design" 0 "^VALID" -- "$MOUNTWISE" check "$T/rattle.device.json" "$T/rattle.design.json"
+expect "strict check of a rattling design" 1 "NOT MAKER-READY \(immobilization\)" -- "$MOUNTWISE" check "$T/rattle.device.json" "$T/rattle.design.json" --strict
+expect "strict names the loose part" 1 "immobilization: block can rattle" -- "$MOUNTWISE" check "$T/rattle.device.json" "$T/rattle.design.json" --strict
+expect "strict --json counts" 1 '"loose": 1' -- "$MOUNTWISE" check "$T/rattle.device.json" "$T/rattle.design.json" --strict --json
+expect "strict check of the wedged design" 0 "^MAKER-READY" -- "$MOUNTWISE" check "$T/wedged.device.json" "$T/wedged.design.json" --strict
+expect "strict --json maker_ready" 0 '"maker_ready": true' -- "$MOUNTWISE" check "$T/wedged.device.json" "$T/wedged.design.json" --strict --json
+expect "strict refuses tool access off" 2 "--tool-access" -- "$MOUNTWISE" check "$T/wedged.device.json" "$T/wedged.design.json" --strict --tool-access off
+# design --strict on a block that nothing can wedge (36 mm tall in a 46 mm cavity, no mount): the
+# search ends spec-valid (exit 0), writes it, and says which requirement failed.
+expect "design --strict, not reachable" 0 "NOT maker-ready.*" -- "$MOUNTWISE" design "$T/rattle.device.json" -o "$T/rattle.strict.json" --strict --seed 1 --from "$T/rattle.design.json"
+grep -q '"maker_ready": false' "$T/rattle.strict.json" && grep -q '"maker_failed": "immobilization: block can' "$T/rattle.strict.json" && pass=$((pass + 1)) || { echo "FAIL design --strict: stats lack maker_ready false and what failed"; fails=$((fails + 1)); }
+expect "design --strict, reachable" 0 "^maker-ready design" -- "$MOUNTWISE" design "$A/maker-console.json" -o "$T/console.strict.json" --strict --seed 1 --threads 1
+
 echo "cli tests: $pass passed, $fails failed"
-[ "$fails" = 0 ]
+[ "$fails" = 0 ] || exit 1
+[ -z "${skipped:-}" ] || exit 77 # ctest: skipped (the agreement with the shared checker did not run)

@@ -37,6 +37,10 @@ struct Document {
   DesignState state;                    // indexed by device->components
   std::string enclosureName;            // "Box 120 x 80 x 50", for the inspector
   std::string openNotice;               // why a file next to the opened one was not used ("" none)
+  // Maker-ready (core/analysis/maker_ready.h): the inspector's verdict also asks that nothing
+  // rattles and every screw can be driven, and Automatic searches on until it holds. On for every
+  // document this session opens or creates (not yet saved in the project files).
+  bool strict = true;
 
   int componentCount() const { return device ? int(device->components.size()) : 0; }
   void syncFlags() {
@@ -83,7 +87,8 @@ Status saveDocument(const Document& doc, const std::string& path);
 void addBuiltinEnclosures(PartLibrary& library);
 // The enclosure of a palette entry: a built-in shape, an enclosure JSON ({"hull", "wall_thickness",
 // "lids"} or a device-style {"enclosure": {...}}), or an STL or glTF mesh whose convex hull is
-// taken (2 mm walls, the lid on top; core/io/mesh_import.h).
+// taken (2 mm walls, the lid on top; core/io/mesh_import.h), less keep-outs where a closed mesh is
+// concave (core/export/concave_import.h, in builds with CGAL).
 Result<Enclosure> loadEnclosure(const std::string& path, std::string* name = nullptr);
 
 // Adds a palette part. An enclosure replaces the current one (parts keep their poses); a component

@@ -4,21 +4,26 @@
 // PNG of the whole window after the requested number of frames.
 #include "ui/view/gui_app.h"
 
+#include "core/io/asset_paths.h"
 #include "core/io/device_io.h"
 #include "core/io/mesh_import.h"
+#include "core/io/user_library.h"
 #include "render/framebuffer.h"
 #include "render/gl.h"
 #include "render/png_writer.h"
 #include "ui/jobs/jobs.h"
 #include "ui/scene/drop_target.h"
+#include "ui/scene/part_editor_input.h"
 #include "ui/scene/scene_builder.h"
 #include "ui/scene/workspace_input.h"
 #include "ui/state/controller.h"
 #include "ui/state/editing.h"
+#include "ui/state/part_editor.h"
 #include "ui/view/analysis_panels.h"
 #include "ui/view/imgui_layer.h"
 #include "ui/view/inspector.h"
 #include "ui/view/panels.h"
+#include "ui/view/part_editor_panel.h"
 #include "ui/view/window.h"
 #include "ui/view/workspace_view.h"
 
@@ -41,14 +46,9 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string findAssets() {
-  if (const char* e = std::getenv("MW_ASSETS_DIR"); e && *e) return e;
-  std::error_code ec;
-  if (fs::is_directory(MW_DEFAULT_ASSETS_DIR, ec)) return MW_DEFAULT_ASSETS_DIR;
-  // Next to the binary: <prefix>/bin/mountwise and <prefix>/share/mountwise/assets.
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  for (const fs::path& p : {exe.parent_path() / "assets", exe.parent_path() / "../share/mountwise/assets"})
-    if (fs::is_directory(p, ec)) return p.string();
-  return "assets";
+  auto dir = findAssetsDir(); // core/io/asset_paths.h: $MOUNTWISE_ASSETS, then next to the binary
+  if (!dir) std::fprintf(stderr, "mountwise gui: %s\n", dir.message().c_str());
+  return dir ? dir.value() : std::string();
 }
 
 void openInitial(AppState& st, const DocumentServices& sv, const GuiOptions& opt) {
@@ -56,7 +56,7 @@ void openInitial(AppState& st, const DocumentServices& sv, const GuiOptions& opt
   const bool mayAsk = opt.recover && opt.screenshotPath.empty() && opt.benchFrames == 0;
   std::string path = opt.devicePath;
   const bool example = path.empty() && !opt.empty;
-  if (example) path = st.library.assetsDir + "/devices/example-n8.device.json";
+  if (example) path = st.library.assetsDir + "/devices/example.device.json";
   if (path.empty()) {
     offerRecovery(st, mayAsk); // unsaved work from last time
     return;
@@ -110,6 +110,35 @@ void applyScript(AppState& st, const GuiOptions& opt) {
       std::fprintf(stderr, "mountwise gui: --export-preview: %s\n", s.message().c_str());
   }
   if (opt.automatic) apply(st, defaultServices(), Action::Automatic);
+}
+
+// --edit-part: the part editor on a component file or on a KiCad board imported for it;
+// --select box:N selects its box N (1-based, as the panel numbers them).
+void openScriptedPart(AppState& st, const std::string& path, const std::string& select) {
+  PartInfo part;
+  part.kind = PartKind::Component;
+  part.path = path;
+  if (isKicadBoardPath(path)) {
+    auto saved = importBoardToLibrary(st, path);
+    if (!saved) {
+      std::fprintf(stderr, "mountwise gui: --edit-part: %s\n", st.status.c_str());
+      return;
+    }
+    part.path = *saved;
+    part.user = true;
+  } else {
+    std::error_code ec;
+    part.user =
+        !st.library.userDir.empty() && fs::equivalent(fs::path(path).parent_path(), st.library.userDir, ec);
+  }
+  part.name = fs::path(part.path).stem().string();
+  const std::string importStatus = st.status;
+  if (Status s = openPartEditor(st, part); !s)
+    std::fprintf(stderr, "mountwise gui: --edit-part: %s\n", s.message().c_str());
+  else if (isKicadBoardPath(path))
+    st.setStatus(importStatus); // the import summary, as a drop shows it
+  if (st.partEditor.open && select.rfind("box:", 0) == 0)
+    selectPartItem(st, PartSelection{PartItem::Box, std::atoi(select.c_str() + 4) - 1});
 }
 
 // --bench-frames: per-frame wall time (input, panels, hand-over from the workers, the 3-D view,
@@ -170,6 +199,10 @@ void writeTrace(const std::string& path, const AppState& st, const PanelContext&
     std::snprintf(buf, sizeof buf, "row %s %.0f %.0f\n", st.library.parts[size_t(i)].id.c_str(), c.x, c.y);
     t += buf;
   }
+  for (const auto& [a, c] : ctx.buttonCentres) {
+    std::snprintf(buf, sizeof buf, "button %d %.0f %.0f %s\n", int(a), c.x, c.y, actionInfo(a).label);
+    t += buf;
+  }
   if (st.gizmo.visible) {
     for (int a = 0; a < 3; ++a) {
       const glm::vec3 o = st.camera.project(st.gizmo.origin), e = st.camera.project(st.gizmo.tip(a));
@@ -184,18 +217,26 @@ void writeTrace(const std::string& path, const AppState& st, const PanelContext&
     std::snprintf(buf, sizeof buf, "selected %d %.3f %.3f %.3f\n", sel, p.x(), p.y(), p.z());
     t += buf;
   }
-  std::snprintf(
-      buf, sizeof buf,
-      "enclosure %d\ncomponents %d\nauto %s\nvalid %d\npending %d\nanim %d %d %.3f\ndirty %d\nprompt %d\n",
-      st.document && st.document->hasEnclosure ? 1 : 0, st.document ? st.document->componentCount() : 0,
-      st.automatic == AutoState::Idle      ? "idle"
-      : st.automatic == AutoState::Running ? "running"
-                                           : "paused",
-      st.analysis.valid ? 1 : 0, st.checkPending ? 1 : 0, st.anim.active ? 1 : 0, st.anim.playing ? 1 : 0,
-      st.anim.time, st.document && st.document->dirty ? 1 : 0, st.prompt.isOpen() ? 1 : 0);
+  std::snprintf(buf, sizeof buf,
+                "enclosure %d\ncomponents %d\nauto %s\nvalid %d\npending %d\nanim %d %d %.3f\ndirty "
+                "%d\nprompt %d\ndiscard %d\n",
+                st.document && st.document->hasEnclosure ? 1 : 0,
+                st.document ? st.document->componentCount() : 0,
+                st.automatic == AutoState::Idle      ? "idle"
+                : st.automatic == AutoState::Running ? "running"
+                                                     : "paused",
+                st.analysis.valid ? 1 : 0, st.checkPending ? 1 : 0, st.anim.active ? 1 : 0,
+                st.anim.playing ? 1 : 0, st.anim.time, st.document && st.document->dirty ? 1 : 0,
+                st.prompt.isOpen() ? 1 : 0, st.confirmDiscard != Action::Count ? 1 : 0);
   t += buf;
   t += "status " + st.status + "\n";
   t += std::string("confirm ") + (st.confirmDiscard != Action::Count ? "1" : "0") + "\n"; // unsaved prompt
+  if (st.prompt.isOpen()) t += "promptpath " + st.prompt.path + "\n";
+  t += partEditorTrace(st, glm::vec2(ws.x, ws.y));
+  for (const auto& [name, c] : ctx.widgetCentres) {
+    std::snprintf(buf, sizeof buf, "widget %s %.0f %.0f\n", name.c_str(), c.x, c.y);
+    t += buf;
+  }
   std::snprintf(buf, sizeof buf,
                 "export %d\npreview %d\nimap %d %d\nloose %zu\ntools %zu\nrecovery %d\nbusy %d\n",
                 st.exporter.active() ? 1 : 0, st.preview.active ? 1 : 0, st.insertion.open ? 1 : 0,
@@ -270,12 +311,14 @@ PartInfo enclosureFromFile(const std::string& path) {
   return part;
 }
 
-// Files dropped onto the window: a mesh becomes the enclosure, a device or design file is opened,
-// an enclosure file replaces the enclosure.
+// Files dropped onto the window: a KiCad board goes into My parts, a mesh becomes the enclosure, a
+// device or design file is opened, an enclosure file replaces the enclosure.
 void openDroppedFiles(AppState& state, const DocumentServices& services,
                       const std::vector<std::string>& paths, bool recover) {
   for (const std::string& p : paths) {
-    if (isMeshPath(p)) {
+    if (isKicadBoardPath(p)) {
+      (void)importBoardToLibrary(state, p); // the summary or the error on the status line
+    } else if (isMeshPath(p)) {
       dropPart(state, services, enclosureFromFile(p), glm::vec3(0.0f));
     } else if (auto doc = openDocument(p)) {
       state.document = std::move(doc).value();
@@ -307,8 +350,9 @@ std::unique_ptr<AppState> startState(const GuiOptions& opt, const DocumentServic
       opt.threads > 0 ? opt.threads : int(std::max(1u, std::min(2u, std::thread::hardware_concurrency())));
   state.runner.options.stallSeconds = opt.stallSeconds;
   state.recent = loadRecentFiles();
-  state.library = loadPartLibrary(findAssets());
-  addBuiltinEnclosures(state.library);
+  state.library.assetsDir = findAssets();
+  state.library.userDir = userComponentsDir(); // "My parts"
+  reloadLibrary(state);
   state.camera.setAngles(glm::radians(-60.0f), glm::radians(28.0f));
   openInitial(state, services, opt);
   if (!state.document) frameScene(state);
@@ -316,6 +360,7 @@ std::unique_ptr<AppState> startState(const GuiOptions& opt, const DocumentServic
   state.camera.setViewport(first.workspace.w, first.workspace.h);
   if (state.document) frameScene(state);
   applyScript(state, opt);
+  if (!opt.editPart.empty()) openScriptedPart(state, opt.editPart, opt.select);
   state.autosaveClock.lastWrite =
       std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
   return st;
@@ -332,6 +377,8 @@ void drawPanels(PanelContext& ctx) {
   drawExportPanel(ctx);
   drawInsertionMapPanel(ctx);
   drawDialogs(ctx);
+  drawPartEditorOverlay(ctx);
+  drawPartEditorDialogs(ctx);
   collectShortcuts(ctx);
 }
 
@@ -342,8 +389,7 @@ void applyPanelRequests(AppState& state, const DocumentServices& services, const
     dropPart(state, services, part, dropPoint(state, ctx.layout.workspace, ctx.drop->pos));
   }
   if (ctx.rescanLibrary) {
-    state.library = loadPartLibrary(state.library.assetsDir);
-    addBuiltinEnclosures(state.library);
+    reloadLibrary(state);
     state.setStatus("Parts library: " + std::to_string(state.library.parts.size()) + " parts");
   }
 }
@@ -378,8 +424,11 @@ void drawFrame(Window& window, WorkspaceView& view, ImGuiLayer& layer, AppState&
   glClearColor(0.118f, 0.126f, 0.141f, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT);
   const float pxScale = winSize.x > 0 ? float(fb.x) / winSize.x : 1.0f;
-  if (Status s = view.render(state, layout.workspace, pxScale, fb.y); !s)
-    std::fprintf(stderr, "mountwise gui: %s\n", s.message().c_str());
+  {
+    PartSceneSwap swap(state); // the part editor's scene in the workspace while it is open
+    if (Status s = view.render(state, layout.workspace, pxScale, fb.y); !s)
+      std::fprintf(stderr, "mountwise gui: %s\n", s.message().c_str());
+  }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, fb.x, fb.y);
   const auto t0 = std::chrono::steady_clock::now();
@@ -513,7 +562,7 @@ int runGui(const GuiOptions& opt) {
   const auto shotStart = std::chrono::steady_clock::now();
   const char* trace = std::getenv("MW_GUI_TRACE");
   if (trace && !*trace) trace = nullptr;
-  WorkspaceInput input;
+  WorkspaceInput input, partInput; // the design's workspace, the part editor's
   int frame = 0;
   auto last = std::chrono::steady_clock::now();
   int exitCode = 0;
@@ -575,14 +624,19 @@ int runGui(const GuiOptions& opt) {
     if (state.camera.viewport() != glm::vec2(layout.workspace.w, layout.workspace.h)) {
       state.camera.setViewport(layout.workspace.w, layout.workspace.h);
       updateGizmo(state);
+      updatePartGizmo(state);
     }
-    PanelContext ctx{state,   services, layout, resources->layer.fonts(),
-                     uiScale, glInfo,   {},     std::nullopt,
-                     false,   {},       {},     std::nullopt};
+    PanelContext ctx{state,   services,    layout, resources->layer.fonts(),
+                     uiScale, glInfo,      {},     std::nullopt,
+                     false,   {},          {},     {},
+                     {},      std::nullopt};
     ctx.keyPresses = keyPresses(events);
     drawPanels(ctx);
     applyPanelRequests(state, services, ctx);
-    handlePointer(state, input, pointerFromImGui(), layout.workspace);
+    if (state.partEditor.open)
+      handlePartEditorPointer(state, partInput, pointerFromImGui(), layout.workspace);
+    else
+      handlePointer(state, input, pointerFromImGui(), layout.workspace);
     tickAnimation(state, dt);
     if (bench && !opt.benchStill) state.camera.orbit(2.0f, 0.0f); // as a user orbiting the view
     if (trace) writeTrace(trace, state, ctx, layout.workspace, frame);

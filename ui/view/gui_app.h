@@ -37,6 +37,8 @@ struct GuiOptions {
   int samples = -1;           // MSAA samples of the 3-D view; -1: the default (WorkspaceViewOptions)
   bool recover = true;        // offer a newer autosave for recovery (never in scripted runs)
   int threads = 0;            // optimizer chain threads; 0: min(2, hardware threads)
+  std::string editPart;       // open the part editor on this component file (a copy in the user
+                              // library unless it is in it), or on a .kicad_pcb imported there
 };
 
 // Returns the process exit code (0 ok, 1 no window or GL, 2 bad input).
