@@ -37,7 +37,7 @@ ok() { echo "ok   $*"; passed=$((passed + 1)); }
 shot() { import -window "${WID:-root}" "$OUT/$1.png" 2>/dev/null || echo "note: no screenshot $1 (ImageMagick import)"; }
 # A part's pixel, whole (xdotool ignores a mousemove with decimals).
 partpx() { awk -v c="$1" '$1 == "partpx" && $2 == c { printf "%.0f %.0f\n", $3, $4; exit }' "$TRACE"; }
-parts() { grep '^part ' "$TRACE" | awk '{ print $2, $3, $4, $5, $6 }'; }
+parts() { awk '$1 == "part" && $2 ~ /^[0-9]+$/ { print $2, $3, $4, $5, $6 }' "$TRACE"; } # the design's parts (not the part editor's lines)
 
 # ---- 1, 2: the parts filter (the example has parts, so A would start Automatic) --------------
 start_app --size 1600x1000 --no-recover
