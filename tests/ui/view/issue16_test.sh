@@ -80,21 +80,24 @@ waitfor "the move arrows again" 10 has gizmo "1 0"
 ok "5: E and W switch the selected part's widget (rings, arrows)"
 
 # ---- 16: the Edit menu's keys ------------------------------------------------------------------
+# The embedded example's part count (the distance meter has 7; the test does not depend on it).
+N=$(field components)
+[ "$N" -ge 2 ] 2>/dev/null || fail "the example should have parts, the trace says '$N'"
 xdotool key ctrl+a
-waitfor "everything selected" 10 has selection 8
+waitfor "everything selected" 10 has selection "$N"
 xdotool key ctrl+c
-waitfor "8 copied" 10 has clipboard 8
+waitfor "$N copied" 10 has clipboard "$N"
 xdotool key ctrl+v
-waitfor "8 pasted" 30 has components 16
+waitfor "$N pasted" 30 has components $((2 * N))
 xdotool key ctrl+z
-waitfor "the paste undone" 30 has components 8
+waitfor "the paste undone" 30 has components "$N"
 xdotool mousemove "$PX" "$PY"; sleep 0.3; xdotool click 1
 waitfor "one selected" 10 has selection 1
 xdotool key ctrl+d
-waitfor "a duplicate" 30 has components 9
+waitfor "a duplicate" 30 has components $((N + 1))
 xdotool key Delete
-waitfor "the duplicate deleted" 30 has components 8
-ok "16: Ctrl+A 8 selected, Ctrl+C, Ctrl+V 16 parts, Ctrl+Z 8, Ctrl+D 9, Delete 8"
+waitfor "the duplicate deleted" 30 has components "$N"
+ok "16: Ctrl+A $N selected, Ctrl+C, Ctrl+V $((2 * N)) parts, Ctrl+Z $N, Ctrl+D $((N + 1)), Delete $N"
 
 # ---- 13: the views --------------------------------------------------------------------------
 view() { # KEY FORWARD
@@ -120,7 +123,7 @@ waitfor "a measurement" 20 bash -c "awk '\$1 == \"measure\" && \$2 == 2 && \$3 >
 D=$(awk '$1 == "measure" { print $3; exit }' "$TRACE")
 grep -q "^status Distance: " "$TRACE" || fail "no distance in the status line"
 sleep 0.5; poke; shot measure
-ok "14: M and two clicks: ${D} mm between part01 and part06"
+ok "14: M and two clicks: ${D} mm between parts 1 and 6"
 xdotool key q; sleep 0.5
 stop_app
 
