@@ -173,7 +173,8 @@ expect "app options without gui" 2 "^error: (--size: expected WIDTHxHEIGHT|this 
 
 # Automatic never buries a port: b's port turned to face the floor from 5 mm up with a reach of
 # 0.5 mm cannot be reached by a valid design, so design ends at its time limit (exit 3), and every
-# access issue `check` finds in what it wrote is named in design's own message.
+# access violation `check` finds in what it wrote is named in design's own message (check's warnings,
+# such as a screwdriver's tool access, are not design's to name: design prints violations only).
 "${MW_PYTHON:-python3}" - "$A" "$T" <<'PY'
 import json, sys
 a, t = sys.argv[1], sys.argv[2]
@@ -190,7 +191,7 @@ missing=0
 while IFS= read -r line; do
   [ -z "$line" ] && continue
   grep -qF -- "$line" <<<"$said" || { echo "FAIL design does not name: $line"; missing=1; }
-done < <("$MOUNTWISE" check "$T/floorport.device.json" "$T/floorport.design.json" | grep "access:" | sed 's/^ *//')
+done < <("$MOUNTWISE" check "$T/floorport.device.json" "$T/floorport.design.json" | grep "access:" | grep -v "^warning:" | sed 's/^ *//')
 [ $missing = 0 ] && pass=$((pass + 1)) || fails=$((fails + 1))
 
 # export (issues 11, 12, 14): the printability report, the access openings' rays, a keep-out device.
