@@ -12,7 +12,7 @@ namespace mw::app {
 
 const char* kUsage =
     "usage:\n"
-    "  mountwise                                   open the app on the embedded example\n"
+    "  mountwise [GUI OPTIONS]                     open the app on the embedded example\n"
     "  mountwise gui [DEVICE] [--screenshot PNG] [--frames N] [--size WxH] [--empty]\n"
     "                [--select ID] [--move ID:X,Y,Z] [--animate T] [--auto] [--export-preview DIR]\n"
     "                [--bench-frames N] [--no-recover]   (see docs/user-guide.md)\n"
@@ -30,6 +30,7 @@ const char* kUsage =
     "                   less keep-outs where a closed mesh is concave\n"
     "  mountwise import-board BOARD.kicad_pcb -o PART [--name NAME] [--max-boxes N]\n"
     "                   component file from a KiCad board (outline, holes, footprints)\n"
+    "  mountwise bom DEVICE [-o FILE.csv]          bill of materials: parts, counts, screws by size\n"
     "  mountwise --version                         the version\n"
     "  mountwise COMMAND --help                    a command's options\n";
 
@@ -77,6 +78,16 @@ int runCli(int argc, char** argv) {
   if (cmd == "import") return cmdImport(argc, argv, 2);
   if (cmd == "import-board") return cmdImportBoard(argc, argv, 2);
   if (cmd == "gui") return cmdGui(argc, argv, 2);
+  if (cmd == "bom") return cmdBom(argc, argv, 2);
+  // `mountwise --no-recover`, `mountwise --size 1200x800`: the app's own options, no command
+  // (--help, -h and --version were answered above).
+  if (cmd.size() > 1 && cmd[0] == '-') {
+    if (help) {
+      std::fputs(commandHelp("gui"), stdout);
+      return 0;
+    }
+    return cmdGui(argc, argv, 1);
+  }
   return badInput("unknown command '" + cmd + "'\n" + kUsage);
 }
 

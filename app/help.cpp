@@ -28,8 +28,13 @@ Opens the desktop app on DEVICE (a device or design file), or on the bundled exa
   --export-preview DIR    export into DIR and show the preview
   --save-on-exit DESIGN   write the design when the window closes
   --bench-frames N        time N frames, print the median and 95th percentile
+  --bench-phases          with --bench-frames: also time each drawing phase
+  --bench-still           with --bench-frames: a still camera instead of orbiting 2 px a frame
+  --samples N             MSAA samples of the 3-D view, 1 to 16
   --threads K             optimizer chain threads (1 to 64)
   --no-recover            do not offer to recover unsaved work
+  --edit-part FILE        open the part editor on a component file or a .kicad_pcb board
+`mountwise [GUI OPTIONS]` (no command) is `mountwise gui [GUI OPTIONS]`.
 Assets (part library, examples) come from $MOUNTWISE_ASSETS or <prefix>/share/mountwise.
 )"},
     {"design", R"(usage: mountwise design DEVICE -o DESIGN [options]
@@ -110,6 +115,12 @@ body and port boxes (connectors at the edge get access), mounting holes as screw
   --name NAME             the part's id and name (default: the board's file name and title)
   --max-boxes N           merge the footprints down to N boxes (default 12)
   --quiet                 no summary
+exit: 0 written, 2 bad input (nothing written).
+)"},
+    {"bom", R"(usage: mountwise bom DEVICE [-o FILE.csv]
+Writes the bill of materials as CSV: a line per part with its count and screws, a line per screw
+size, the printed bodies.
+  -o, --out FILE.csv      the file to write (atomically); default: standard output
 exit: 0 written, 2 bad input (nothing written).
 )"},
 };

@@ -17,7 +17,7 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
   # Mesa's GL driver, unloaded at exit, leaves 112 bytes in 2 allocations that LeakSanitizer cannot
   # attribute to any frame; every other ASan and UBSan check stays on. The UI logic itself is leak
   # checked in the first run (ui_logic).
-  GUI_WINDOW='^(ui_screenshots|ui_end_to_end|ui_part_editor_end_to_end|ui_part_editor_verify|ui_issue16|ui_soak|install)$'
+  GUI_WINDOW='^(ui_screenshots|ui_end_to_end|ui_issue16|ui_part_editor_end_to_end|ui_part_editor_verify|ui_soak|install)$'
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 scripts/ctest_no_skips.sh build-asan -E "$GUI_WINDOW"
   ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 scripts/ctest_no_skips.sh build-asan -R "$GUI_WINDOW"
 fi

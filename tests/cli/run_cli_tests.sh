@@ -64,7 +64,8 @@ expect "--version" 0 "^mountwise [0-9]+\.[0-9]+\.[0-9]+$" -- "$MOUNTWISE" --vers
 expect "--help" 0 "mountwise COMMAND --help" -- "$MOUNTWISE" --help
 expect "help design" 0 "^usage: mountwise design DEVICE" -- "$MOUNTWISE" help design
 expect "help unknown" 2 "unknown command 'frobnicate'" -- "$MOUNTWISE" help frobnicate
-for cmd in gui design check plan export import; do
+expect "app options --help" 0 "^usage: mountwise gui" -- "$MOUNTWISE" --no-recover --help
+for cmd in gui design check plan export import bom; do
   expect "$cmd --help" 0 "^usage: mountwise $cmd" -- "$MOUNTWISE" "$cmd" --help
   expect "$cmd -h" 0 "^usage: mountwise $cmd" -- "$MOUNTWISE" "$cmd" -h
   # --help wins over everything else on the line, even a bad option.
@@ -156,9 +157,24 @@ expect "check --json access" 1 '"kind": "access", "component": "b", "other": nul
 expect "check part in keep-out wall" 1 "keep-out: b \(box 0\) enters keep-out 0's wall" -- \
   "$MOUNTWISE" check "$A/keepout-l.device.json" "$T/inwall.json"
 
+# The bill of materials (issue 16, item 17): CSV on stdout or into a file; bad input exit 2.
+expect "bom" 0 "^part,name,category,count,screws,ids" -- "$MOUNTWISE" bom "$A/example.device.json"
+expect "bom screws" 0 "^screw,M[0-9.]+ x [0-9.]+ screw,fastener,[0-9]+" -- "$MOUNTWISE" bom "$A/example.device.json"
+expect "bom -o" 0 "" -- "$MOUNTWISE" bom "$A/example.device.json" -o "$T/bom.csv"
+if [ -s "$T/bom.csv" ] && [ "$(head -1 "$T/bom.csv")" = "part,name,category,count,screws,ids" ]; then
+  pass=$((pass + 1))
+else echo "FAIL bom -o: no CSV in $T/bom.csv"; fails=$((fails + 1)); fi
+expect "bom missing device" 2 "cannot open" -- "$MOUNTWISE" bom "$T/nope.json"
+expect "bom no device" 2 "bom needs one DEVICE" -- "$MOUNTWISE" bom
+expect "bom malformed" 2 "malformed JSON" -- "$MOUNTWISE" bom "$T/trunc.json"
+# The app's own options without the word gui (issue 16, item 10): parsed as the app's, so a bad
+# value is the app's message, not "unknown command".
+expect "app options without gui" 2 "^error: (--size: expected WIDTHxHEIGHT|this build has no GUI)" -- "$MOUNTWISE" --no-recover --size 1x1
+
 # Automatic never buries a port: b's port turned to face the floor from 5 mm up with a reach of
 # 0.5 mm cannot be reached by a valid design, so design ends at its time limit (exit 3), and every
-# access issue `check` finds in what it wrote is named in design's own message.
+# access violation `check` finds in what it wrote is named in design's own message (check's warnings,
+# such as a screwdriver's tool access, are not design's to name: design prints violations only).
 "${MW_PYTHON:-python3}" - "$A" "$T" <<'PY'
 import json, sys
 a, t = sys.argv[1], sys.argv[2]

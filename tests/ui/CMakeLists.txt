@@ -23,6 +23,8 @@ add_test(NAME ui_screenshots COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/view/screenshot_test.sh)
 add_test(NAME ui_end_to_end COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/view/e2e_test.sh)
+add_test(NAME ui_issue16 COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/view/issue16_test.sh)
 add_test(NAME ui_part_editor_end_to_end COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/view/part_editor_e2e_test.sh)
 add_test(NAME ui_part_editor_verify COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV}
@@ -31,5 +33,5 @@ set_tests_properties(ui_part_editor_end_to_end PROPERTIES FIXTURES_SETUP part_ed
 set_tests_properties(ui_part_editor_verify PROPERTIES FIXTURES_REQUIRED part_editor_design)
 # The soak (tests/ui/view/soak_test.sh, MW_SOAK_SECONDS / MW_SOAK_SEED) is not registered yet: it
 # has not been run to completion, and a hang would hold ctest for its whole timeout.
-set_tests_properties(ui_screenshots ui_end_to_end ui_part_editor_end_to_end ui_part_editor_verify PROPERTIES
-                     SKIP_RETURN_CODE 77 TIMEOUT 600)
+set_tests_properties(ui_screenshots ui_end_to_end ui_issue16 ui_part_editor_end_to_end ui_part_editor_verify
+                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -143,6 +143,16 @@ void drawExportPanel(PanelContext& ctx) {
       if (b.gussets > 0 && ImGui::IsItemHovered())
         ImGui::SetTooltip("%d gusset(s) took it down from %.0f mm2", b.gussets, b.supportBefore);
     }
+    for (const ExportFileRow& f : otherExportFiles(p)) { // print.3mf
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(f.name.c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("%.1f KB", double(f.bytes) / 1024.0);
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("%s", f.what.c_str());
+      ImGui::TableNextColumn();
+    }
     ImGui::EndTable();
   }
   ImGui::TextDisabled("Support: faces steeper than 45 deg from vertical, in each body's print orientation.");

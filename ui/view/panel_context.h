@@ -34,8 +34,9 @@ struct PanelContext {
   bool rescanLibrary = false;                              // the palette's Rescan button
   std::vector<std::pair<int, glm::vec2>> rowCentres;       // palette rows drawn this frame (tests' trace)
   std::vector<std::pair<Action, glm::vec2>> buttonCentres; // action buttons drawn this frame (the same)
-  std::vector<std::pair<int, int>> keyPresses;             // (GLFW key, modifier bits) since the last frame
+  std::vector<std::pair<int, int>> keyPresses;             // (GLFW key, modifier bits) in this frame's input
   std::vector<std::pair<std::string, glm::vec2>> widgetCentres; // named buttons drawn (tests' trace)
+  std::optional<glm::vec2> filterCentre;                        // the palette's filter field (tests' trace)
 };
 
 // Records where the last ImGui item (a button for `a`) was drawn, for MW_GUI_TRACE.
