@@ -23,6 +23,11 @@ if(MW_BUILD_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(MW_SANITIZE OR MW_BUILD_FUZZ)
+  # After the build type's -O2 -g, so these win: UBSan at -O2 with full debug info triples compile
+  # time (optimizer.cpp: 95 s against 36 s CPU), and -O1 with line tables is what ASan recommends.
+  add_compile_options(-O1 -g1)
+endif()
 if(MW_SANITIZE STREQUAL "address")
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)

@@ -18,7 +18,14 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
   # attribute to any frame; every other ASan and UBSan check stays on. The UI logic itself is leak
   # checked in the first run (ui_logic).
   GUI_WINDOW='^(ui_screenshots|ui_end_to_end|ui_issue16|ui_part_editor_end_to_end|ui_part_editor_verify|ui_soak|install)$'
-  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 scripts/ctest_no_skips.sh build-asan -E "$GUI_WINDOW"
+  # Not under ASan: the tests that run none of our C++ (Python and shell checks of the assets and the
+  # sources), and check_agreement, the optimizer's designs on many seeds against the shared checker:
+  # the code it runs is the optimizer and the checker, which core runs under ASan too, and its
+  # point, agreement, is a property of the normal build (ctest runs it there). Under ASan it alone
+  # would take a third of CI's 60 minutes.
+  NOT_UNDER_ASAN='^(check_agreement|assets|assets_validator|format|layering)$'
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 scripts/ctest_no_skips.sh build-asan \
+    -E "$GUI_WINDOW|$NOT_UNDER_ASAN"
   ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 scripts/ctest_no_skips.sh build-asan -R "$GUI_WINDOW"
 fi
 if [ "$what" = tsan ] || [ "$what" = all ]; then

@@ -11,5 +11,12 @@ if(NOT CGAL_FOUND)
 endif()
 file(GLOB MW_EXPORT_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_library(mw_export STATIC ${MW_EXPORT_SOURCES})
+if(MW_SANITIZE)
+  # The two CGAL translation units are CGAL's templates around a thin conversion layer; instrumented
+  # they take 17 of the sanitizer build's 25 minutes on 2 cores (CI has 60). Their callers, the
+  # operands' geometry and the mesh checks stay instrumented.
+  set_source_files_properties(cgal_booleans.cpp cgal_decomposition.cpp PROPERTIES COMPILE_OPTIONS
+                              "-fno-sanitize=all")
+endif()
 target_link_libraries(mw_export PUBLIC mw_core PRIVATE CGAL::CGAL)
 message(STATUS "mw_export: CGAL ${CGAL_VERSION}")
