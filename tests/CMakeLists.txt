@@ -4,6 +4,13 @@ find_package(Catch2 2 REQUIRED)
 set(MW_TEST_DEFS MW_ASSETS_DIR="${MW_ASSETS_DIR}" MW_SHARED_DIR="${MW_SHARED_DIR}"
     MW_BINARY_DIR="${CMAKE_BINARY_DIR}" MW_PYTHON="${MW_PYTHON}" MW_SOURCE_DIR="${MW_ROOT}")
 
+# Catch2 cases tagged [slow] (over ~2 s in a normal build: long optimizer or refiner runs) are left
+# out of sanitizer builds, where our code runs 10-15 times slower; the normal build runs them.
+set(MW_NOT_SLOW "")
+if(MW_SANITIZE)
+  set(MW_NOT_SLOW "~[slow]")
+endif()
+
 add_library(mw_test_main OBJECT test_main.cpp)
 target_include_directories(mw_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${MW_ROOT})
 target_link_libraries(mw_test_main PUBLIC Catch2::Catch2)
@@ -14,7 +21,7 @@ file(GLOB MW_GEOMETRY_TEST_SOURCES CONFIGURE_DEPENDS core/base/*_test.cpp core/g
 add_executable(mw_geometry_tests ${MW_GEOMETRY_TEST_SOURCES})
 target_link_libraries(mw_geometry_tests PRIVATE mw_test_main mw_geometry PkgConfig::CCD)
 target_compile_definitions(mw_geometry_tests PRIVATE ${MW_TEST_DEFS})
-add_test(NAME geometry COMMAND mw_geometry_tests)
+add_test(NAME geometry COMMAND mw_geometry_tests ${MW_NOT_SLOW})
 # Every Catch2 binary exits 77 when a check was skipped for a missing prerequisite (MW_SKIP in
 # tests/test_common.h); ctest then reports the test as skipped, and CI fails on any skip.
 
@@ -26,7 +33,7 @@ target_link_libraries(mw_core_tests PRIVATE mw_test_main mw_core)
 target_compile_definitions(mw_core_tests PRIVATE ${MW_TEST_DEFS} MW_MOUNTWISE="$<TARGET_FILE:mountwise>")
 # tests/core/plan/cmd_plan_test.cpp runs the real binary: build it with the tests.
 add_dependencies(mw_core_tests mountwise)
-add_test(NAME core COMMAND mw_core_tests "~[agreement]")
+add_test(NAME core COMMAND mw_core_tests "~[agreement]${MW_NOT_SLOW}")
 # The comparisons with ../shared/tools/verify_design.py: skipped (exit 77) where it or numpy is absent.
 add_test(NAME check_agreement COMMAND mw_core_tests "[agreement]")
 set_tests_properties(geometry core check_agreement PROPERTIES SKIP_RETURN_CODE 77)
@@ -37,7 +44,7 @@ if(TARGET mw_export AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/core/export)
     add_executable(mw_export_tests ${MW_EXPORT_TEST_SOURCES})
     target_link_libraries(mw_export_tests PRIVATE mw_test_main mw_export mw_core)
     target_compile_definitions(mw_export_tests PRIVATE ${MW_TEST_DEFS})
-    add_test(NAME export COMMAND mw_export_tests "~[concave]")
+    add_test(NAME export COMMAND mw_export_tests "~[concave]${MW_NOT_SLOW}")
     # Issue 12, concave meshes: the "[concave]" cases on meshes make_concave_stl.py writes, and
     # `mountwise import`; then designs on the imported L and U checked by ../shared (77 without it).
     add_test(NAME concave_import COMMAND ${CMAKE_COMMAND} -E env MOUNTWISE=$<TARGET_FILE:mountwise>

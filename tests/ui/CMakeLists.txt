@@ -6,7 +6,7 @@ add_executable(mw_ui_tests ${MW_UI_TEST_SOURCES})
 target_link_libraries(mw_ui_tests PRIVATE mw_test_main mw_ui_logic)
 target_include_directories(mw_ui_tests PRIVATE ${MW_ROOT})
 target_compile_definitions(mw_ui_tests PRIVATE ${MW_TEST_DEFS})
-add_test(NAME ui_logic COMMAND mw_ui_tests)
+add_test(NAME ui_logic COMMAND mw_ui_tests ${MW_NOT_SLOW})
 # XDG_DATA_HOME: the user library ("My parts") of the tests, never the user's own.
 set_tests_properties(ui_logic PROPERTIES ENVIRONMENT
                      "XDG_STATE_HOME=${CMAKE_BINARY_DIR}/ui-logic-state;XDG_DATA_HOME=${CMAKE_BINARY_DIR}/ui-logic-data"

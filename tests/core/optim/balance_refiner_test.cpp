@@ -58,7 +58,7 @@ Device smallWithGoal() {
 
 } // namespace
 
-TEST_CASE("the refiner lowers clumsy's goal distance and returns a valid design", "[balance]") {
+TEST_CASE("the refiner lowers clumsy's goal distance and returns a valid design", "[balance][slow]") {
   Device d = assetDevice("clumsy.json");
   REQUIRE(d.balance);
   for (auto m : {"motor_left", "battery_2x18650", "controller"})
@@ -112,12 +112,12 @@ TEST_CASE("the refiner never returns an invalid design nor a larger distance", "
   }
 }
 
-TEST_CASE("the refiner is deterministic for a seed", "[balance]") {
+TEST_CASE("the refiner is deterministic for a seed", "[balance][slow]") {
   Device d = assetDevice("clumsy.json");
   const DesignState start = converged(d, 2);
   BalanceRefinerOptions o;
   o.seed = 5;
-  o.maxProposals = 300;
+  o.maxProposals = 100; // run three times; 100 proposals already include accepted moves
   o.timeBudget = 0;
   auto a = refineBalance(d, start, *d.balance, o);
   auto b = refineBalance(d, start, *d.balance, o);
@@ -158,7 +158,7 @@ TEST_CASE("the refiner refuses an invalid start and stops on cancel", "[balance]
   REQUIRE(sameState(c->state, good));
 }
 
-TEST_CASE("a design job refines the balance after convergence when the device has a goal", "[balance]") {
+TEST_CASE("a design job refines the balance after convergence when the device has a goal", "[balance][slow]") {
   auto d = std::make_shared<const Device>(assetDevice("clumsy.json"));
   DesignJobOptions o;
   o.optimizer.seed = 3;
