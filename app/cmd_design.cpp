@@ -39,7 +39,8 @@ int cmdDesign(int argc, char** argv, int first) {
   Args a(argc, argv, first,
          {"-o", "--seed", "--time-limit", "--threads", "--method", "--chains", "--stall", "--from",
           "--plan-interval", "--block-iterations", "--balance-moves", "--balance-time"},
-         {"--no-incremental", "--quiet", "--reproducible", "--cpu-clock", "--no-balance", "--strict"});
+         {"--no-incremental", "--quiet", "--reproducible", "--cpu-clock", "--no-balance", "--strict",
+          "--numeric-gradient"});
   if (!a.error.empty()) return badInput(a.error);
   if (a.positional.size() != 1) return badInput("design needs one DEVICE\n" + std::string(kUsage));
   const std::string* out = a.get("-o");
@@ -97,6 +98,7 @@ int cmdDesign(int argc, char** argv, int first) {
   }
   if (a.has("--no-balance") || job.balanceOptions.maxProposals == 0) job.balance = false;
   if (a.has("--no-incremental")) job.optimizer.incremental = false;
+  if (a.has("--numeric-gradient")) job.optimizer.analyticGradient = false; // the benchmarks' baseline
   // --strict: maker-ready (nothing rattles or falls, every screw drivable) is the final stage's
   // acceptance test; the exit code still follows the spec's validity (0: a valid design).
   const bool strict = a.has("--strict");

@@ -54,6 +54,7 @@ Places the device's parts, orders them and finds straight insertion paths.
   --balance-time S        the refiner's time budget in seconds (default 30)
   --no-balance            skip the centre-of-mass refiner (docs/balance.md)
   --no-incremental        place all parts at once (not largest first)
+  --numeric-gradient      central differences instead of the analytic gradient (benchmarks)
   --reproducible          write "seconds": 0 so that reruns are byte-identical
   --cpu-clock             time limit in CPU seconds (benchmarks)
   --quiet                 no progress lines

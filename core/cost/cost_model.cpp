@@ -1,5 +1,7 @@
 #include "core/cost/cost_model.h"
 
+#include "core/cost/cost_terms.h"
+
 #include "core/geometry/signed_distance.h"
 #include "core/model/mount_builder.h"
 
@@ -27,159 +29,45 @@ void CostModel::place(int c, const ComponentState& cs, PlacedComponent& out) con
                  out);
 }
 
-double CostModel::shapeCost(const Shape& a, const Aabb& aBounds, const Shape& b, const Aabb& bBounds,
-                            TermValue& t) const {
-  const double eps = cost_.margin();
-  if (aBounds.gap(bBounds) >= eps) return 0.0;
-  double d = signedDistanceBelow(a, b, eps);
-  if (d >= eps) return 0.0;
-  double c = cost_(d);
-  t.add(c, -d);
-  return c;
-}
+namespace {
 
-// Pairs meant to touch (a part on its own mount): only penetration costs.
-double CostModel::contactCost(const Shape& a, const Shape& b, TermValue& t) const {
-  if (a.bounds().gap(b.bounds()) >= 0.0) return 0.0;
-  double d = signedDistanceBelow(a, b, 0.0);
-  if (d >= 0.0) return 0.0;
-  double c = cost_(d + cost_.margin());
-  t.add(c, -d);
-  return c;
-}
+// The cost of the terms a visit hands over, with the deepest penetration.
+struct CostVisitor {
+  const OverlapCost& cost;
+  double failurePenalty;
+  TermValue t;
+
+  void shapes(const Shape& a, const Aabb& aBounds, const ShapeRef&, const Shape& b, const Aabb& bBounds,
+              const ShapeRef&) {
+    const double eps = cost.margin();
+    if (aBounds.gap(bBounds) >= eps) return;
+    double d = signedDistanceBelow(a, b, eps);
+    if (d >= eps) return;
+    t.add(cost(d), -d);
+  }
+  // Pairs meant to touch (a part on its own mount): only penetration costs.
+  void contact(const Shape& a, const ShapeRef&, const Shape& b, const ShapeRef&) {
+    if (a.bounds().gap(b.bounds()) >= 0.0) return;
+    double d = signedDistanceBelow(a, b, 0.0);
+    if (d >= 0.0) return;
+    t.add(cost(d + cost.margin()), -d);
+  }
+  void slack(double s, const SlackRef&) { t.add(cost(s), -s); }
+  void mountFailure(const PlacedComponent&) { t.add(failurePenalty, 0.0); }
+};
+
+} // namespace
 
 TermValue CostModel::selfTerm(const PlacedComponent& p) const {
-  TermValue t;
-  const Enclosure& enc = device_.enclosure;
-  const auto& faces = enc.faces();
-  const double eps = cost_.margin();
-  // J_b: body boxes and screws inside the inner volume.
-  for (size_t i = 0; i < p.boxes.size(); ++i) {
-    if (p.isPort[i]) continue;
-    Vec3 c = p.boxes[i].center(), h = 0.5 * p.boxes[i].size();
-    for (size_t f = 0; f < faces.size(); ++f) {
-      const Vec3& n = faces[f].normal;
-      double slack = enc.innerOffset(f) -
-                     (n.dot(c) + std::abs(n.x()) * h.x() + std::abs(n.y()) * h.y() + std::abs(n.z()) * h.z());
-      if (slack < eps) t.add(cost_(slack), -slack);
-    }
-  }
-  for (const auto& f : p.fasteners)
-    for (size_t k = 0; k < faces.size(); ++k) {
-      const Vec3& n = faces[k].normal;
-      double slack = enc.innerOffset(k) - std::max(n.dot(f.head), n.dot(f.tip)) - f.radius;
-      if (slack < eps) t.add(cost_(slack), -slack);
-    }
-  // J_b of keep-outs: body boxes and screws stay out of each keep-out wall K+, mount pieces out of K.
-  for (size_t q = 0; q < keepoutWalls_.size(); ++q) {
-    for (size_t i = 0; i < p.boxes.size(); ++i)
-      if (!p.isPort[i])
-        shapeCost(Shape::makeBox(p.boxes[i]), p.boxes[i], keepoutWalls_[q], keepoutWallBounds_[q], t);
-    for (const auto& f : p.fasteners)
-      shapeCost(f.capsule, f.capsule.bounds(), keepoutWalls_[q], keepoutWallBounds_[q], t);
-    for (size_t k = 0; k < p.mount.pieces.size(); ++k)
-      if (p.mount.pieces[k].solid.bounds.gap(keepoutBounds_[q]) < 0.0)
-        contactCost(p.mountShape(k), keepouts_[q], t);
-  }
-  // Rule 6: each access port within its reach of the outside (the slack is C^2 through o), and its
-  // corridor clear of the part's own mount.
-  for (const auto& a : p.access) {
-    const double slack = -a.excess();
-    if (slack < eps) t.add(cost_(slack), -slack);
-    const Aabb cb = a.corridor.bounds();
-    for (size_t k = 0; k < p.mount.pieces.size(); ++k)
-      shapeCost(a.corridor, cb, p.mountShape(k), p.mount.pieces[k].solid.bounds, t);
-  }
-  // Sweeps against the solid walls and the part's own mount.
-  const size_t ns = p.segmentCount();
-  for (size_t g = 0; g < ns; ++g)
-    for (size_t i = 0; i < p.boxes.size(); ++i) {
-      const Shape& s = p.sweep(g, i);
-      Aabb sb = s.bounds();
-      if (!(p.isPort[i] && g + 1 == ns))
-        for (size_t w = 0; w < walls_.size(); ++w) shapeCost(s, sb, walls_[w], wallBounds_[w], t);
-      for (size_t k = 0; k < p.mount.pieces.size(); ++k) contactCost(s, p.mountShape(k), t);
-    }
-  for (size_t k = 0; k < p.fasteners.size(); ++k) {
-    const Shape& s = p.fasteners[k].sweep;
-    Aabb sb = s.bounds();
-    for (size_t w = 0; w < walls_.size(); ++w) shapeCost(s, sb, walls_[w], wallBounds_[w], t);
-    for (size_t j = 0; j < k; ++j) {
-      const Shape& o = p.fasteners[j].capsule;
-      shapeCost(s, sb, o, o.bounds(), t);
-    }
-  }
-  if (!p.mount.ok()) t.add(opt_.mountFailurePenalty * std::max(cost_.atContact(), 1.0), 0.0);
-  return t;
+  CostVisitor v{cost_, opt_.mountFailurePenalty * std::max(cost_.atContact(), 1.0), {}};
+  visitSelf(p, v);
+  return v.t;
 }
 
 TermValue CostModel::pairTerm(const PlacedComponent& e, const PlacedComponent& l) const {
-  TermValue t;
-  const double eps = cost_.margin();
-  Aabb eStatic = e.boxBounds;
-  eStatic.extend(e.fastenerBounds);
-  eStatic.extend(e.mountBounds);
-  // The later part's sweeps against everything of the earlier part.
-  if (!l.sweepBounds.empty() && l.sweepBounds.gap(eStatic) < eps) {
-    for (const auto& s : l.sweeps) {
-      Aabb sb = s.bounds();
-      if (sb.gap(eStatic) >= eps) continue;
-      for (const auto& b : e.boxes) shapeCost(s, sb, Shape::makeBox(b), b, t);
-      for (const auto& f : e.fasteners) shapeCost(s, sb, f.capsule, f.capsule.bounds(), t);
-      for (size_t k = 0; k < e.mount.pieces.size(); ++k)
-        shapeCost(s, sb, e.mountShape(k), e.mount.pieces[k].solid.bounds, t);
-    }
-  }
-  if (!l.fastenerSweepBounds.empty() && l.fastenerSweepBounds.gap(eStatic) < eps) {
-    for (const auto& f : l.fasteners) {
-      const Shape& s = f.sweep;
-      Aabb sb = s.bounds();
-      if (sb.gap(eStatic) >= eps) continue;
-      for (const auto& b : e.boxes) shapeCost(s, sb, Shape::makeBox(b), b, t);
-      for (const auto& g : e.fasteners) shapeCost(s, sb, g.capsule, g.capsule.bounds(), t);
-      for (size_t k = 0; k < e.mount.pieces.size(); ++k)
-        shapeCost(s, sb, e.mountShape(k), e.mount.pieces[k].solid.bounds, t);
-    }
-  }
-  // Access corridors (rule 6), whichever part comes first: each part's against the other's boxes,
-  // screws and mount.
-  accessCost(e, l, t);
-  accessCost(l, e, t);
-  // The earlier part was inserted past the later part's mount, which exists from the start.
-  if (!l.mount.pieces.empty()) {
-    if (!e.sweepBounds.empty() && e.sweepBounds.gap(l.mountBounds) < eps)
-      for (const auto& s : e.sweeps) {
-        Aabb sb = s.bounds();
-        if (sb.gap(l.mountBounds) >= eps) continue;
-        for (size_t k = 0; k < l.mount.pieces.size(); ++k)
-          shapeCost(s, sb, l.mountShape(k), l.mount.pieces[k].solid.bounds, t);
-      }
-    if (!e.fastenerSweepBounds.empty() && e.fastenerSweepBounds.gap(l.mountBounds) < eps)
-      for (const auto& f : e.fasteners) {
-        Aabb sb = f.sweep.bounds();
-        if (sb.gap(l.mountBounds) >= eps) continue;
-        for (size_t k = 0; k < l.mount.pieces.size(); ++k)
-          shapeCost(f.sweep, sb, l.mountShape(k), l.mount.pieces[k].solid.bounds, t);
-      }
-  }
-  return t;
-}
-
-void CostModel::accessCost(const PlacedComponent& a, const PlacedComponent& b, TermValue& t) const {
-  if (a.access.empty()) return;
-  const double eps = cost_.margin();
-  Aabb bStatic = b.boxBounds;
-  bStatic.extend(b.fastenerBounds);
-  bStatic.extend(b.mountBounds);
-  if (a.accessBounds.gap(bStatic) >= eps) return;
-  for (const auto& x : a.access) {
-    const Aabb cb = x.corridor.bounds();
-    if (cb.gap(bStatic) >= eps) continue;
-    for (const auto& box : b.boxes) shapeCost(x.corridor, cb, Shape::makeBox(box), box, t);
-    for (const auto& f : b.fasteners) shapeCost(x.corridor, cb, f.capsule, f.capsule.bounds(), t);
-    for (size_t k = 0; k < b.mount.pieces.size(); ++k)
-      shapeCost(x.corridor, cb, b.mountShape(k), b.mount.pieces[k].solid.bounds, t);
-  }
+  CostVisitor v{cost_, opt_.mountFailurePenalty * std::max(cost_.atContact(), 1.0), {}};
+  visitPair(e, l, v);
+  return v.t;
 }
 
 // ---- CostCache ---------------------------------------------------------------------------------

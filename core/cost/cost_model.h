@@ -12,8 +12,10 @@
 //              and, whatever the order, each one's access corridors against the other's boxes,
 //              screws and mount.
 //
-// Every term is o(delta) of a signed distance or slack (C^2 in delta, eq. 20). Together the terms
-// cover every rule of a valid design (spec rules 2, 3, 5, 6; rule 4 holds by construction of the
+// Every term is o(delta) of a signed distance or slack (C^2 in delta, eq. 20).
+// The terms are enumerated in one place (cost_terms.h) for every visitor: the cost below, and the
+// analytic gradient (cost_gradient.h), which needs to know how each shape moves with the variables. Together
+// the terms cover every rule of a valid design (spec rules 2, 3, 5, 6; rule 4 holds by construction of the
 // mounts), so "every term has delta >= 0 and every mount is sound" implies the checker's verdict;
 // tests/core/cost/cost_model_test.cpp compares the two on random designs.
 #pragma once
@@ -47,6 +49,27 @@ struct TermValue {
   }
 };
 
+// Which shape of the design a term sees, for visitors that differentiate (cost_gradient.h).
+enum class ShapeRole : uint8_t {
+  Fixed,    // a wall, a keep-out: moves with nothing
+  Rigid,    // a body box, a screw, a screw sweep: translates with the owner's position
+  Sweep,    // the box swept along path segment `index`: its ends move with the path points
+  Corridor, // access corridor `index`: its near end translates, its far end follows the exit distance
+  Mount,    // mount piece `index`: rebuilt from the owner's position (not a rigid motion)
+};
+struct ShapeRef {
+  const PlacedComponent* owner = nullptr; // null for Fixed
+  ShapeRole role = ShapeRole::Fixed;
+  int index = 0;
+};
+// A slack term o(s): s = inner offset - support of a box or screw along a face normal (ds/dx =
+// -normal), or an access port's reach minus its exit distance (access >= 0: ds/dx = -grad exit).
+struct SlackRef {
+  const PlacedComponent* owner = nullptr;
+  Vec3 normal = Vec3::Zero();
+  int access = -1;
+};
+
 class CostModel {
 public:
   explicit CostModel(const Device& device, const CostOptions& opt = {});
@@ -63,12 +86,20 @@ public:
   TermValue selfTerm(const PlacedComponent& p) const;
   TermValue pairTerm(const PlacedComponent& earlier, const PlacedComponent& later) const;
 
+  // Every shape pair and slack of selfTerm / pairTerm, handed to `v` (cost_terms.h):
+  //   v.shapes(a, aBounds, aRef, b, bBounds, bRef)  a term o(delta(a, b)) (zero beyond the margin)
+  //   v.contact(a, aRef, b, bRef)                    a term o(delta + eps) for delta < 0 only
+  //   v.slack(s, ref)                                a term o(s)
+  //   v.mountFailure(p)                              p's mount cannot be built
+  template <class V>
+  void visitSelf(const PlacedComponent& p, V& v) const;
+  template <class V>
+  void visitPair(const PlacedComponent& earlier, const PlacedComponent& later, V& v) const;
+
 private:
-  double shapeCost(const Shape& a, const Aabb& aBounds, const Shape& b, const Aabb& bBounds,
-                   TermValue& t) const;
-  double contactCost(const Shape& a, const Shape& b, TermValue& t) const;
   // a's access corridors against b's boxes, screws and mount pieces.
-  void accessCost(const PlacedComponent& a, const PlacedComponent& b, TermValue& t) const;
+  template <class V>
+  void visitAccess(const PlacedComponent& a, const PlacedComponent& b, V& v) const;
 
   const Device& device_;
   CostOptions opt_;
@@ -110,6 +141,9 @@ public:
   const PlacedComponent& placed(int c) const { return placed_[size_t(c)]; }
   const std::vector<uint8_t>& active() const { return active_; }
   bool isActive(int c) const { return active_[size_t(c)] != 0; }
+  // a comes before b in the cached order.
+  bool before(int a, int b) const { return rank_[size_t(a)] < rank_[size_t(b)]; }
+  const CostModel& model() const { return *model_; }
   uint64_t evaluations() const { return evaluations_; }
 
   // Cost of the terms involving c if c had state `trial` (others as cached); for gradients.

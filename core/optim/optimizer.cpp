@@ -1,6 +1,7 @@
 #include "core/optim/optimizer.h"
 
 #include "core/check/checker.h"
+#include "core/cost/cost_gradient.h"
 #include "core/optim/access_moves.h"
 #include "core/plan/planner.h"
 
@@ -41,10 +42,7 @@ constexpr double kAngleScale = 100.0; // mm per radian: makes angle steps commen
 
 bool fullyLocked(const Component& c) { return c.lock.fullyLocked(); }
 
-struct Var {
-  int comp;
-  int which; // 0..2 position axis, 3 alpha, 4 beta
-};
+using Var = StateVar;
 
 double& varRef(DesignState& s, const Var& v) {
   auto& cs = s.components[size_t(v.comp)];
@@ -285,9 +283,9 @@ std::vector<Var> costlyVars(const Device& device, const CostCache& cache, bool a
   std::vector<Var> vars;
   for (size_t c = 0; c < device.components.size(); ++c) {
     if (!cache.isActive(int(c))) continue;
-    // Numeric gradients cost 2 evaluations of every pair per variable: spend them only on the
-    // parts in conflict (penetrating or with an unsound mount), not on parts merely within the
-    // margin of a neighbour.
+    // Gradients cost a pass over the component's terms (the numeric baseline 2 per variable):
+    // spend them only on the parts in conflict (penetrating or with an unsound mount), not on parts merely
+    // within the margin of a neighbour.
     if (!all && !(cache.componentPenetration(int(c)) > 1e-9)) continue;
     const Component& comp = device.components[c];
     for (int a = 0; a < 3; ++a)
@@ -298,22 +296,12 @@ std::vector<Var> costlyVars(const Device& device, const CostCache& cache, bool a
   return vars;
 }
 
-// Central differences per variable: only the terms of the variable's component change.
-Eigen::VectorXd numericGradient(const CostCache& cache, const DesignState& s, const std::vector<Var>& vars,
-                                PlacedComponent& scratch) {
-  Eigen::VectorXd g(vars.size());
-  for (size_t i = 0; i < vars.size(); ++i) {
-    const Var& v = vars[i];
-    ComponentState cs = s.components[size_t(v.comp)];
-    const double h = v.which < 3 ? 1e-3 : 1e-5;
-    double& x = v.which < 3 ? cs.position[v.which] : (v.which == 3 ? cs.alpha : cs.beta);
-    const double x0 = x;
-    x = x0 + h;
-    double fp = cache.trialComponentCost(v.comp, cs, scratch);
-    x = x0 - h;
-    double fm = cache.trialComponentCost(v.comp, cs, scratch);
-    g[Eigen::Index(i)] = (fp - fm) / (2 * h) / varScale(v); // gradient in scaled variables
-  }
+// dJ in the scaled variables: analytic (cost_gradient.h) or, as the baseline, central differences
+// (2 evaluations of the component's terms per variable).
+Eigen::VectorXd scaledGradient(const CostCache& cache, const DesignState& s, const std::vector<Var>& vars,
+                               bool analytic) {
+  Eigen::VectorXd g = analytic ? costGradient(cache, s, vars) : numericCostGradient(cache, s, vars);
+  for (size_t i = 0; i < vars.size(); ++i) g[Eigen::Index(i)] /= varScale(vars[i]);
   return g;
 }
 
@@ -336,7 +324,7 @@ void Optimizer::gradientStep(Chain& ch) {
   if (ch.cache.total() <= 0.0 || ch.valid) return;
   std::vector<Var> vars = costlyVars(device_, ch.cache, false);
   if (vars.empty()) return;
-  Eigen::VectorXd g = numericGradient(ch.cache, ch.state, vars, ch.scratch);
+  Eigen::VectorXd g = scaledGradient(ch.cache, ch.state, vars, opt_.analyticGradient);
   double g2 = g.squaredNorm();
   if (!(g2 > 1e-18)) return;
   const double J0 = ch.cache.total();
@@ -510,7 +498,7 @@ void Optimizer::bfgsStep(Chain& ch) {
     ch.bfgsVars = costlyVars(device_, ch.cache, true);
     if (ch.bfgsVars.empty()) return;
     ch.bfgsH = Eigen::MatrixXd::Identity(Eigen::Index(ch.bfgsVars.size()), Eigen::Index(ch.bfgsVars.size()));
-    ch.bfgsGrad = numericGradient(ch.cache, ch.state, ch.bfgsVars, ch.scratch);
+    ch.bfgsGrad = scaledGradient(ch.cache, ch.state, ch.bfgsVars, opt_.analyticGradient);
     ch.bfgsStall = 0;
   }
   const auto& vars = ch.bfgsVars;
@@ -540,7 +528,7 @@ void Optimizer::bfgsStep(Chain& ch) {
       ch.state = saved;
     }
     if (moved) {
-      Eigen::VectorXd gNew = numericGradient(ch.cache, ch.state, vars, ch.scratch);
+      Eigen::VectorXd gNew = scaledGradient(ch.cache, ch.state, vars, opt_.analyticGradient);
       Eigen::VectorXd sv = t * d, y = gNew - g;
       double sy = sv.dot(y);
       if (sy > 1e-12) {

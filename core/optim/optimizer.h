@@ -45,6 +45,10 @@ struct OptimizerOptions {
   double accessMoveProbability = 0.1; // on devices with access ports: share of proposals that turn a
                                       // part so that a port faces a wall or a lid (access_moves.h)
   double ptShare = 0.8;               // PtThenBfgs: share of the time spent in PT
+  // Interleaved and BFGS steps: the analytic gradient of J (cost_gradient.h); false gives the
+  // central differences it replaced (2 evaluations of a component's terms per variable), kept as
+  // the baseline of docs/benchmarks.md (`design --numeric-gradient`).
+  bool analyticGradient = true;
   // Penetration (mm) up to which a chain counts as collision-free. The spec tolerates 0.05 mm;
   // staying well below it leaves room for the checker's exact confirmation, and not demanding ~0
   // matters: gradient steps approach contact asymptotically from inside.

@@ -1,0 +1,98 @@
+// An in-process stand-in for `mountwise design` for the method benchmarks (issue 13): the same
+// DesignJob, realizeDesign and checker, without the GUI and CGAL the mountwise binary links, so
+// that bench/gradient_methods.py can run on a tree where only mw_core is built:
+//
+//   method_bench design DEVICE -o DESIGN --seed N --time-limit S --threads K --method M
+//                [--quiet] [--cpu-clock] [--numeric-gradient]
+//
+// Exit 0 when the design is valid by our checker, 3 otherwise, 2 on bad input. No balance
+// refiner, no maker-ready stage: the plain search of `mountwise design --no-balance`.
+#include "core/check/checker.h"
+#include "core/io/device_io.h"
+#include "core/optim/design_job.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <thread>
+
+using namespace mw;
+
+int main(int argc, char** argv) {
+  std::string device, out;
+  DesignJobOptions job;
+  job.timeLimit = 120;
+  job.balance = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto next = [&]() -> std::string {
+      if (i + 1 >= argc) {
+        std::fprintf(stderr, "%s needs a value\n", a.c_str());
+        std::exit(2);
+      }
+      return argv[++i];
+    };
+    if (a == "design") continue;
+    if (a == "-o")
+      out = next();
+    else if (a == "--seed")
+      job.optimizer.seed = std::strtoull(next().c_str(), nullptr, 10);
+    else if (a == "--time-limit")
+      job.timeLimit = std::atof(next().c_str());
+    else if (a == "--threads")
+      job.threads = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--method") {
+      const std::string m = next();
+      if (!parseSearchMethod(m, job.optimizer.method)) {
+        std::fprintf(stderr, "--method: unknown '%s'\n", m.c_str());
+        return 2;
+      }
+    } else if (a == "--cpu-clock")
+      job.cpuClock = true;
+    else if (a == "--numeric-gradient")
+      job.optimizer.analyticGradient = false;
+    else if (a == "--quiet")
+      continue;
+    else if (device.empty() && a[0] != '-')
+      device = a;
+    else {
+      std::fprintf(stderr, "unknown argument '%s'\n", a.c_str());
+      return 2;
+    }
+  }
+  if (device.empty() || out.empty()) {
+    std::fprintf(stderr, "usage: method_bench design DEVICE -o DESIGN [options]\n");
+    return 2;
+  }
+  auto dev = readDeviceFile(device);
+  if (!dev) {
+    std::fprintf(stderr, "%s\n", dev.message().c_str());
+    return 2;
+  }
+  auto d = std::make_shared<const Device>(std::move(dev).value());
+  job.snapshotInterval = 1e300;
+  DesignJob runner(d, initialState(*d), job);
+  runner.start();
+  while (!runner.finished()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  runner.wait();
+  const auto snap = runner.snapshot();
+  Design design = realizeDesign(*d, runner.result(), job.optimizer.cost.mount, job.optimizer.cost.path);
+  const CheckReport report = checkDesign(*d, design);
+  design.stats.valid = report.valid();
+  design.stats.seconds = std::round(snap->elapsed * 1000) / 1000;
+  design.stats.cost = snap->progress.bestCost;
+  design.stats.seed = job.optimizer.seed;
+  design.stats.evaluations = runner.evaluations();
+  design.stats.threads = job.threads;
+  design.stats.method = searchMethodName(job.optimizer.method);
+  Status w = writeDesignFile(out, design, *d);
+  if (!w) {
+    std::fprintf(stderr, "%s\n", w.message().c_str());
+    return 2;
+  }
+  return report.valid() ? 0 : 3;
+}
