@@ -4,6 +4,7 @@
 #include "core/geometry/distance_witness.h"
 #include "core/geometry/signed_distance.h"
 
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 
@@ -86,6 +87,74 @@ std::vector<Jac> pathJacobian(const Device& device, int component, const Compone
   return path;
 }
 
+// Directions that span the support set of s along d (radius aside): none when it is a vertex.
+void supportSpan(const Shape& s, const Vec3& d, std::vector<Vec3>& out) {
+  auto boxAxes = [&](const Aabb& b) {
+    const Vec3 size = b.size();
+    for (int k = 0; k < 3; ++k)
+      if (size[k] > 0 && std::abs(d[k]) < kTie) out.push_back(size[k] * Vec3::Unit(k));
+  };
+  auto segment = [&](const Vec3& g) {
+    const double gn = g.norm();
+    if (gn > 0 && std::abs(d.dot(g)) <= kTie * gn) out.push_back(g);
+  };
+  switch (s.kind) {
+  case ShapeKind::Box:
+    boxAxes(s.box);
+    break;
+  case ShapeKind::SweptBox:
+    boxAxes(s.box);
+    segment(s.sweep);
+    break;
+  case ShapeKind::Capsule:
+    segment(s.b - s.a);
+    break;
+  case ShapeKind::Polytope: {
+    double best = -kInf;
+    for (const auto& v : s.poly->vertices) best = std::max(best, d.dot(v));
+    const double tol = kTie * (1.0 + std::abs(best));
+    const Vec3* first = nullptr;
+    for (const auto& v : s.poly->vertices)
+      if (d.dot(v) >= best - tol) {
+        if (!first)
+          first = &v;
+        else
+          out.push_back(v - *first);
+      }
+    break;
+  }
+  }
+}
+
+// Which share of a swept box's support moves with its far end. A normal across the sweep (a face or
+// edge axis of the zonotope that contains the segment: the usual axis of a deep overlap) is
+// supported along the whole segment; the face then turns about the end that stays, so the share is
+// the segment parameter s of the contact: the point of s's support set nearest to the other shape's
+// support set (both spans solved in least squares). `other`, `otherPoint`, `otherDir`: the other
+// shape, its witness point and its support direction. `tied` reports a contact that is not unique.
+double sweepShare(const Shape& s, const Vec3& d, double end, const Shape& other, const Vec3& otherPoint,
+                  const Vec3& otherDir, bool& tied) {
+  if (s.kind != ShapeKind::SweptBox) return end;
+  const Vec3& g = s.sweep;
+  const double gn = g.norm();
+  if (!(gn > 0) || std::abs(d.dot(g)) > kTie * gn) return end;
+  std::vector<Vec3> cols{g}, free;
+  supportSpan(Shape::makeBox(s.box), d, free);
+  cols.insert(cols.end(), free.begin(), free.end());
+  free.clear();
+  supportSpan(other, otherDir, free);
+  for (const auto& f : free) cols.push_back(-f);
+  Eigen::MatrixXd m(3, Eigen::Index(cols.size()));
+  for (size_t k = 0; k < cols.size(); ++k) m.col(Eigen::Index(k)) = cols[k];
+  const Vec3 p0 = Shape::makeBox(s.box).support(d);
+  const auto cod = m.completeOrthogonalDecomposition();
+  if (cod.rank() < Eigen::Index(std::min<size_t>(cols.size(), 2))) tied = true; // the contact slides
+  const Eigen::VectorXd x = cod.solve(Eigen::Vector3d(otherPoint - p0));
+  const double t = x[0];
+  if (t < -kTie || t > 1 + kTie) tied = true; // beyond an end: the support is at that end's edge
+  return std::clamp(t, 0.0, 1.0);
+}
+
 // Per component whose variables are asked for: how its shapes move, and d J / d (x, alpha, beta).
 struct Motion {
   std::vector<Jac> path;
@@ -161,9 +230,13 @@ struct GradientVisitor {
     // The position part of a pair with an own mount piece is left to the mount differences.
     const PlacedComponent* mountOwnerA = ra.role == ShapeRole::Mount ? ra.owner : nullptr;
     const PlacedComponent* mountOwnerB = rb.role == ShapeRole::Mount ? rb.owner : nullptr;
-    auto side = [&](const ShapeRef& r, const Vec3& n, double end) {
+    auto side = [&](const ShapeRef& r, const Vec3& n, double end, const Shape& self, const Shape& other,
+                    const Vec3& otherPoint) {
       Motion* m = motionOf(r);
       if (!m || r.role == ShapeRole::Fixed || r.role == ShapeRole::Mount) return;
+      bool tied = false;
+      end = sweepShare(self, Vec3(-n), end, other, otherPoint, n, tied);
+      if (tied) m->nonSmooth = true;
       Row row = Row::Zero();
       switch (r.role) {
       case ShapeRole::Rigid:
@@ -188,8 +261,8 @@ struct GradientVisitor {
       if (!w.smooth) m->nonSmooth = true;
       m->grad += slope * row;
     };
-    side(ra, -w.normal, w.endA);
-    side(rb, w.normal, w.endB);
+    side(ra, -w.normal, w.endA, a, b, w.pointB);
+    side(rb, w.normal, w.endB, b, a, w.pointA);
   }
 };
 

@@ -46,7 +46,8 @@ struct Agreement {
 // 2h (error O(h^4)). A variable whose two central differences disagree by far more than smooth
 // curvature allows (a kink within the step: J is not C^1 there), or whose component the gradient
 // reports as tied, is counted, not compared. The relative error of a variable is taken against
-// max(|g|, 1e-3 |g|_inf, 1): rounding in the differences of a J of 1e5 leaves ~1e-7 absolute.
+// max(|g|, 1e-3 |g|_inf, 1, 1e6 x the reference's rounding error): the differences of component
+// terms of 1e5 over an angle step of 1e-6 carry ~1e-5 of rounding.
 void compare(const Device& d, const CostModel& model, const DesignState& s, Agreement& out) {
   CostCache cache;
   cache.reset(model, s, std::vector<uint8_t>(d.components.size(), 1));
@@ -59,7 +60,10 @@ void compare(const Device& d, const CostModel& model, const DesignState& s, Agre
   const double norm = ref.size() ? ref.cwiseAbs().maxCoeff() : 0.0;
   for (size_t i = 0; i < vars.size(); ++i) {
     const Eigen::Index k = Eigen::Index(i);
-    const double scale = std::max({std::abs(ref[k]), 1e-3 * norm, 1.0});
+    // Below this the reference is rounding: ~4 ulp of the component's terms over the step.
+    const double h = vars[i].which < 3 ? 1e-4 : 1e-6;
+    const double rounding = 1e6 * 4 * 2.2e-16 * std::abs(cache.componentCost(vars[i].comp)) / h;
+    const double scale = std::max({std::abs(ref[k]), 1e-3 * norm, 1.0, rounding});
     const bool tied = std::count(report.nonSmooth.begin(), report.nonSmooth.end(), vars[i].comp) > 0;
     if (tied || std::abs(g1[k] - g2[k]) > 1e-5 * scale) {
       ++out.kinked;
@@ -140,11 +144,12 @@ TEST_CASE("a gradient only of the asked-for variables, zero where nothing is wit
   REQUIRE(g.size() == 3);
   CHECK(g.cwiseAbs().maxCoeff() == 0.0);
   CHECK(report.witnesses == 0);
-  // Reverse the order: the board's sweep hits the cell, and J falls when the board moves up and away.
+  // Reverse the order: the board's vertical sweep hits the cell. The penetration is across the
+  // sweep, so the slope is in x and y, not z.
   s.order = {1, 0};
   cache.update(s, {}, true);
   REQUIRE(cache.total() > 0);
-  g = costGradient(cache, s, {{1, 2}, {0, 2}}, {}, &report);
+  g = costGradient(cache, s, {{0, 0}, {0, 1}, {1, 0}, {1, 1}}, {}, &report);
   CHECK(report.witnesses > 0);
   CHECK(g.cwiseAbs().maxCoeff() > 0.0);
 }
