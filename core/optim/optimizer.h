@@ -28,9 +28,9 @@ const char* searchMethodName(SearchMethod m);
 bool parseSearchMethod(const std::string& s, SearchMethod& out);
 
 struct OptimizerOptions {
-  // PT only by default: measured faster on every benchmark device and further in the Fig. 12
-  // sweep than interleaved with our numeric gradient (docs/benchmarks.md); --method interleaved
-  // gives the seed paper's Algorithm 1.
+  // PT only by default: measured faster on every benchmark device and on the tight generated
+  // scenes than interleaved, with the numeric gradient and again with the analytic one
+  // (docs/benchmarks.md, issue 13); --method interleaved gives the seed paper's Algorithm 1.
   SearchMethod method = SearchMethod::PtOnly;
   bool incremental = true;            // add components largest first (Algorithm 1)
   int chains = 10;                    // N (Appendix D)
