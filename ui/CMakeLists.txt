@@ -25,6 +25,7 @@ add_library(mw_ui_logic STATIC
   state/controller.cpp
   state/document.cpp
   state/editing.cpp
+  state/enclosure_edit.cpp
   state/file_browser.cpp
   state/issue_text.cpp
   state/part_draft.cpp

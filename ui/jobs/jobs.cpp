@@ -88,7 +88,48 @@ void pollExport(AppState& s) {
 
 } // namespace
 
+void startEnclosureImport(AppState& s, const std::string& path) {
+  if (s.automatic == AutoState::Running) {
+    s.setStatus("Pause the optimizer before changing the enclosure");
+    return;
+  }
+  s.meshImport.path = path;
+  s.meshImport.name = std::filesystem::path(path).stem().string();
+  s.meshImport.task.start([path](const CancelToken&) { return loadEnclosure(path); });
+  s.setStatus("Reading " + s.meshImport.name + " (a concave mesh is cut into keep-outs)...");
+  s.requestRedraw();
+}
+
+namespace {
+void pollEnclosureImport(AppState& s) {
+  if (!s.meshImport.task.finished()) return;
+  Result<Enclosure> enc = s.meshImport.task.take();
+  if (!enc) {
+    s.setStatus("Cannot use " + s.meshImport.path + " as the enclosure: " + enc.message(), true);
+    return;
+  }
+  if (s.automatic == AutoState::Running || s.partEditor.open) {
+    s.setStatus("The enclosure from " + s.meshImport.name +
+                    " was not applied: the optimizer or the part editor is open",
+                true);
+    return;
+  }
+  if (!s.document) s.document = Document{};
+  const bool first = !s.document->hasEnclosure;
+  const size_t keepouts = enc.value().keepouts().size();
+  s.history.record("Enclosure " + s.meshImport.name, *s.document);
+  setEnclosure(*s.document, std::move(enc).value(), s.meshImport.name);
+  s.document->dirty = true;
+  documentChanged(s);
+  if (first) frameScene(s);
+  s.setStatus(
+      "Enclosure " + s.meshImport.name +
+      (keepouts ? " with " + std::to_string(keepouts) + " keep-out(s) where the mesh is concave" : ""));
+}
+} // namespace
+
 void pollBackground(AppState& s) {
+  pollEnclosureImport(s);
   pollExtras(s);
   pollMap(s);
   pollExport(s);
@@ -96,8 +137,8 @@ void pollBackground(AppState& s) {
 }
 
 bool backgroundBusy(const AppState& s) {
-  if (s.exporter.active() || s.extras.task.active() || s.insertion.task.active() || s.autosaveTask.active() ||
-      s.autosaveTask.retiredRunning() > 0)
+  if (s.exporter.active() || s.meshImport.task.active() || s.extras.task.active() ||
+      s.insertion.task.active() || s.autosaveTask.active() || s.autosaveTask.retiredRunning() > 0)
     return true;
   if (!settled(s)) return false; // nothing will be requested until then
   if (haveDesign(s) && s.extras.revision != s.revision) return true;

@@ -32,6 +32,12 @@ void closeInsertionMap(AppState& state);
 // The sphere's placement in the workspace for the map's component (false: none to draw).
 bool insertionSphereFrame(const AppState& state, glm::vec3& centre, float& radius);
 
+// ---- A mesh dropped as the enclosure ------------------------------------------------------------
+// Starts reading `path` (loadEnclosure: the convex hull, less keep-outs where the mesh is concave)
+// on a worker; pollBackground makes it the enclosure, one undo step, when it is done. A second
+// drop replaces a running import.
+void startEnclosureImport(AppState& state, const std::string& path);
+
 // ---- Export ------------------------------------------------------------------------------------
 // Starts exporting the document's realized design into `directory` (the worker writes
 // enclosure.stl, lid_K.stl and print.3mf there).

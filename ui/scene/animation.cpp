@@ -132,7 +132,8 @@ Vec3 alongPath(const std::vector<Vec3>& path, double u) {
 void resetPose(Scene& scene) {
   for (auto& it : scene.items) {
     it.transform = glm::mat4(1.0f);
-    it.visible = it.role != ItemRole::Sweep; // refreshHighlights decides which sweeps show
+    // refreshHighlights decides which sweeps and corridors show
+    it.visible = it.role != ItemRole::Sweep && it.role != ItemRole::Corridor;
   }
   for (auto& p : scene.paths) (void)p;
   ++scene.revision;
@@ -181,7 +182,8 @@ void poseScene(Scene& scene, const Device& device, const Design& design, const A
       }
       continue;
     }
-    if (it.role == ItemRole::Sweep) { // the final layout's sweeps do not move with the animation
+    // The final layout's sweeps and corridors do not move with the animation.
+    if (it.role == ItemRole::Sweep || it.role == ItemRole::Corridor) {
       it.visible = false;
       continue;
     }

@@ -173,7 +173,8 @@ bool Scene::bounds(glm::vec3& lo, glm::vec3& hi) const {
   lo = glm::vec3(kInfF);
   hi = glm::vec3(-kInfF);
   for (const auto& it : items) {
-    if (it.role == ItemRole::Sweep) continue; // shown on hover: framing and the grid ignore it
+    // Shown on hover or selection and reaching far outside: framing and the grid ignore them.
+    if (it.role == ItemRole::Sweep || it.role == ItemRole::Corridor) continue;
     glm::vec3 l, h;
     it.bounds(l, h);
     lo = glm::min(lo, l);
@@ -190,7 +191,7 @@ bool Scene::bounds(glm::vec3& lo, glm::vec3& hi) const {
 float Scene::floorZ() const {
   float z = kInfF;
   for (const auto& it : items) {
-    if (it.role == ItemRole::Sweep) continue;
+    if (it.role == ItemRole::Sweep || it.role == ItemRole::Corridor || it.role == ItemRole::Keepout) continue;
     glm::vec3 l, h;
     it.bounds(l, h);
     z = std::min(z, l.z);

@@ -37,7 +37,9 @@ enum class Highlight {
 // Printed: a body of the STL export (the export preview), drawn opaque in place of the glass.
 // Sweep: the swept volume of a blocked insertion (translucent red), hidden unless its part is
 // selected or hovered (showCollidingSweeps in ui/scene_builder.h); never picked, not in bounds.
-enum class ItemRole { Enclosure, Component, Port, Fastener, Mount, Printed, Sweep, Other };
+// Corridor: a port's access corridor (spec rule 6), shown on the selected part only. Keepout: a
+// keep-out K of the enclosure (spec "Keep-outs"), owned by no part.
+enum class ItemRole { Enclosure, Component, Port, Fastener, Mount, Printed, Sweep, Corridor, Keepout, Other };
 
 // What a colliding sweep runs into: a part (its boxes and screws) or the mount of one.
 struct SweepBlocker {

@@ -28,6 +28,55 @@ void addEnclosure(const Device& device, Scene& scene) {
   it.role = ItemRole::Enclosure;
   it.transparent = true;
   scene.items.push_back(std::move(it));
+  // Each keep-out K, a darker solid inside the glass: the space the device leaves free.
+  for (size_t k = 0; k < e.keepouts().size(); ++k) {
+    const ConvexHull& h = e.keepouts()[k].hull;
+    std::vector<glm::vec3> kv;
+    for (const auto& p : h.vertices) kv.push_back(toGlm(p));
+    SceneItem ki = SceneItem::polytope(std::move(kv), h.triangles, keepoutColor());
+    ki.role = ItemRole::Keepout;
+    ki.sub = int(k);
+    ki.transparent = true;
+    ki.pickable = false;
+    scene.items.push_back(std::move(ki));
+  }
+}
+
+// Each access corridor of a placed part as the checker builds it (placeComponent's PlacedAccess):
+// B, the port box grown by its clearance, swept along dir by its exit distance, i.e. until it is
+// outside the device. Hidden: showAccessCorridors shows the selected part's. Red when the check
+// reports an access issue of that port.
+void addAccessCorridors(const Device& device, const Placement& p, const CheckReport* report, Scene& scene) {
+  const Component& c = device.components[size_t(p.component)];
+  if (!c.hasAccess() || p.rotation < 0) return;
+  PlacedComponent pc;
+  const std::vector<Vec3> path = p.path.empty() ? std::vector<Vec3>{p.position} : p.path;
+  placeComponent(device, p.component, p.position, p.rotation, path, ComponentMount(), pc);
+  for (const PlacedAccess& a : pc.access) {
+    bool failed = false;
+    if (report)
+      for (const Infeasibility& i : report->issues)
+        failed = failed ||
+                 (i.kind == IssueKind::Access && i.component == p.component && (i.box < 0 || i.box == a.box));
+    const double length = std::max(0.0, a.exit);
+    std::vector<Vec3> pts;
+    pts.reserve(16);
+    for (const Vec3& shift : {Vec3(Vec3::Zero()), Vec3(length * a.dir)})
+      for (int i = 0; i < 8; ++i)
+        pts.push_back(Vec3(i & 1 ? a.grown.hi.x() : a.grown.lo.x(), i & 2 ? a.grown.hi.y() : a.grown.lo.y(),
+                           i & 4 ? a.grown.hi.z() : a.grown.lo.z()) +
+                      shift);
+    auto it = SceneItem::hullOf(pts, failed ? blockedCorridorColor() : corridorColor());
+    if (!it) continue;
+    it->role = ItemRole::Corridor;
+    it->owner = p.component;
+    it->sub = a.box;
+    it->transparent = true;
+    it->pickable = false;
+    it->visible = false;
+    it->outline = true;
+    scene.items.push_back(std::move(it).value());
+  }
 }
 
 // The checker's own shape as an item: a swept box is the hull of the box at both ends of the
@@ -152,6 +201,9 @@ glm::vec4 mountColor() { return {0.86f, 0.80f, 0.66f, 1.0f}; }
 glm::vec4 enclosureColor() { return {0.62f, 0.78f, 0.92f, 0.22f}; }
 glm::vec4 printColor() { return {0.93f, 0.90f, 0.84f, 1.0f}; }
 glm::vec4 sweepColor() { return {0.95f, 0.16f, 0.12f, 0.26f}; }
+glm::vec4 keepoutColor() { return {0.20f, 0.20f, 0.26f, 0.55f}; }
+glm::vec4 corridorColor() { return {0.30f, 0.85f, 0.45f, 0.25f}; }
+glm::vec4 blockedCorridorColor() { return {0.95f, 0.30f, 0.20f, 0.30f}; }
 glm::vec4 centerOfMassColor() { return {0.88f, 0.18f, 0.82f, 1.0f}; }
 glm::vec4 balanceGoalColor() { return {0.20f, 0.78f, 0.36f, 1.0f}; }
 
@@ -246,6 +298,7 @@ void buildScene(const Device& device, const Design& design, Scene& scene, const 
         scene.items.push_back(std::move(it).value());
       }
     }
+    addAccessCorridors(device, p, opt.report, scene);
     if (opt.paths && p.path.size() >= 2) {
       ScenePath sp;
       for (const auto& q : p.path) sp.points.push_back(toGlm(q));
@@ -280,6 +333,13 @@ void showCollidingSweeps(Scene& scene, const std::vector<int>& components) {
     for (const SweepBlocker& b : blocking)
       if (b.component == it.owner && b.mount == isMount) it.highlight = Highlight::Blocking;
   }
+  ++scene.revision;
+}
+
+void showAccessCorridors(Scene& scene, const std::vector<int>& components) {
+  for (SceneItem& it : scene.items)
+    if (it.role == ItemRole::Corridor)
+      it.visible = std::find(components.begin(), components.end(), it.owner) != components.end();
   ++scene.revision;
 }
 

@@ -1,5 +1,6 @@
-// Fills a Scene from a device and a realized design: the enclosure as glass, each component's
-// boxes (body and port colours), its fasteners, its printed mount and its assembly path. Pure logic.
+// Fills a Scene from a device and a realized design: the enclosure as glass with its keep-outs
+// as darker solids, each component's boxes (body and port colours), its fasteners, its printed
+// mount, its access corridors (hidden until selected) and its assembly path. Pure logic.
 #pragma once
 
 #include "core/check/checker.h"
@@ -31,10 +32,13 @@ glm::vec4 portColor();
 glm::vec4 fastenerColor();
 glm::vec4 mountColor();
 glm::vec4 enclosureColor();
-glm::vec4 printColor();        // the exported bodies: a PLA-like warm white
-glm::vec4 sweepColor();        // a colliding swept volume: translucent red
-glm::vec4 centerOfMassColor(); // the centre-of-mass marker: magenta, unlike any part
-glm::vec4 balanceGoalColor();  // the balance goal's marker: green
+glm::vec4 printColor();           // the exported bodies: a PLA-like warm white
+glm::vec4 sweepColor();           // a colliding swept volume: translucent red
+glm::vec4 keepoutColor();         // a keep-out: dark translucent slate, darker than the glass
+glm::vec4 corridorColor();        // an access corridor: translucent green
+glm::vec4 blockedCorridorColor(); // an access corridor of a port whose access fails: translucent red
+glm::vec4 centerOfMassColor();    // the centre-of-mass marker: magenta, unlike any part
+glm::vec4 balanceGoalColor();     // the balance goal's marker: green
 
 // The export preview: the exported bodies replace the glass enclosure (and, unless `showParts`,
 // the components, their screws and mounts: the mounts are part of the printed enclosure). Lids
@@ -53,6 +57,10 @@ void buildEnclosureScene(const Device& device, Scene& scene, const SceneBuildOpt
 // boxes and screws, or its mount) Highlight::Blocking, a selected part staying Selected. Call
 // after applyHighlights, with no components to hide them all. Bumps the revision only.
 void showCollidingSweeps(Scene& scene, const std::vector<int>& components);
+
+// Shows the access corridors (ItemRole::Corridor, one per port with access, built hidden by
+// buildScene) of `components` and hides every other. Bumps the revision only.
+void showAccessCorridors(Scene& scene, const std::vector<int>& components);
 
 // World bounds of a component's items (false when it has none).
 bool componentBounds(const Scene& scene, int component, glm::vec3& lo, glm::vec3& hi);

@@ -86,6 +86,13 @@ struct ExtrasState {
   BackgroundTask<DesignExtras> task;
 };
 
+// An enclosure read from a mesh dropped on the window, on a worker: for a concave mesh the CGAL
+// decomposition into keep-outs takes seconds, and the UI thread never waits for it.
+struct EnclosureImport {
+  std::string path, name; // of the running task
+  BackgroundTask<Result<Enclosure>> task;
+};
+
 // The insertion-direction map of one component (panel + sphere around the part).
 struct InsertionMapView {
   bool open = false;
@@ -137,6 +144,7 @@ struct AppState {
   uint64_t revision = 0; // bumped by every documentChanged: keys the background results
 
   ExtrasState extras;         // rattle / tool access, after each check
+  EnclosureImport meshImport; // a dropped mesh becoming the enclosure
   InsertionMapView insertion; // the map of the selected part, when open
   ExportRunner exporter;      // File > Export STL on its worker
   ExportPreview preview;      // its result in the workspace

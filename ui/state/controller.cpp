@@ -627,7 +627,9 @@ void dropPart(AppState& s, const DocumentServices& sv, const PartInfo& part, con
   if (first) frameScene(s);
   if (part.kind == PartKind::Component && s.document->componentCount() > 0)
     selectComponent(s, s.document->componentCount() - 1);
-  s.setStatus("Added " + part.name +
+  const std::string notice = std::move(s.document->dropNotice);
+  s.document->dropNotice.clear();
+  s.setStatus("Added " + part.name + (notice.empty() ? "" : ": " + notice) +
               (s.analysis.valid ? "" : "  (red parts are in conflict: hover them to see why)"));
 }
 
@@ -637,7 +639,8 @@ void applyHighlights(Scene& scene, const Selection& sel, int hovered, const std:
                      const std::vector<int>& costly, const std::vector<int>& loose) {
   for (size_t i = 0; i < scene.items.size(); ++i) {
     SceneItem& it = scene.items[i];
-    if (it.role == ItemRole::Sweep) { // drawn in its own colour; showCollidingSweeps shows it
+    // Drawn in their own colours; showCollidingSweeps / showAccessCorridors show them.
+    if (it.role == ItemRole::Sweep || it.role == ItemRole::Corridor || it.role == ItemRole::Keepout) {
       it.highlight = Highlight::None;
       continue;
     }
@@ -662,7 +665,7 @@ void applyHighlights(Scene& scene, const Selection& sel, int hovered, const std:
     const int owner = scene.items[size_t(hovered)].owner;
     for (auto& it : scene.items)
       if (it.owner == owner && it.role != ItemRole::Enclosure && it.role != ItemRole::Sweep &&
-          it.highlight == Highlight::None)
+          it.role != ItemRole::Corridor && it.highlight == Highlight::None)
         it.highlight = Highlight::Hovered;
   }
   ++scene.revision;

@@ -1,4 +1,5 @@
 #include "ui/state/document.h"
+#include "ui/state/enclosure_edit.h"
 
 #include "core/io/device_io.h"
 #include "core/io/file_io.h"
@@ -268,6 +269,7 @@ void addBuiltinEnclosures(PartLibrary& lib) {
   std::vector<PartInfo> b;
   for (const auto& e : kBuiltins)
     if (!have.count(firstWord(e.name))) b.push_back(builtinInfo(e));
+  b.push_back(keepoutPaletteEntry()); // cuts a box out of the current enclosure
   lib.parts.insert(lib.parts.begin(), b.begin(), b.end());
 }
 
@@ -335,6 +337,22 @@ Result<int> addComponent(Document& doc, Component c, const glm::vec3& where) {
     const double onZ = double(where.z) - local.lo.z();
     pos.z() = onZ > floorZ ? std::min(onZ, std::max(floorZ, topZ)) : floorZ;
   }
+  // Not into a keep-out or its wall: pushed out along the shortest way, or refused.
+  if (!enc.keepouts().empty()) {
+    const Aabb world{local.lo + pos, local.hi + pos};
+    Vec3 shift;
+    int k = -1;
+    if (!pushOutOfKeepouts(enc, world, inner, shift, k))
+      return Status::badInput((c.name.empty() ? c.id : c.name) + " does not fit beside keep-out " +
+                              std::to_string(k) + " there: drop it on free floor");
+    if (k >= 0) {
+      pos += shift;
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%s pushed %.1f mm out of keep-out %d",
+                    (c.name.empty() ? c.id : c.name).c_str(), shift.norm(), k);
+      doc.dropNotice = buf;
+    }
+  }
   cs.position = pos;
   const int index = int(dev->components.size());
   dev->components.push_back(std::move(c));
@@ -383,18 +401,28 @@ Result<std::vector<int>> addComponentCopies(Document& doc, const std::vector<Com
   return added;
 }
 
+void setEnclosure(Document& doc, Enclosure enclosure, const std::string& name) {
+  auto dev = doc.device ? std::make_shared<Device>(*doc.device) : std::make_shared<Device>();
+  dev->enclosure = std::move(enclosure);
+  if (dev->name.empty()) dev->name = doc.name == "Untitled" ? "my-device" : doc.name;
+  doc.device = std::move(dev);
+  doc.enclosureName = name;
+  if (doc.state.components.size() != doc.device->components.size()) doc.state = initialState(*doc.device);
+  doc.syncFlags();
+}
+
 Result<int> addPart(Document& doc, const PartInfo& part, const glm::vec3& where) {
+  if (isKeepoutEntry(part)) { // cut out of the current enclosure, not a new one
+    auto k = addKeepoutBox(doc, Vec3(where.x, where.y, where.z));
+    if (!k) return k.status();
+    doc.dropNotice = "keep-out " + std::to_string(k.value()) + " cut out of the enclosure";
+    return -1;
+  }
   if (part.kind == PartKind::Enclosure) {
     std::string name;
     auto enc = loadEnclosure(part.path, &name);
     if (!enc) return enc.status();
-    auto dev = doc.device ? std::make_shared<Device>(*doc.device) : std::make_shared<Device>();
-    dev->enclosure = std::move(enc).value();
-    if (dev->name.empty()) dev->name = doc.name == "Untitled" ? "my-device" : doc.name;
-    doc.device = std::move(dev);
-    doc.enclosureName = name.empty() ? part.name : name;
-    if (doc.state.components.size() != doc.device->components.size()) doc.state = initialState(*doc.device);
-    doc.syncFlags();
+    setEnclosure(doc, std::move(enc).value(), name.empty() ? part.name : name);
     return -1;
   }
   auto text = readFile(part.path);

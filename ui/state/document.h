@@ -37,6 +37,8 @@ struct Document {
   DesignState state;                    // indexed by device->components
   std::string enclosureName;            // "Box 120 x 80 x 50", for the inspector
   std::string openNotice;               // why a file next to the opened one was not used ("" none)
+  std::string dropNotice; // what addPart did beyond adding (a part pushed out of a keep-out); the caller
+                          // shows it on the status line and clears it
   // Maker-ready (core/analysis/maker_ready.h): the inspector's verdict also asks that nothing
   // rattles and every screw can be driven, and Automatic searches on until it holds. On for every
   // document this session opens or creates (not yet saved in the project files).
@@ -90,6 +92,9 @@ void addBuiltinEnclosures(PartLibrary& library);
 // taken (2 mm walls, the lid on top; core/io/mesh_import.h), less keep-outs where a closed mesh is
 // concave (core/export/concave_import.h, in builds with CGAL).
 Result<Enclosure> loadEnclosure(const std::string& path, std::string* name = nullptr);
+
+// Makes `enclosure` the document's (a new device when there is none); parts keep their poses.
+void setEnclosure(Document& doc, Enclosure enclosure, const std::string& name);
 
 // Adds a palette part. An enclosure replaces the current one (parts keep their poses); a component
 // gets a unique id and is placed with its centre near `where` (world), pulled inside the inner

@@ -73,7 +73,8 @@ std::vector<int> sweepsShown(const AppState& s) {
   out = s.selection.components;
   if (s.hoveredItem >= 0 && size_t(s.hoveredItem) < s.scene.items.size()) {
     const SceneItem& it = s.scene.items[size_t(s.hoveredItem)];
-    if (it.owner >= 0 && it.role != ItemRole::Enclosure && it.role != ItemRole::Sweep)
+    if (it.owner >= 0 && it.role != ItemRole::Enclosure && it.role != ItemRole::Sweep &&
+        it.role != ItemRole::Corridor)
       out.push_back(it.owner);
   }
   return out;
@@ -83,6 +84,11 @@ void refreshHighlights(AppState& s) {
   std::vector<int> costly = s.runner.active() ? s.runner.status().stalled : std::vector<int>{};
   applyHighlights(s.scene, s.selection, s.hoveredItem, s.infeasibleComponents, costly, loosePartsShown(s));
   showCollidingSweeps(s.scene, sweepsShown(s));
+  // The selected parts' access corridors, on the final layout only (not in the animation, the
+  // export preview or while the optimizer moves parts).
+  const bool still =
+      !s.anim.active && s.anim.explode <= 0 && !s.preview.active && s.automatic != AutoState::Running;
+  showAccessCorridors(s.scene, still ? s.selection.components : std::vector<int>{});
   s.requestRedraw(true);
 }
 

@@ -230,6 +230,15 @@ void writeTrace(const std::string& path, const AppState& st, const PanelContext&
                 st.prompt.isOpen() ? 1 : 0, st.confirmDiscard != Action::Count ? 1 : 0);
   t += buf;
   t += "status " + st.status + "\n";
+  if (st.document && st.document->device) {
+    // Keep-outs and the ports with access: what the issue 11/12 steps of the e2e test assert on.
+    const Device& dv = *st.document->device;
+    int access = 0;
+    for (const Component& c : dv.components)
+      for (const ComponentBox& b : c.boxes) access += b.access ? 1 : 0;
+    std::snprintf(buf, sizeof buf, "keepouts %zu\naccessports %d\n", dv.enclosure.keepouts().size(), access);
+    t += buf;
+  }
   t += std::string("confirm ") + (st.confirmDiscard != Action::Count ? "1" : "0") + "\n"; // unsaved prompt
   if (st.prompt.isOpen()) t += "promptpath " + st.prompt.path() + "\n";
   t += partEditorTrace(st, glm::vec2(ws.x, ws.y));
@@ -319,7 +328,8 @@ void openDroppedFiles(AppState& state, const DocumentServices& services,
     if (isKicadBoardPath(p)) {
       (void)importBoardToLibrary(state, p); // the summary or the error on the status line
     } else if (isMeshPath(p)) {
-      dropPart(state, services, enclosureFromFile(p), glm::vec3(0.0f));
+      // Read once, on a worker: the concave decomposition must not stall the window.
+      startEnclosureImport(state, p);
     } else if (auto doc = openDocument(p)) {
       state.document = std::move(doc).value();
       state.history.clear();

@@ -5,9 +5,12 @@
 #include "core/model/rotation.h"
 #include "ui/state/controller.h"
 #include "ui/state/editing.h"
+#include "ui/state/enclosure_edit.h"
 #include "ui/state/issue_text.h"
+#include "ui/state/part_draft.h"
 #include "ui/view/analysis_panels.h"
 #include "ui/view/panel_style.h"
+#include "ui/view/part_editor_panel.h"
 
 #include <imgui.h>
 
@@ -73,6 +76,113 @@ void orderList(PanelContext& ctx) {
     }
     ImGui::PopID();
   }
+}
+
+// Each port box of the selected part: access on or off (spec rule 6), its direction in the part's
+// own frame and its clearance. Each change is one undo step and is saved in the device file.
+void portAccess(PanelContext& ctx, int c) {
+  AppState& st = ctx.state;
+  const Component& comp = st.document->device->components[size_t(c)];
+  bool any = false;
+  for (size_t b = 0; b < comp.boxes.size(); ++b) {
+    if (comp.boxes[b].role != BoxRole::Port) continue;
+    if (!any) heading("PORTS  (reachable from outside)");
+    any = true;
+    ImGui::PushID(int(b));
+    const std::optional<Access>& a = comp.boxes[b].access;
+    bool on = a.has_value();
+    if (ImGui::Checkbox(comp.boxLabel(b).c_str(), &on)) {
+      std::optional<Access> next;
+      if (on) {
+        // Out of the side of the part the port sits nearest to, as the part editor does.
+        Access fresh;
+        PartDraft draft;
+        draft.part = comp;
+        fresh.dir = defaultAccess(draft, b).dir;
+        fresh.clearance = 1.0;
+        next = fresh;
+      }
+      setPortAccess(st, c, int(b), next);
+    }
+    noteWidget(ctx, ("access_" + std::to_string(b)).c_str());
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("A cable, a finger or a sensor's view must reach this port from outside (rule 6)");
+    if (a) {
+      const int dir = axisDirectionIndex(a->dir);
+      ImGui::SameLine();
+      ImGui::SetNextItemWidth(60.0f * ctx.uiScale);
+      if (ImGui::BeginCombo("##dir", axisDirectionName(dir))) {
+        for (int d = 0; d < 6; ++d)
+          if (ImGui::Selectable(axisDirectionName(d), d == dir) && d != dir) {
+            Access next = *a;
+            next.dir = axisDirection(d);
+            setPortAccess(st, c, int(b), next);
+          }
+        ImGui::EndCombo();
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("Direction out of the port, in the part's own frame");
+      ImGui::SameLine();
+      float clearance = float(a->clearance);
+      ImGui::SetNextItemWidth(-1.0f);
+      ImGui::DragFloat("##clr", &clearance, 0.1f, 0.0f, 50.0f, "%.1f mm clear");
+      if (ImGui::IsItemDeactivatedAfterEdit() && clearance >= 0.0f) {
+        Access next = *a;
+        next.clearance = double(clearance);
+        setPortAccess(st, c, int(b), next);
+      }
+    }
+    ImGui::PopID();
+  }
+}
+
+// The enclosure's keep-outs: the bounds of each, moved and resized with drags (one undo step per
+// drag), and removed.
+void keepoutList(PanelContext& ctx) {
+  AppState& st = ctx.state;
+  const Enclosure& e = st.document->device->enclosure;
+  heading("KEEP-OUTS  (cut out of the enclosure)");
+  if (ImGui::SmallButton("Add keep-out box")) {
+    const Aabb hb = e.bounds();
+    (void)addKeepout(st, Vec3(hb.hi.x(), 0.5 * (hb.lo.y() + hb.hi.y()), hb.lo.z()));
+  }
+  noteWidget(ctx, "add_keepout");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "A notch through the right wall; or drag \"Keep-out box\" from the palette to where it goes");
+  static int editing = -1; // the keep-out whose drag is under way, and its bounds so far
+  static float centre[3], size[3];
+  for (size_t k = 0; k < e.keepouts().size(); ++k) {
+    ImGui::PushID(int(k));
+    const Aabb b = keepoutBounds(e.keepouts()[k]);
+    if (editing != int(k)) {
+      for (int a = 0; a < 3; ++a) {
+        centre[a] = float(0.5 * (b.lo[a] + b.hi[a]));
+        size[a] = float(b.hi[a] - b.lo[a]);
+      }
+    }
+    ImGui::Text("%zu", k);
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(-60.0f * ctx.uiScale);
+    const bool c1 = ImGui::DragFloat3("centre", centre, 0.5f, -1000.0f, 1000.0f, "%.1f");
+    const bool a1 = ImGui::IsItemActive(), d1 = ImGui::IsItemDeactivatedAfterEdit();
+    ImGui::SetCursorPosX(ImGui::GetCursorPosX() + ImGui::CalcTextSize("00").x);
+    ImGui::SetNextItemWidth(-60.0f * ctx.uiScale);
+    const bool c2 = ImGui::DragFloat3("size", size, 0.5f, 1.0f, 1000.0f, "%.1f");
+    const bool a2 = ImGui::IsItemActive(), d2 = ImGui::IsItemDeactivatedAfterEdit();
+    if (c1 || c2 || a1 || a2) editing = int(k);
+    if (d1 || d2) {
+      Aabb nb;
+      for (int a = 0; a < 3; ++a) {
+        nb.lo[a] = double(centre[a]) - 0.5 * double(size[a]);
+        nb.hi[a] = double(centre[a]) + 0.5 * double(size[a]);
+      }
+      editing = -1;
+      (void)setKeepoutBounds(st, int(k), nb);
+    }
+    if (ImGui::SmallButton("Remove")) (void)removeKeepout(st, int(k));
+    ImGui::PopID();
+  }
+  if (e.keepouts().empty()) ImGui::TextDisabled("None: the enclosure is convex");
 }
 
 } // namespace
@@ -218,6 +328,7 @@ void drawInspector(PanelContext& ctx) {
     if (ImGui::IsItemDeactivatedAfterEdit()) setApproach(st, c, ab[0] * kPi / 180.0, ab[1] * kPi / 180.0);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("alpha (elevation; -90 is straight down), beta (heading)");
     if (ImGui::Button("Remove part")) removeComponents(st, {c});
+    portAccess(ctx, c);
     ImGui::EndDisabled();
     // Why it is red.
     const auto issues = st.analysis.issuesOf(c);
@@ -233,6 +344,9 @@ void drawInspector(PanelContext& ctx) {
     ImGui::TextDisabled("Click a part to move or turn it");
   }
   if (doc.componentCount() > 0) orderList(ctx);
+  ImGui::BeginDisabled(running);
+  keepoutList(ctx);
+  ImGui::EndDisabled();
 }
 
 void drawAutomaticPanel(PanelContext& ctx) {

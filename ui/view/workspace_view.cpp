@@ -297,6 +297,10 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
   overlay_.clear();
   for (size_t i = 0; i < scene.items.size(); ++i) {
     const SceneItem& it = scene.items[i];
+    if (it.role == ItemRole::Keepout && it.visible) // dark edges: the keep-out reads as a solid cut-out
+      overlay_.addSegments(edgesOf(i), glm::vec4(0.10f, 0.10f, 0.16f, 0.95f), 1.8f);
+    else if (it.role == ItemRole::Corridor && it.visible)
+      overlay_.addSegments(edgesOf(i), glm::vec4(it.color.r, it.color.g, it.color.b, 0.9f), 1.4f);
     if (it.role != ItemRole::Enclosure || !it.visible) continue;
     overlay_.addSegments(edgesOf(i), glm::vec4(0.80f, 0.88f, 0.98f, 0.55f), 1.4f);
   }

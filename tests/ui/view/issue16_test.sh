@@ -12,6 +12,8 @@
 #  16  Ctrl+A, Ctrl+C, Ctrl+V, Ctrl+Z, Ctrl+D, Delete
 #   9  the Open dialog is a file browser; the unsaved-changes prompt comes up, Escape cancels it
 #  10  `mountwise --no-recover` starts the app
+#  K   (issue 12) a keep-out box dragged from the palette cuts a notch; Ctrl+Z / Ctrl+Shift+Z; saved
+#  A   (issue 11) a port's access checkbox in the inspector turns it off; Ctrl+Z turns it on
 # Screenshots of the measurement, the file browser and the unsaved prompt go to $OUT (the user
 # guide's pictures are taken from them).
 # Exit 77 (ctest: skipped) without xvfb-run or xdotool.
@@ -134,6 +136,19 @@ read -r BX BY <<<"$(row box)"
 drag "$BX" "$BY" 800 470
 waitfor "the box" 30 has enclosure 1
 poke
+# K: the keep-out box onto the right front of the floor: a notch through the right wall.
+read -r KX KY <<<"$(row keepout_box)"
+[ -n "$KX" ] || fail "no keepout_box row in the palette"
+read -r DX DY <<<"$(floor_px 50 -30)"
+drag "$KX" "$KY" "$DX" "$DY"
+waitfor "the keep-out" 30 has keepouts 1
+grep -q "^status Added Keep-out box: keep-out 0 cut out" "$TRACE" || fail "no keep-out message ($(field status))"
+xdotool key ctrl+z
+waitfor "the keep-out undone" 20 has keepouts 0
+xdotool key ctrl+shift+z
+waitfor "the keep-out redone" 20 has keepouts 1
+sleep 0.5; poke; shot keepout
+ok "K: a keep-out box dragged from the palette: 1 keep-out; Ctrl+Z 0, Ctrl+Shift+Z 1"
 # A part at the front first (y -25), then the battery onto the free floor at the back (y +25).
 read -r HX HY <<<"$(row arduino_nano)"
 [ -n "$HX" ] || fail "no arduino_nano row in the palette"
@@ -157,6 +172,19 @@ python3 -c "import sys; sys.exit(0 if $Y2 > 5 else 1)" || fail "the battery drop
 [ "$RED" = 0 ] || fail "the battery dropped on free floor is in conflict"
 ok "3: dropped at the back floor (0, 25): landed at ($X2, $Y2), not red"
 
+# ---- A: a port's access off in the inspector (the Nano, part 0, has its USB port's) ----------
+read -r PX PY <<<"$(partpx 0)"
+xdotool mousemove "$PX" "$PY"; sleep 0.3; xdotool click 1
+waitfor "the Nano selected" 20 bash -c "grep -q '^selected 0 ' '$TRACE'"
+waitfor "its port's access checkbox" 20 bash -c "grep -q '^widget access_' '$TRACE'"
+PORTS=$(field accessports)
+read -r _ _ CX CY <<<"$(grep -m1 '^widget access_' "$TRACE")"
+xdotool mousemove "$CX" "$CY"; sleep 0.3; xdotool click 1
+waitfor "the access off" 20 has accessports $((PORTS - 1))
+xdotool key ctrl+z
+waitfor "the access back" 20 has accessports "$PORTS"
+ok "A: the Nano's port access checkbox: $PORTS -> $((PORTS - 1)) ports with access; Ctrl+Z $PORTS"
+
 # ---- 4: Save As 'robot' ---------------------------------------------------------------------
 xdotool key ctrl+shift+s
 waitfor "the save dialog" 20 has prompt 1
@@ -166,6 +194,7 @@ xdotool key Return
 waitfor "the saved project" 30 test -s "$OUT/robot.design.json"
 waitfor "a clean document" 20 has dirty 0
 [ -s "$OUT/robot.device.json" ] || fail "no robot.device.json next to robot.design.json"
+grep -q '"keepouts"' "$OUT/robot.device.json" || fail "robot.device.json lost the keep-out"
 [ ! -e "$OUT/robot" ] || fail "Save As 'robot' wrote a file named 'robot'"
 "$MOUNTWISE" check "$OUT/robot.device.json" "$OUT/robot.design.json" >/dev/null || [ $? = 1 ] || fail "check cannot read the pair"
 SAVED=$(parts)
