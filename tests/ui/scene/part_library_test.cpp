@@ -11,6 +11,7 @@
 #include "ui/scene/workspace_input.h"
 #include "ui/state/autosave.h"
 #include "ui/state/editing.h"
+#include "ui/state/enclosure_edit.h"
 #include "ui/state/undo_history.h"
 
 #include <atomic>
@@ -30,7 +31,7 @@ TEST_CASE("every built-in and asset enclosure builds") {
   addBuiltinEnclosures(lib);
   int n = 0;
   for (const auto& p : lib.parts) {
-    if (p.kind != PartKind::Enclosure) continue;
+    if (p.kind != PartKind::Enclosure || isKeepoutEntry(p)) continue; // a keep-out is cut out of one
     auto e = loadEnclosure(p.path);
     INFO(p.path);
     CHECK(e);

@@ -11,6 +11,7 @@
 #include "ui/scene/workspace_input.h"
 #include "ui/state/autosave.h"
 #include "ui/state/editing.h"
+#include "ui/state/enclosure_edit.h"
 #include "ui/state/undo_history.h"
 
 #include <atomic>
@@ -203,7 +204,8 @@ TEST_CASE("the palette lists each enclosure shape once") {
                     [](const PartInfo& p) { return p.path == "builtin:box"; }));
   // Every library part still loads.
   for (const auto& p : lib.parts)
-    if (p.kind == PartKind::Enclosure) CHECK(loadEnclosure(p.path));
+    if (p.kind == PartKind::Enclosure && !isKeepoutEntry(p))
+      CHECK(loadEnclosure(p.path)); // keep-outs: tests/ui/state/enclosure_edit_test.cpp
 }
 
 TEST_CASE("unsaved changes: Save saves and then does what was asked; Cancel does nothing") {
