@@ -75,7 +75,8 @@ TEST_CASE("libccd agrees with the exact delta on simple box cases", "[geometry][
 // the EPA tolerance to 1e-9 does NOT fix those: libccd's EPA replaces only the nearest triangle when
 // it expands its polytope, which can leave it non-convex and stop it at an inner face (see
 // flexible-collision-library/fcl#305). The wrong depths are always too shallow.
-TEST_CASE("libccd EPA depths on random box pairs, default vs tight tolerance", "[geometry][ccd][random][slow]") {
+TEST_CASE("libccd EPA depths on random box pairs, default vs tight tolerance",
+          "[geometry][ccd][random][slow]") {
   const int n = 2000;
   const struct {
     const char* name;

@@ -180,7 +180,8 @@ std::string sphereStl(int seg, int rings) {
 }
 } // namespace
 
-TEST_CASE("a dense sphere is simplified to the hull budget and imported, not refused", "[mesh_import][slow]") {
+TEST_CASE("a dense sphere is simplified to the hull budget and imported, not refused",
+          "[mesh_import][slow]") {
   // 120 x 60: 7082 hull vertices, more than the default budget of 2000.
   const std::string path = tempFile("uv-sphere-120x60.stl", sphereStl(120, 60));
   MeshImportReport rep;

@@ -158,7 +158,8 @@ TEST_CASE("the refiner refuses an invalid start and stops on cancel", "[balance]
   REQUIRE(sameState(c->state, good));
 }
 
-TEST_CASE("a design job refines the balance after convergence when the device has a goal", "[balance][slow]") {
+TEST_CASE("a design job refines the balance after convergence when the device has a goal",
+          "[balance][slow]") {
   auto d = std::make_shared<const Device>(assetDevice("clumsy.json"));
   DesignJobOptions o;
   o.optimizer.seed = 3;
