@@ -29,10 +29,10 @@ const char* toolAccessKindName(ToolAccessKind k) {
 }
 
 double screwdriverRadius(double screwRadius) {
-  if (screwRadius <= 1.0 + 1e-9) return 1.5; // M1.6-M2: PH0
-  if (screwRadius <= 1.5 + 1e-9) return 2.5; // M2.5-M3: PH1
-  if (screwRadius <= 2.5 + 1e-9) return 3.0; // M3.5-M5: PH2
-  return 4.0;                                // M6 and up: PH3
+  if (screwRadius <= 1.0 + 1e-9) return 1.5;  // M1.6-M2: PH0
+  if (screwRadius <= 1.5 + 1e-9) return 2.25; // M2.5-M3: PH1 (ISO 8764-1 blade 4.5 mm)
+  if (screwRadius <= 2.5 + 1e-9) return 3.0;  // M3.5-M5: PH2
+  return 4.0;                                 // M6 and up: PH3
 }
 
 double toolRadius(const ToolAccessOptions& opt, double screwRadius) {

@@ -54,8 +54,9 @@ std::vector<ToolAccessIssue> checkToolAccess(const Device& device, const Design&
                                              const ToolAccessOptions& opt);
 
 // The shaft radius (mm) of the screwdriver that fits a screw of thread radius `screwRadius`, by the
-// ISO 7045 cross-recess size and the usual shaft of that size: up to M2 a PH0 (3 mm shaft), M2.5-M3
-// a PH1 (4.5 mm, counted as 5), M3.5-M5 a PH2 (6 mm), larger a PH3 (8 mm).
+// ISO 7045 cross-recess size and the blade of that size (ISO 8764-1): up to M2 a PH0 (3 mm shaft),
+// M2.5-M3 a PH1 (4.5 mm), M3.5-M5 a PH2 (6 mm), larger a PH3 (8 mm). (PH1 was once counted as 5 mm,
+// which made a standard micro servo's flange screws, 2.35 mm from its body, undrivable.)
 double screwdriverRadius(double screwRadius);
 
 // The radius the check uses for a screw: opt.radius when it is set, else screwdriverRadius.

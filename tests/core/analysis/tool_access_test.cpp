@@ -132,8 +132,8 @@ TEST_CASE("the default screwdriver fits the screw: an M1.6 beside a part has roo
   // ISO 7045 recess sizes: PH0 up to M2, PH1 for M2.5-M3, PH2 for M3.5-M5, PH3 above.
   CHECK(screwdriverRadius(0.8) == 1.5);
   CHECK(screwdriverRadius(1.0) == 1.5);
-  CHECK(screwdriverRadius(1.25) == 2.5);
-  CHECK(screwdriverRadius(1.5) == 2.5);
+  CHECK(screwdriverRadius(1.25) == 2.25);
+  CHECK(screwdriverRadius(1.5) == 2.25);
   CHECK(screwdriverRadius(2.0) == 3.0);
   CHECK(screwdriverRadius(3.0) == 4.0);
   ToolAccessOptions given;
