@@ -1,5 +1,7 @@
 #include "core/model/component.h"
 
+#include <algorithm>
+
 namespace mw {
 
 const char* holdingName(Holding h) {
@@ -33,7 +35,12 @@ bool parseHolding(const std::string& s, Holding& out) {
 Holding Component::effectiveHolding() const {
   if (holding != Holding::Auto) return holding;
   if (!fasteners.empty() && mount) return Holding::Screws;
-  return mount ? Holding::Cradle : Holding::Wedge;
+  if (mount) return Holding::Cradle;
+  // No screws, no printed piece, a port a finger or a cable reaches through a wall: a switch, a
+  // jack or an LED, which a real maker fits in the wall with its nut or clip.
+  const bool port =
+      std::any_of(boxes.begin(), boxes.end(), [](const ComponentBox& b) { return b.role == BoxRole::Port; });
+  return fasteners.empty() && port ? Holding::Panel : Holding::Wedge;
 }
 
 double Component::bodyVolume() const {

@@ -50,7 +50,8 @@ struct Slide {
 // the shared format ignores it). Immobilization and the mount builder read it; docs/components.md
 // lists which library part uses which.
 enum class Holding {
-  Auto,   // not given: Screws when it has fasteners, Cradle when "mount" is set, else Wedge
+  Auto,   // not given: Screws when it has fasteners, Cradle when "mount" is set, Panel when it has
+          // neither screws nor a mount but a port box with access (a switch, a jack), else Wedge
   Screws, // its fasteners bite into printed pillars (the spec's mount)
   Panel,  // a panel part (pushbutton, switch, jack, LED clip): a nut or clip holds it in the wall
           // or lid its access port passes through; needs no printed piece
