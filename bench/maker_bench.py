@@ -8,6 +8,9 @@ For every device and seed, runs both on one thread (CPU clock, --cpu-clock), the
 Prints per device: maker-ready rate of --strict, median CPU seconds of each and their ratio, and
 the warning counts (median and total) before (plain) and after (--strict). Writes a CSV and a
 Markdown table into --out. Reports figures only; nothing here passes or fails.
+The shipped examples come from assets/devices/, the access robots (NAME-access) from
+../shared/devices/ when it is there. Each run also has a wall-clock cap (--wall-cap, default
+3 x the time limit + 60 s: the machine is shared) and the load (`uptime`) is printed before and after.
 
   maker_bench.py [--mountwise build/app/mountwise] [--seeds 3] [--time-limit 120] [DEVICE...]
 """
@@ -44,7 +47,11 @@ def run_one(args, device, seed, strict):
         out = os.path.join(tmp, "design.json")
         cmd = [args.mountwise, "design", device, "-o", out, "--seed", str(seed), "--time-limit",
                str(args.time_limit), "--threads", "1", "--quiet", "--cpu-clock"] + (["--strict"] if strict else [])
-        rc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode
+        try:
+            rc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                                timeout=args.wall_cap or 3 * args.time_limit + 60).returncode
+        except subprocess.TimeoutExpired:
+            rc = "wall-cap"
         row = {"device": os.path.basename(device)[:-5], "seed": seed, "mode": "strict" if strict else "plain",
                "exit": rc, "verified": False, "seconds": None, "maker_ready": False, "loose": -1, "tool": -1,
                "failed": ""}
@@ -77,6 +84,7 @@ def main():
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--first-seed", type=int, default=1)
     ap.add_argument("--time-limit", type=float, default=120)
+    ap.add_argument("--wall-cap", type=float, default=0, help="wall seconds per run (0: 3 x limit + 60)")
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "bench"))
     args = ap.parse_args()
     if not os.path.exists(args.verifier):
@@ -84,7 +92,16 @@ def main():
               file=sys.stderr)
         return 77
     names = args.devices or DEFAULT_DEVICES
-    devices = [n if n.endswith(".json") else os.path.join(ROOT, "assets", "devices", n + ".json") for n in names]
+    def resolve(n):
+        if n.endswith(".json"):
+            return n
+        shared = os.path.join(SHARED, "devices", n + ".json")
+        if n.endswith("-access") and os.path.exists(shared):
+            return shared
+        return os.path.join(ROOT, "assets", "devices", n + ".json")
+    devices = [resolve(n) for n in names]
+    load0 = subprocess.run(["uptime"], stdout=subprocess.PIPE, text=True).stdout.strip()
+    print("load before:", load0, flush=True)
     os.makedirs(args.out, exist_ok=True)
     rows = []
     for d in devices:
@@ -113,6 +130,12 @@ def main():
         warn = lambda rs: sum(max(0, r["loose"]) + max(0, r["tool"]) for r in rs)
         lines.append(f"| {name} | {len(pv)}/{len(p)} | {pt:.1f} | {warn(pv)} | {len(sv)}/{len(s)} | "
                      f"{len(sr)}/{len(s)} | {st:.1f} | {st / pt if pt > 0 else float('nan'):.2f} | {warn(sv)} |")
+    load1 = subprocess.run(["uptime"], stdout=subprocess.PIPE, text=True).stdout.strip()
+    lines += ["", f"load before: `{load0}`", f"load after: `{load1}`"]
+    not_ready = [r for r in rows if r["mode"] == "strict" and r["verified"] and not r["maker_ready"]]
+    for r in not_ready:
+        lines.append(f"- {r['device']} seed {r['seed']}: spec-valid, not maker-ready ({r['failed']}; "
+                     f"loose {r['loose']}, tool {r['tool']})")
     table = "\n".join(lines)
     print(table)
     with open(os.path.join(args.out, "maker_bench.md"), "w") as f:
