@@ -28,6 +28,7 @@ add_library(mw_ui_logic STATIC
   state/file_browser.cpp
   state/issue_text.cpp
   state/part_draft.cpp
+  state/project_settings.cpp
   state/part_editor.cpp
   state/snapping.cpp
   jobs/automatic.cpp

@@ -64,6 +64,7 @@ Result<std::string> autosaveText(const Document& doc, const std::string& project
   root.set("name", doc.name);
   root.set("device", deviceToJson(dev));
   root.set("design", designToJson(design, dev));
+  root.set("strict", doc.strict); // the project file's setting (ui/state/project_settings.h)
   return json::write(root);
 }
 
@@ -102,6 +103,9 @@ Result<Document> readAutosave(const std::string& path) {
   doc.path = project && project->isString() ? project->asString() : std::string();
   const json::Value* name = root->find("name");
   doc.name = name && name->isString() ? name->asString() : doc.device->name;
+  const json::Value* strict = root->find("strict");
+  if (strict && !strict->isBool()) return Status::badInput(path + ": strict: expected true or false");
+  if (strict) doc.strict = strict->asBool();
   doc.enclosureName = "recovered";
   doc.dirty = true;
   doc.syncFlags();

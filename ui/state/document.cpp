@@ -9,6 +9,7 @@
 #endif
 #include "core/model/rotation.h"
 #include "core/plan/planner.h"
+#include "ui/state/project_settings.h"
 
 #include <sstream>
 
@@ -233,6 +234,13 @@ Result<Document> openDocument(const std::string& path) {
       }
     }
   }
+  // The app's own settings (the maker-ready switch) from the project file; one that does not
+  // parse leaves the defaults, and the notice says so.
+  auto settings = readProjectSettings(projectSettingsPathFor(doc.path.empty() ? path : doc.path));
+  if (!settings)
+    doc.openNotice += (doc.openNotice.empty() ? "" : "; ") + std::string("not using ") + settings.message();
+  else if (settings.value())
+    doc.strict = settings.value()->strict;
   doc.name = doc.device->name.empty() ? displayName(path) : doc.device->name;
   doc.enclosureName = "from " + fs::path(path).filename().string();
   doc.syncFlags();
@@ -251,6 +259,8 @@ Status saveDocument(const Document& doc, const std::string& requested) {
   const std::string devPath = devicePathFor(path);
   Status st = writeFileAtomic(devPath, json::write(deviceToJson(dev)));
   if (!st) return st;
+  if (Status ps = writeProjectSettings(projectSettingsPathFor(path), ProjectSettings{doc.strict}); !ps)
+    return ps;
   return writeDesignFile(path, design, dev);
 }
 

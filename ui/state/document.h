@@ -39,7 +39,7 @@ struct Document {
   std::string openNotice;               // why a file next to the opened one was not used ("" none)
   // Maker-ready (core/analysis/maker_ready.h): the inspector's verdict also asks that nothing
   // rattles and every screw can be driven, and Automatic searches on until it holds. On for every
-  // document this session opens or creates (not yet saved in the project files).
+  // new document; saved in and read back from the project file (ui/state/project_settings.h).
   bool strict = true;
 
   int componentCount() const { return device ? int(device->components.size()) : 0; }
@@ -77,7 +77,8 @@ std::string normalizeDesignPath(const std::string& path);
 // Whether `design` is one of `device` (the same device name when both have one, a placement per
 // component); the message names the field.
 Status designBelongsTo(const Design& design, const Device& device, const std::string& designPath);
-// Writes both files atomically (writeFileAtomic): normalizeDesignPath(path) and its device file.
+// Writes both files atomically (writeFileAtomic): normalizeDesignPath(path) and its device file,
+// and the project file with the app's settings (projectSettingsPathFor).
 Status saveDocument(const Document& doc, const std::string& path);
 
 // ---- The palette -------------------------------------------------------------------------------

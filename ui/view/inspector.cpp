@@ -136,7 +136,7 @@ void drawInspector(PanelContext& ctx) {
     }
     ImGui::PopTextWrapPos();
   }
-  ImGui::Checkbox("Maker-ready (strict)", &doc.strict);
+  if (ImGui::Checkbox("Maker-ready (strict)", &doc.strict)) doc.dirty = true; // saved in the project file
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("Valid also needs: no part rattles or falls, every screw can be driven.\n"
                       "Automatic searches on until it holds.");
