@@ -137,6 +137,53 @@ TEST_CASE("a panel part is held by the wall its bushing passes through, and seat
   }
 }
 
+// A slide switch as the shared files give it (chirpy's power switch): no screws, no mount, no
+// "holding" key, an actuator port box without access. Auto holding makes it a panel part.
+const char* kSlideSwitch = R"({"id": "switch", "boxes": [{"min": [-6,-4,0], "max": [6,4,12]},
+    {"min": [-3,-2,12], "max": [3,2,20], "role": "port"}],
+    "mount": false, "slide": {"dir": [0,0,1], "length": 9}, "rotations": "none"})";
+
+TEST_CASE("a screwless part with a port and no mount is a panel part, seated by the wall its port passes",
+          "[maker]") {
+  if (!needLp()) return;
+  Device d = box(kSlideSwitch);
+  CHECK(d.components[0].holding == Holding::Auto);
+  CHECK(d.components[0].effectiveHolding() == Holding::Panel);
+  CHECK(box(R"({"id": "block", "boxes": [{"min": [-6,-4,0], "max": [6,4,12]}], "mount": false,
+               "rotations": "none"})")
+            .components[0]
+            .effectiveHolding() == Holding::Wedge);
+  // Origin z = 35.5: the body's top at 47.5, the actuator up to 55.5, past the lid's inner surface (48).
+  Design through = at(d, {Vec3(50, 40, 35.5)});
+  REQUIRE(checkDesign(d, through).valid());
+  expectSharedValid(d, through, "slide-switch-seated");
+  ImmobilizationReport r = analyzeImmobilization(d, through);
+  REQUIRE(r.available);
+  REQUIRE(mobility(r, 0));
+  CHECK_FALSE(mobility(r, 0)->movable);
+  CHECK(mobility(r, 0)->heldBy.find("panel nut") != std::string::npos);
+
+  // 10 mm lower the actuator stops 2 mm short of the lid: loose, and the local move seats it.
+  DesignState s = stateFromDesign(d, through);
+  s.components[0].position.z() = 26;
+  Design low = realizeDesign(d, s);
+  MakerReadyReport rep = checkMakerReady(d, low);
+  REQUIRE(rep.specValid());
+  CHECK_FALSE(rep.makerReady());
+  REQUIRE(rep.loose.size() == 1);
+  PlacedComponent pc;
+  placeComponent(d, 0, s.components[0].position, 0, {s.components[0].position}, ComponentMount(), pc);
+  PanelSeat seat = panelSeat(d, pc);
+  CHECK_FALSE(seat.seated);
+  CHECK(seat.dir.isApprox(Vec3(0, 0, 1)));
+  CHECK(seat.shift == Approx(48 + 1 - (26 + 20)));
+  Rng rng(1);
+  auto cands = makerFixCandidates(d, s, low, rep, rng);
+  REQUIRE_FALSE(cands.empty());
+  CHECK(cands.front().what.find("seat switch") == 0);
+  CHECK(checkMakerReady(d, realizeDesign(d, cands.front().state)).makerReady());
+}
+
 TEST_CASE("strict: a rattling hand-made design fails, the wedged one passes", "[maker]") {
   if (!needLp()) return;
   // A wedge-held block (no mount) 10 mm below the lid: it rattles up and down.
