@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Benchmark of maker-ready automatic design (issue 15): `design --strict` against plain `design`.
 
-For every device and seed, runs both on one thread (CPU clock, --cpu-clock), then
+For every device and seed, runs both on one thread (CPU clock, --cpu-clock; --no-balance: the
+time compared is the time to a valid design, not the centre-of-mass refiner's 30 s after it), then
   - ../shared/tools/verify_design.py on each written design (a "valid" counts only when it agrees),
   - `mountwise check --strict --json` on each for the counts: loose parts (rattle or fall) and
     tool access problems (the "warnings" a maker would see).
@@ -46,7 +47,7 @@ def run_one(args, device, seed, strict):
     with tempfile.TemporaryDirectory() as tmp:
         out = os.path.join(tmp, "design.json")
         cmd = [args.mountwise, "design", device, "-o", out, "--seed", str(seed), "--time-limit",
-               str(args.time_limit), "--threads", "1", "--quiet", "--cpu-clock"] + (["--strict"] if strict else [])
+               str(args.time_limit), "--threads", "1", "--quiet", "--cpu-clock", "--no-balance"] + (["--strict"] if strict else [])
         try:
             rc = subprocess.run(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                 timeout=args.wall_cap or 3 * args.time_limit + 60).returncode
@@ -128,8 +129,8 @@ def main():
         sr = [r for r in sv if r["maker_ready"]]
         pt, st = med([r["seconds"] for r in pv]), med([r["seconds"] for r in sr])
         warn = lambda rs: sum(max(0, r["loose"]) + max(0, r["tool"]) for r in rs)
-        lines.append(f"| {name} | {len(pv)}/{len(p)} | {pt:.1f} | {warn(pv)} | {len(sv)}/{len(s)} | "
-                     f"{len(sr)}/{len(s)} | {st:.1f} | {st / pt if pt > 0 else float('nan'):.2f} | {warn(sv)} |")
+        lines.append(f"| {name} | {len(pv)}/{len(p)} | {pt:.2f} | {warn(pv)} | {len(sv)}/{len(s)} | "
+                     f"{len(sr)}/{len(s)} | {st:.2f} | {st / pt if pt > 0 else float('nan'):.2f} | {warn(sv)} |")
     load1 = subprocess.run(["uptime"], stdout=subprocess.PIPE, text=True).stdout.strip()
     lines += ["", f"load before: `{load0}`", f"load after: `{load1}`"]
     not_ready = [r for r in rows if r["mode"] == "strict" and r["verified"] and not r["maker_ready"]]
