@@ -47,7 +47,7 @@ struct DesignJobOptions {
   // seconds, so that a converged result stays deterministic.
   bool makerReady = false; // off: the spec's validity ends the search (CLI default; the GUI's
                            // strict setting turns it on)
-  int makerRounds = 30;    // acceptance tests that may send the search back (then the
+  int makerRounds = 200;   // acceptance tests that may send the search back (then the
                            // spec-valid design with the fewest problems is the result)
   int makerLocalSteps = 4; // greedy local moves tried per round before the search restarts
   MakerMoveOptions makerMoves;
