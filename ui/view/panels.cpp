@@ -43,12 +43,21 @@ void disabledTooltip(PanelContext& ctx, Action a) {
   ImGui::SetTooltip("%s", why[0] ? why : actionInfo(a).tooltip);
 }
 
+// The menu headers and the enabled items are in MW_GUI_TRACE ("widget menu-Edit", "widget
+// menuitem-N" with N the Action): the soak opens menus and picks items.
 void menuItem(PanelContext& ctx, Action a, const char* label = nullptr) {
   const ActionInfo& info = actionInfo(a);
   const bool enabled = isEnabled(ctx.state, ctx.services, a);
   if (ImGui::MenuItem(label ? label : info.label, info.shortcutText, isChecked(ctx.state, a), enabled))
     ctx.actions.push_back(a);
+  if (enabled) noteWidget(ctx, ("menuitem-" + std::to_string(int(a))).c_str());
   if (!enabled) disabledTooltip(ctx, a);
+}
+
+bool beginMenu(PanelContext& ctx, const char* name) {
+  const bool open = ImGui::BeginMenu(name);
+  noteWidget(ctx, (std::string("menu-") + name).c_str());
+  return open;
 }
 
 void sectionLabel(const char* text) {
@@ -286,7 +295,7 @@ void drawToolPanel(PanelContext& ctx) {
   // blended by software GL costs as much as the backdrop (issue 16, item 12).
   ImGui::Begin("Tools", nullptr, kPanelFlags | ImGuiWindowFlags_MenuBar | ImGuiWindowFlags_NoBackground);
   if (ImGui::BeginMenuBar()) {
-    if (ImGui::BeginMenu("File")) {
+    if (beginMenu(ctx, "File")) {
       menuItem(ctx, Action::FileNew);
       menuItem(ctx, Action::FileOpen);
       ImGui::Separator();
@@ -299,7 +308,7 @@ void drawToolPanel(PanelContext& ctx) {
       menuItem(ctx, Action::Quit);
       ImGui::EndMenu();
     }
-    if (ImGui::BeginMenu("Edit")) {
+    if (beginMenu(ctx, "Edit")) {
       const bool pe = st.partEditor.open; // Undo and Redo act on the part being edited
       const std::string undoLabel = pe ? st.partEditor.history.undoLabel() : st.history.undoLabel();
       const std::string redoLabel = pe ? st.partEditor.history.redoLabel() : st.history.redoLabel();
@@ -317,7 +326,7 @@ void drawToolPanel(PanelContext& ctx) {
       menuItem(ctx, Action::ViewToggleSnap, "Snap to Walls and Parts");
       ImGui::EndMenu();
     }
-    if (ImGui::BeginMenu("View")) {
+    if (beginMenu(ctx, "View")) {
       menuItem(ctx, Action::ViewFit);
       menuItem(ctx, Action::ViewIso);
       ImGui::Separator();
@@ -336,7 +345,7 @@ void drawToolPanel(PanelContext& ctx) {
       menuItem(ctx, Action::ViewToggleSweeps);
       ImGui::EndMenu();
     }
-    if (ImGui::BeginMenu("Help")) {
+    if (beginMenu(ctx, "Help")) {
       menuItem(ctx, Action::HelpControls);
       menuItem(ctx, Action::HelpAbout);
       ImGui::EndMenu();

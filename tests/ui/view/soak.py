@@ -6,8 +6,9 @@ Run inside an X display (tests/ui/view/soak_test.sh starts Xvfb):
 
 The app starts on the bundled example. Then, until SECONDS have passed, a random action chosen with
 random.Random(SEED): drags from the palette into the workspace, drags of the gizmo's arrows, drags
-and wheel turns in the workspace (orbit, pan, zoom), clicks on the tool-bar buttons, menu shortcuts
-(undo, redo, delete, view, tools, animation, Plan), Automatic with pause / resume / stop, Save As,
+and wheel turns in the workspace (orbit, pan, zoom), clicks on the tool-bar buttons, the Edit and View
+menus opened with the mouse and one of their items clicked, menu shortcuts (undo, redo, delete, view,
+tools, animation, Plan), Automatic with pause / resume / stop, Save As,
 Open of a saved file, Export STL. The app reports its state through MW_GUI_TRACE.
 
 At the end: automatic mode stopped, a last Save As, Quit. Asserted: the app never died and exited 0;
@@ -58,7 +59,7 @@ def fail(msg):
 
 def trace():
     """The app's last trace as {key: rest} plus the lists of rows, handles and buttons."""
-    t = {"row": [], "handle": [], "button": []}
+    t = {"row": [], "handle": [], "button": [], "widget": []}
     try:
         with open(TRACE) as f:
             lines = f.read().splitlines()
@@ -66,7 +67,7 @@ def trace():
         return t
     for line in lines:
         k, _, rest = line.partition(" ")
-        if k in ("row", "handle", "button"):
+        if k in ("row", "handle", "button", "widget"):
             t[k].append(rest.split(" "))
         else:
             t[k] = rest
@@ -236,6 +237,28 @@ def act_shortcut(t):
                     "n", "Escape"]))
 
 
+def act_menu(t):
+    """Opens the Edit or View menu with the mouse and clicks one of its enabled items (File holds
+    New / Open / Quit, which the other actions drive; Help only opens windows)."""
+    heads = {w[0]: w for w in t["widget"] if len(w) >= 3 and w[0] in ("menu-Edit", "menu-View")}
+    if not heads:
+        return act_shortcut(t)
+    h = heads[rng.choice(sorted(heads))]
+    xdo("mousemove", int(float(h[1])), int(float(h[2])), "click", 1)
+    end = time.time() + 5
+    items = []
+    while time.time() < end and not items:
+        alive()
+        time.sleep(0.2)
+        items = [w for w in trace()["widget"] if len(w) >= 3 and w[0].startswith("menuitem-")]
+    if not items:
+        key("Escape")
+        return
+    i = items[rng.randrange(len(items))]
+    xdo("mousemove", int(float(i[1])), int(float(i[2])), "click", 1)
+    time.sleep(0.5)
+
+
 def act_delete(t):
     if t.get("selected"):
         key("Delete")
@@ -292,7 +315,7 @@ def act_export(t):
 
 ACTIONS = [  # (weight, action)
     (8, act_palette_drop), (10, act_gizmo_drag), (8, act_click_workspace), (8, act_view_drag),
-    (5, act_wheel), (8, act_tool_button), (12, act_shortcut), (3, act_delete), (6, act_automatic),
+    (5, act_wheel), (8, act_tool_button), (12, act_shortcut), (5, act_menu), (3, act_delete), (6, act_automatic),
     (3, act_save), (2, act_open), (2, act_export),
 ]
 
