@@ -32,6 +32,7 @@ WS = (450, 150, 1150, 800)
 SANITIZER_MARKS = ("ERROR: AddressSanitizer", "ERROR: LeakSanitizer", "runtime error:",
                    "WARNING: ThreadSanitizer", "SUMMARY: UndefinedBehaviorSanitizer")
 rng = random.Random(SEED)
+T0 = time.time()
 counts = {}
 app = None
 
@@ -79,14 +80,37 @@ def alive():
         fail(f"the app exited (code {app.returncode}) during the soak")
 
 
-def wait_for(what, seconds, cond):
-    end = time.time() + seconds
+def note(msg):
+    """A line in OUT/actions.log, with the time and the app's frame."""
+    with open(os.path.join(OUT, "actions.log"), "a") as f:
+        f.write(f"{time.time() - T0:7.1f} s  frame {trace().get('frame', '?'):>6}  {msg}\n")
+
+
+def frame():
+    return int(trace().get("frame", "0") or 0)
+
+
+class Deadline:
+    """Passed once `seconds` have gone by and the app has drawn `frames` frames since: on a loaded
+    machine llvmpipe draws about one frame a second, and what the app does takes frames, not
+    seconds. A frozen app still ends it, at 10 x `seconds`."""
+
+    def __init__(self, seconds, frames=20):
+        self.t0, self.f0, self.seconds, self.frames = time.time(), frame(), seconds, frames
+
+    def passed(self):
+        elapsed = time.time() - self.t0
+        return elapsed > 10 * self.seconds or (elapsed > self.seconds and frame() - self.f0 >= self.frames)
+
+
+def wait_for(what, seconds, cond, frames=20):
+    end = Deadline(seconds, frames)
     while True:
         alive()
         t = trace()
         if cond(t):
             return t
-        if time.time() > end:
+        if end.passed():
             fail("timed out waiting for " + what)
         time.sleep(0.2)
 
@@ -131,8 +155,8 @@ def type_into_prompt(text):
         xdo("keyup", "a", "keyup", "ctrl")
         time.sleep(0.3)
         xdo("type", "--delay", 30, text)
-        end = time.time() + 5
-        while time.time() < end and trace().get("promptpath") != text:
+        end = Deadline(5, frames=5)
+        while not end.passed() and trace().get("promptpath") != text:
             alive()
             time.sleep(0.2)
         if trace().get("promptpath") == text:
@@ -147,8 +171,8 @@ def settle(frames=2):
     closes a text field still reports it, and the app ignores shortcuts then, as it should)."""
     t = trace()
     f0 = int(t.get("frame", "0") or 0)
-    end = time.time() + 15
-    while time.time() < end:
+    end = Deadline(15)
+    while not end.passed():
         alive()
         t = trace()
         wants_text = (t.get("imgui", "0 0 0").split(" ") + ["0", "0"])[1] == "1"
@@ -161,22 +185,33 @@ def save_as(path):
     """Save As through the dialog; True when the document is clean afterwards."""
     key("ctrl+shift+s")
     wait_for("the Save As prompt", 10, lambda t: t.get("prompt") == "1")
-    type_into_prompt(path)
-    end = time.time() + 20
-    while trace().get("prompt") == "1" and time.time() < end:
-        alive()
-        time.sleep(0.2)
+    typed = type_into_prompt(path)
+    note(f"save as {os.path.basename(path)}: typed {typed}")
+    # A Return pressed while the frame is slow is sometimes lost: press it again (a second press
+    # also answers "exists: press Save again to replace it").
+    for attempt in range(3):
+        end = Deadline(10, frames=10)
+        while trace().get("prompt") == "1" and not end.passed():
+            alive()
+            time.sleep(0.2)
+        if not typed or trace().get("prompt") != "1" or attempt == 2:
+            break
+        note("save as: the prompt is still open, Return again")
+        key("Return")
     if trace().get("prompt") == "1":  # refused (nothing to save): close the prompt
+        note(f"save as: refused ({trace().get('status', '')})")
         key("Escape")
         wait_for("the prompt to close", 10, lambda t: t.get("prompt") == "0")
         settle()
         return False
-    end = time.time() + 10
-    while trace().get("dirty") != "0" and time.time() < end:
+    end = Deadline(10)
+    while trace().get("dirty") != "0" and not end.passed():
         alive()
         time.sleep(0.2)
     settle()
-    return trace().get("dirty") == "0" and os.path.exists(path)
+    t = trace()
+    note(f"save as: dirty {t.get('dirty')}, status {t.get('status', '')}")
+    return t.get("dirty") == "0" and os.path.exists(path)
 
 
 saved = []  # paths of the designs saved so far
@@ -245,9 +280,9 @@ def act_menu(t):
         return act_shortcut(t)
     h = heads[rng.choice(sorted(heads))]
     xdo("mousemove", int(float(h[1])), int(float(h[2])), "click", 1)
-    end = time.time() + 5
+    end = Deadline(5, frames=5)
     items = []
-    while time.time() < end and not items:
+    while not end.passed() and not items:
         alive()
         time.sleep(0.2)
         items = [w for w in trace()["widget"] if len(w) >= 3 and w[0].startswith("menuitem-")]
@@ -388,7 +423,7 @@ def main():
     with open(LOG, "w") as logf:
         app = subprocess.Popen([MW, "gui", "--size", f"{W}x{H}", "--stall-seconds", "5", "--no-recover",
                                 "--save-on-exit", exit_design], stdout=logf, stderr=subprocess.STDOUT, env=env)
-    wait_for("the window", 120, lambda t: "frame" in t)
+    wait_for("the window", 120, lambda t: "frame" in t, frames=0)
     xdo("search", "--sync", "--name", "Mountwise")
     start = time.time()
     steps = 0
