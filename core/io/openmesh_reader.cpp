@@ -558,6 +558,22 @@ std::mutex& openMeshLock() {
   return m;
 }
 
+// Where omerr writes, connected once for the whole run: OpenMesh's disconnect() never deletes the
+// target that connect() allocated, so connecting a stream per read leaked 16 bytes a read
+// (LeakSanitizer in fuzz_replay_mesh_import; regression seed tests/core/io/meshes/box.obj).
+// Call with openMeshLock() held.
+std::ostringstream& openMeshErrors() {
+  static std::ostringstream errors;
+  static const bool connected = [] {
+    omerr().disconnect(std::cerr);
+    omlog().disable();
+    omout().disable();
+    return omerr().connect(errors);
+  }();
+  (void)connected;
+  return errors;
+}
+
 size_t occurrences(const std::string& s, const char* what) {
   size_t n = 0;
   for (size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
@@ -612,15 +628,9 @@ Result<std::vector<Vec3>> readOpenMeshPoints(const std::string& bytes, MeshFileF
   std::string errors;
   {
     std::lock_guard<std::mutex> lock(openMeshLock());
-    static const bool silenced = [] {
-      omerr().disconnect(std::cerr);
-      omlog().disable();
-      omout().disable();
-      return true;
-    }();
-    (void)silenced;
-    std::ostringstream captured;
-    omerr().connect(captured);
+    std::ostringstream& captured = openMeshErrors();
+    captured.str("");
+    captured.clear();
     MemoryBuffer buffer(format == MeshFileFormat::Off ? cleanOff : bytes);
     std::istream in(&buffer);
     try {
@@ -630,8 +640,8 @@ Result<std::vector<Vec3>> readOpenMeshPoints(const std::string& bytes, MeshFileF
       captured << e.what() << "\n";
     }
     omerr().flush();
-    omerr().disconnect(captured);
     errors = captured.str();
+    captured.str("");
   }
   if (!ok)
     return bad("OpenMesh's " + name + " reader failed" +

@@ -12,6 +12,12 @@
 #include <string>
 #include <unistd.h>
 
+// The one leak LeakSanitizer finds is OpenMesh's own: silencing omerr (core/io/openmesh_reader.cpp)
+// disconnects the std::cerr target its static start-up allocated, and OpenMesh's disconnect()
+// never deletes a target (16 bytes, once per process). Only frames inside libOpenMeshCore match;
+// a leak of ours that passes through OpenMesh's inlined headers is still reported.
+extern "C" const char* __lsan_default_suppressions() { return "leak:libOpenMeshCore.so\n"; }
+
 namespace {
 
 const std::string& scratchDir() {
