@@ -641,8 +641,10 @@ TEST_CASE("crusher and chirpy export clean (designs from the optimizer)", "[expo
         if (excess <= 0.05) continue;
         ++crossing;
         size_t found = 0;
+        // A panel part's (chirpy's power switch: no screws, no mount) is its bushing hole.
+        const std::string port = "'" + c.id + "' port box " + std::to_string(b + 1);
         for (const auto& body : res.bodies)
-          found += countRemoved(body, "opening for '" + c.id + "' port box " + std::to_string(b + 1));
+          found += countRemoved(body, "opening for " + port) + countRemoved(body, "panel hole for " + port);
         INFO(c.id << " port box " << b + 1 << " leaves the inner volume by " << excess << " mm");
         CHECK(found >= 1);
       }
