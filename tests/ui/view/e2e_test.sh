@@ -63,8 +63,8 @@ drag "$BX" "$BY" "$WS_X" "$WS_Y"
 waitfor "the enclosure" 20 has enclosure 1
 echo "ok   enclosure dropped"
 
-# 2. A component: the first library component the palette shows.
-COMP=$(awk '$1 == "row" && $2 != "box" && $2 != "trapezoid" && $2 != "hexagonal_prism" && $2 != "owl" { print $2 }' "$TRACE" |
+# 2. A component: the first library component the palette shows (not an enclosure, not the keep-out box).
+COMP=$(awk '$1 == "row" && $2 != "box" && $2 != "trapezoid" && $2 != "hexagonal_prism" && $2 != "owl" && $2 != "keepout_box" { print $2 }' "$TRACE" |
        grep -v -E '^(box_|hex_|owl_|trapezoid_)' | head -1)
 [ -n "$COMP" ] || fail "no component in the palette"
 read -r CX CY <<<"$(row "$COMP")"
