@@ -12,6 +12,8 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
     -DMW_BUILD_BENCH=OFF >/dev/null
   cmake --build build-asan
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+  # One leak inside libOpenMeshCore itself, once per process (the file says which and why).
+  export LSAN_OPTIONS="suppressions=$PWD/scripts/lsan-suppressions.txt:print_suppressions=0"
   # Tests that open a real window under Xvfb (GUI_WINDOW; ui_part_editor_verify needs the e2e run as
   # its fixture) run with leak checks off:
   # Mesa's GL driver, unloaded at exit, leaves 112 bytes in 2 allocations that LeakSanitizer cannot
