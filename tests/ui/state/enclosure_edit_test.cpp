@@ -150,7 +150,8 @@ TEST_CASE("a part dropped into a keep-out is pushed out of its wall, with a mess
   auto s = test::openState(test::assetPath("devices/access-port.device.json"));
   // A notch through the back (+y) wall, x -10..30.
   REQUIRE(addKeepout(*s, Vec3(10, 35, 0)));
-  const Keepout& K = s->document->device->enclosure.keepouts()[0];
+  // A copy: adding a component replaces the document's Device (copy on write).
+  const Keepout K = s->document->device->enclosure.keepouts()[0];
   Component c = s->document->device->components[0]; // a 40 x 30 x 10 box
   c.id = "dropped";
   c.lock = Lock{};
