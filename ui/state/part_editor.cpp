@@ -157,7 +157,9 @@ Status openNewPart(AppState& s) {
   return Status::ok();
 }
 
-Status openPartEditor(AppState& s, const PartInfo& part) {
+Status openPartEditor(AppState& s, const PartInfo& entry) {
+  // A copy: the entry is usually one of s.library's, which reloadLibrary() below replaces.
+  const PartInfo part = entry;
   if (part.kind != PartKind::Component) return Status::badInput("Only components can be edited");
   if (Status st = canOpenPartEditor(s); !st) {
     s.setStatus(st.message(), true);
