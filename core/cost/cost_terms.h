@@ -89,31 +89,21 @@ void CostModel::visitPair(const PlacedComponent& e, const PlacedComponent& l, V&
   eStatic.extend(e.mountBounds);
   const size_t lBoxes = std::max<size_t>(1, l.boxes.size()), eBoxes = std::max<size_t>(1, e.boxes.size());
   // The later part's sweeps against everything of the earlier part.
-  if (!l.sweepBounds.empty() && l.sweepBounds.gap(eStatic) < eps) {
-    for (size_t si = 0; si < l.sweeps.size(); ++si) {
-      const Shape& s = l.sweeps[si];
-      const ShapeRef sr{&l, ShapeRole::Sweep, int(si / lBoxes)};
-      Aabb sb = s.bounds();
-      if (sb.gap(eStatic) >= eps) continue;
-      for (const auto& b : e.boxes) v.shapes(s, sb, sr, Shape::makeBox(b), b, eRigid);
-      for (const auto& f : e.fasteners) v.shapes(s, sb, sr, f.capsule, f.capsule.bounds(), eRigid);
-      for (size_t k = 0; k < e.mount.pieces.size(); ++k)
-        v.shapes(s, sb, sr, e.mountShape(k), e.mount.pieces[k].solid.bounds,
-                 ShapeRef{&e, ShapeRole::Mount, int(k)});
-    }
-  }
-  if (!l.fastenerSweepBounds.empty() && l.fastenerSweepBounds.gap(eStatic) < eps) {
-    for (const auto& f : l.fasteners) {
-      const Shape& s = f.sweep;
-      Aabb sb = s.bounds();
-      if (sb.gap(eStatic) >= eps) continue;
-      for (const auto& b : e.boxes) v.shapes(s, sb, lRigid, Shape::makeBox(b), b, eRigid);
-      for (const auto& g : e.fasteners) v.shapes(s, sb, lRigid, g.capsule, g.capsule.bounds(), eRigid);
-      for (size_t k = 0; k < e.mount.pieces.size(); ++k)
-        v.shapes(s, sb, lRigid, e.mountShape(k), e.mount.pieces[k].solid.bounds,
-                 ShapeRef{&e, ShapeRole::Mount, int(k)});
-    }
-  }
+  // One sweep of l against the earlier part's boxes, fasteners and mount pieces.
+  auto sweepAgainstEarlier = [&](const Shape& s, const ShapeRef& sr) {
+    const Aabb sb = s.bounds();
+    if (sb.gap(eStatic) >= eps) return;
+    for (const auto& b : e.boxes) v.shapes(s, sb, sr, Shape::makeBox(b), b, eRigid);
+    for (const auto& f : e.fasteners) v.shapes(s, sb, sr, f.capsule, f.capsule.bounds(), eRigid);
+    for (size_t k = 0; k < e.mount.pieces.size(); ++k)
+      v.shapes(s, sb, sr, e.mountShape(k), e.mount.pieces[k].solid.bounds,
+               ShapeRef{&e, ShapeRole::Mount, int(k)});
+  };
+  if (!l.sweepBounds.empty() && l.sweepBounds.gap(eStatic) < eps)
+    for (size_t si = 0; si < l.sweeps.size(); ++si)
+      sweepAgainstEarlier(l.sweeps[si], ShapeRef{&l, ShapeRole::Sweep, int(si / lBoxes)});
+  if (!l.fastenerSweepBounds.empty() && l.fastenerSweepBounds.gap(eStatic) < eps)
+    for (const auto& f : l.fasteners) sweepAgainstEarlier(f.sweep, lRigid);
   // Access corridors (rule 6), whichever part comes first: each part's against the other's boxes,
   // screws and mount.
   visitAccess(e, l, v);
