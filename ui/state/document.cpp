@@ -318,6 +318,17 @@ Result<Enclosure> loadEnclosure(const std::string& path, std::string* name) {
   return enc;
 }
 
+// Appends c with pose cs (locks applied) to dev and state, last in the assembly order; its index.
+static int appendComponent(Device& dev, DesignState& state, Component c, const ComponentState& cs) {
+  const int index = int(dev.components.size());
+  dev.components.push_back(std::move(c));
+  state.components.resize(dev.components.size());
+  state.components[size_t(index)] = cs;
+  applyLocks(dev, index, state.components[size_t(index)]);
+  state.order.push_back(index);
+  return index;
+}
+
 Result<int> addComponent(Document& doc, Component c, const glm::vec3& where) {
   if (!doc.device) return Status::badInput("Add an enclosure first: components go inside it");
   auto dev = std::make_shared<Device>(*doc.device);
@@ -364,12 +375,7 @@ Result<int> addComponent(Document& doc, Component c, const glm::vec3& where) {
     }
   }
   cs.position = pos;
-  const int index = int(dev->components.size());
-  dev->components.push_back(std::move(c));
-  doc.state.components.resize(dev->components.size());
-  doc.state.components[size_t(index)] = cs;
-  applyLocks(*dev, index, doc.state.components[size_t(index)]);
-  doc.state.order.push_back(index);
+  const int index = appendComponent(*dev, doc.state, std::move(c), cs);
   doc.device = std::move(dev);
   doc.syncFlags();
   return index;
@@ -398,13 +404,7 @@ Result<std::vector<int>> addComponentCopies(Document& doc, const std::vector<Com
       pos[k] = lo <= hi ? std::clamp(pos[k], lo, hi) : 0.5 * (lo + hi);
     }
     cs.position = pos;
-    const int index = int(dev->components.size());
-    dev->components.push_back(std::move(c));
-    doc.state.components.resize(dev->components.size());
-    doc.state.components[size_t(index)] = cs;
-    applyLocks(*dev, index, doc.state.components[size_t(index)]);
-    doc.state.order.push_back(index);
-    added.push_back(index);
+    added.push_back(appendComponent(*dev, doc.state, std::move(c), cs));
   }
   doc.device = std::move(dev);
   doc.syncFlags();
