@@ -38,7 +38,8 @@ bool parseCount(const std::string& s, long lo, long hi, long& out) {
 int cmdDesign(int argc, char** argv, int first) {
   Args a(argc, argv, first,
          {"-o", "--seed", "--time-limit", "--threads", "--method", "--chains", "--stall", "--from",
-          "--plan-interval", "--block-iterations", "--balance-moves", "--balance-time"},
+          "--plan-interval", "--block-iterations", "--restart-iterations", "--balance-moves",
+          "--balance-time"},
          {"--no-incremental", "--quiet", "--reproducible", "--cpu-clock", "--no-balance", "--strict",
           "--numeric-gradient"});
   if (!a.error.empty()) return badInput(a.error);
@@ -84,6 +85,11 @@ int cmdDesign(int argc, char** argv, int first) {
     if (!parseCount(*s, 1, 4096, n))
       return badInput("--block-iterations: expected an integer from 1 to 4096");
     job.optimizer.blockIterations = int(n);
+  }
+  if (const auto* s = a.get("--restart-iterations")) {
+    if (!parseCount(*s, 0, 1000000000, n))
+      return badInput("--restart-iterations: expected an integer from 0 (never) to 1000000000");
+    job.optimizer.restartIterations = uint64_t(n);
   }
   // The balance refiner runs after convergence when the device has a "balance" goal.
   if (const auto* s = a.get("--balance-moves")) {

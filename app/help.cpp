@@ -49,6 +49,8 @@ Places the device's parts, orders them and finds straight insertion paths.
   --from DESIGN           start from this design instead of the initial layout
   --plan-interval N       run the assembly planner every N iterations (default 200; 0: off)
   --block-iterations N    iterations each chain runs between swaps (default 16; threads meet once a block)
+  --restart-iterations N  a stage not valid after N iterations restarts the search with fresh random
+                          streams, N doubling each time (default 40000; 0: never)
   --balance-moves N       centre-of-mass refiner proposals when the device has a balance goal
                           (default 1500; 0: off)
   --balance-time S        the refiner's time budget in seconds (default 30)

@@ -171,7 +171,7 @@ bool DesignJob::makerStep(double secondsLeft) {
   }
   if (last.empty()) return false; // nothing names a fix: the fallback is the result
   // Send the search back from one of the proposals (the optimizer repairs what it broke).
-  optimizer_->restartFrom(last[size_t(makerRng_.below(int(last.size())))].state);
+  optimizer_->restartFrom(last[size_t(makerRng_.below(int(last.size())))].state, true);
   return true;
 }
 

@@ -174,6 +174,20 @@ std::vector<MakerCandidate> makerFixCandidates(const Device& device, const Desig
       add(std::move(st), c,
           "new mount direction for " + comp.id + " screw " + std::to_string(t.fastener + 1));
     }
+    if (t.kind == ToolAccessKind::Wall) {
+      // Slide the part across the screw axis, away from the wall the driver grazes: a part whose
+      // rotation (and depth, like a display behind its window) is locked has no other fix. Each
+      // axis across the driver is tried both ways; the judge keeps the one that clears.
+      const double s = t.amount + opt.clearance;
+      for (int a = 0; a < 6; ++a) {
+        const Vec3 w = Vec3::Unit(a / 2) * (a % 2 ? -1.0 : 1.0);
+        if (std::abs(w.dot(dir.normalized())) > 0.5) continue;
+        DesignState st = state;
+        st.components[size_t(c)].position += s * w;
+        add(std::move(st), c,
+            "slide " + comp.id + " along " + fmtVec(w) + " off the wall of its screwdriver");
+      }
+    }
     if (t.kind == ToolAccessKind::Wall || t.kind == ToolAccessKind::Reach || t.other == c) {
       std::vector<int> rots = comp.rotationChoices();
       rots.erase(std::remove(rots.begin(), rots.end(), cs.rotation), rots.end());

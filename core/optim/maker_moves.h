@@ -6,7 +6,9 @@
 //   - a screwdriver blocked by a part: that part goes after the screw's part in the order, or
 //     moves out of the driver's way (across the screw axis);
 //   - a screwdriver blocked by the part's own mount: its mount directions change;
-//   - a screwdriver that hits a wall or cannot reach out: the part turns (another allowed rotation).
+//   - a screwdriver that hits a wall: the part slides across the screw axis (both ways of each
+//     axis) by the penetration plus the clearance, or turns (another allowed rotation);
+//   - a screwdriver that cannot reach out: the part turns.
 // Locks are applied to every candidate. The caller judges them (spec first, then maker-ready).
 #pragma once
 

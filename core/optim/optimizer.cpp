@@ -98,12 +98,33 @@ std::vector<double> Optimizer::swapRates() const {
 }
 
 void Optimizer::begin(const DesignState& start, TaskRunner* runner) {
+  start_ = start;
+  restarts_ = 0;
+  restartBudget_ = opt_.restartIterations;
+  evaluationsBefore_ = 0;
+  startSearch(start, runner, 0);
+}
+
+// Back to the first stage with fresh random streams; the counts in progress_ go on.
+void Optimizer::restartSearch(TaskRunner& runner) {
+  const OptimizerProgress before = progress_;
+  evaluationsBefore_ = before.evaluations;
+  ++restarts_;
+  restartBudget_ *= 2;
+  startSearch(start_, &runner, uint64_t(restarts_));
+  progress_.iterations = before.iterations;
+  progress_.evaluations = before.evaluations;
+  progress_.planMoves = before.planMoves;
+  progress_.planMovesFound = before.planMovesFound;
+}
+
+void Optimizer::startSearch(const DesignState& start, TaskRunner* runner, uint64_t stream) {
   const int n = int(device_.components.size());
   const int N = std::max(1, opt_.chains);
   chains_.clear();
   for (int k = 0; k < N; ++k) {
     auto ch = std::make_unique<Chain>();
-    ch->rng.reseed(opt_.seed, uint64_t(k + 1));
+    ch->rng.reseed(opt_.seed, (stream << 32) | uint64_t(k + 1)); // stream 0: the streams before restarts
     ch->sigma = 0.05 * innerBox_.size().maxCoeff();
     chains_.push_back(std::move(ch));
   }
@@ -703,7 +724,7 @@ bool Optimizer::iterate(TaskRunner& runner) {
     evals += ch->cache.evaluations();
     best = std::min(best, ch->cache.total());
   }
-  progress_.evaluations = evals;
+  progress_.evaluations = evaluationsBefore_ + evals;
   progress_.bestCost = best;
 
   int v = -1;
@@ -723,7 +744,10 @@ bool Optimizer::iterate(TaskRunner& runner) {
     }
     chains_[k]->valid = false;
   }
-  if (v < 0) return false;
+  if (v < 0) {
+    if (restartBudget_ > 0 && stageIterations_ >= restartBudget_) restartSearch(runner);
+    return false;
+  }
   stageBase_ = chains_[size_t(v)]->state;
   ++stageIndex_;
   active_[size_t(stageOrder_[stageIndex_ - 1])] = 1;
@@ -785,7 +809,8 @@ std::vector<int> Optimizer::costliestComponents(size_t count) const {
   return r;
 }
 
-void Optimizer::restartFrom(const DesignState& edited) {
+void Optimizer::restartFrom(const DesignState& edited, bool keepRestarts) {
+  if (!keepRestarts) restartBudget_ = 0;
   for (auto& ch : chains_) {
     ch->state = edited;
     for (size_t c = 0; c < device_.components.size(); ++c)

@@ -65,6 +65,12 @@ struct OptimizerOptions {
   // valid. The schedule depends on the iteration count only, never on the thread count, so the
   // design does not depend on the threads. 1 gives the lock-step iteration of Algorithm 1.
   int blockIterations = 16;
+  // Restarts against heavy-tailed run times: a stage still not valid after this many iterations
+  // sends the search back to its first stage, with fresh random streams, from the same start; each
+  // restart doubles the budget, so the search stays complete. Counted in iterations, never seconds,
+  // so the design depends on neither the machine nor the thread count. An edit made while paused
+  // (restartFrom) turns them off: the user's layout is kept. 0: never restart.
+  uint64_t restartIterations = 40000;
   uint64_t seed = 1;
   CostOptions cost;
 };
@@ -112,8 +118,12 @@ public:
   std::vector<int> costliestComponents(size_t count) const;
 
   // After the user edited the design while paused: every chain restarts from `edited` at the
-  // current stage (the temperatures and step sizes are kept).
-  void restartFrom(const DesignState& edited);
+  // current stage (the temperatures and step sizes are kept). `keepRestarts` false (an edit by the
+  // user) also turns off the restarts of OptimizerOptions::restartIterations; the final stage's own
+  // local moves (DesignJob's maker-ready step) keep them.
+  void restartFrom(const DesignState& edited, bool keepRestarts = false);
+  // Full restarts made so far (OptimizerOptions::restartIterations).
+  int restarts() const { return restarts_; }
 
   // Statistics for tests and benchmarks.
   std::vector<double> betas() const;
@@ -138,6 +148,9 @@ private:
   Vec3 sampleApproach(Rng& rng) const;
   int bestChain() const;
   void planMove();
+  // begin()'s work; `stream` separates the random streams of each restart.
+  void startSearch(const DesignState& start, TaskRunner* runner, uint64_t stream);
+  void restartSearch(TaskRunner& runner);
   bool usesTempering() const;
 
   const Device& device_;
@@ -151,7 +164,11 @@ private:
   std::vector<int> stageOrder_; // free components, largest first
   size_t stageIndex_ = 0;
   uint64_t stageIterations_ = 0; // iterations since the current stage started
-  std::vector<int> schedule_;    // chains in the order threads pick them up: longest block first
+  DesignState start_;            // what begin() was given: a restart starts from it again
+  int restarts_ = 0;
+  uint64_t restartBudget_ = 0;     // iterations a stage gets before the next restart (0: none)
+  uint64_t evaluationsBefore_ = 0; // cost evaluations of the chains replaced by restarts
+  std::vector<int> schedule_;      // chains in the order threads pick them up: longest block first
   std::vector<uint8_t> active_;
   DesignState stageBase_; // the valid design of the previous stage
   OptimizerProgress progress_;

@@ -63,6 +63,50 @@ TEST_CASE("the same seed gives the same design, whatever the thread count", "[op
   CHECK_FALSE(sameState(a, other));
 }
 
+TEST_CASE("a stuck stage restarts the search; the design stays deterministic and valid", "[optim]") {
+  // A budget of 16 iterations (one block) forces restarts on crusher's later stages.
+  Device d = assetDevice("crusher.json");
+  auto run = [&](TaskRunner& runner, uint64_t budget, int& restarts) {
+    OptimizerOptions o;
+    o.seed = 5;
+    o.restartIterations = budget;
+    Optimizer opt(d, o);
+    opt.begin(initialState(d));
+    for (int i = 0; i < 20000 && !opt.iterate(runner); ++i) {
+    }
+    REQUIRE(opt.converged());
+    restarts = opt.restarts();
+    return opt.bestState();
+  };
+  InlineRunner inl;
+  ThreadPool pool(2);
+  int r1 = 0, r2 = 0, r0 = 0;
+  DesignState a = run(inl, 16, r1), b = run(pool, 16, r2), plain = run(inl, 0, r0);
+  CHECK(r1 > 0);
+  CHECK(r1 == r2);
+  CHECK(r0 == 0);
+  CHECK(sameState(a, b));
+  CheckReport r = checkDesign(d, realizeDesign(d, a));
+  for (const auto& i : r.issues) INFO(i.message);
+  CHECK(r.valid());
+}
+
+TEST_CASE("an edit while paused turns restarts off: the user's layout is kept", "[optim]") {
+  Device d = assetDevice("crusher.json");
+  OptimizerOptions o;
+  o.seed = 5;
+  o.restartIterations = 16;
+  Optimizer opt(d, o);
+  opt.begin(initialState(d));
+  InlineRunner inl;
+  opt.iterate(inl);
+  const int before = opt.restarts();
+  opt.restartFrom(opt.bestState());
+  for (int i = 0; i < 20000 && !opt.iterate(inl); ++i) {
+  }
+  CHECK(opt.restarts() == before);
+}
+
 TEST_CASE("the planner move gives a fixed layout its order and paths", "[optim][plan]") {
   // A valid layout with every pose locked, but the order reversed and every part approaching
   // sideways: only the order and the paths are left to find.
