@@ -146,9 +146,12 @@ int cmdDesign(int argc, char** argv, int first) {
         std::fprintf(stderr, "%s%s\n", tty ? "\n" : "", e.message.c_str());
       } else if (e.kind == JobEventKind::Progress && e.elapsed - lastLine >= (tty ? 0.1 : 1.0)) {
         lastLine = e.elapsed;
-        std::fprintf(stderr, "%sstage %d/%d  best J %.4g  iterations %llu  %.1f s%s", tty ? "\r" : "",
+        const std::string restarts =
+            e.progress.restarts > 0 ? "  restarts " + std::to_string(e.progress.restarts) : std::string();
+        std::fprintf(stderr, "%sstage %d/%d  best J %.4g  iterations %llu%s  %.1f s%s", tty ? "\r" : "",
                      e.progress.stage, e.progress.stages, e.progress.bestCost,
-                     (unsigned long long)e.progress.iterations, e.elapsed, tty ? "   " : "\n");
+                     (unsigned long long)e.progress.iterations, restarts.c_str(), e.elapsed,
+                     tty ? "   " : "\n");
       }
     }
   }

@@ -99,7 +99,6 @@ std::vector<double> Optimizer::swapRates() const {
 
 void Optimizer::begin(const DesignState& start, TaskRunner* runner) {
   start_ = start;
-  restarts_ = 0;
   restartBudget_ = opt_.restartIterations;
   evaluationsBefore_ = 0;
   startSearch(start, runner, 0);
@@ -109,13 +108,13 @@ void Optimizer::begin(const DesignState& start, TaskRunner* runner) {
 void Optimizer::restartSearch(TaskRunner& runner) {
   const OptimizerProgress before = progress_;
   evaluationsBefore_ = before.evaluations;
-  ++restarts_;
   restartBudget_ *= 2;
-  startSearch(start_, &runner, uint64_t(restarts_));
+  startSearch(start_, &runner, uint64_t(before.restarts + 1));
   progress_.iterations = before.iterations;
   progress_.evaluations = before.evaluations;
   progress_.planMoves = before.planMoves;
   progress_.planMovesFound = before.planMovesFound;
+  progress_.restarts = before.restarts + 1;
 }
 
 void Optimizer::startSearch(const DesignState& start, TaskRunner* runner, uint64_t stream) {

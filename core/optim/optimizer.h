@@ -84,6 +84,7 @@ struct OptimizerProgress {
   bool converged = false;   // the final stage reached a valid design
   int planMoves = 0;        // planner moves tried, and those that found a plan
   int planMovesFound = 0;
+  int restarts = 0; // full restarts (OptimizerOptions::restartIterations)
 };
 
 class Optimizer {
@@ -122,8 +123,7 @@ public:
   // user) also turns off the restarts of OptimizerOptions::restartIterations; the final stage's own
   // local moves (DesignJob's maker-ready step) keep them.
   void restartFrom(const DesignState& edited, bool keepRestarts = false);
-  // Full restarts made so far (OptimizerOptions::restartIterations).
-  int restarts() const { return restarts_; }
+  int restarts() const { return progress_.restarts; }
 
   // Statistics for tests and benchmarks.
   std::vector<double> betas() const;
@@ -163,9 +163,8 @@ private:
   Rng master_;
   std::vector<int> stageOrder_; // free components, largest first
   size_t stageIndex_ = 0;
-  uint64_t stageIterations_ = 0; // iterations since the current stage started
-  DesignState start_;            // what begin() was given: a restart starts from it again
-  int restarts_ = 0;
+  uint64_t stageIterations_ = 0;   // iterations since the current stage started
+  DesignState start_;              // what begin() was given: a restart starts from it again
   uint64_t restartBudget_ = 0;     // iterations a stage gets before the next restart (0: none)
   uint64_t evaluationsBefore_ = 0; // cost evaluations of the chains replaced by restarts
   std::vector<int> schedule_;      // chains in the order threads pick them up: longest block first
