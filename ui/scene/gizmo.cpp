@@ -2,6 +2,7 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -24,6 +25,31 @@ std::vector<glm::vec3> Gizmo::ring(int axis, int n) const {
     pts.push_back(origin + r * (std::cos(a) * u + std::sin(a) * v));
   }
   return pts;
+}
+
+glm::vec3 Gizmo::faceCentre(int face) const {
+  glm::vec3 c = 0.5f * (boxLo + boxHi);
+  const int axis = face / 2;
+  c[axis] = face % 2 ? boxHi[axis] : boxLo[axis];
+  return c;
+}
+
+int pickFaceHandle(const Gizmo& g, const render::Camera& cam, const glm::vec2& px, const GizmoOptions& opt) {
+  if (!g.visible || g.keepout < 0) return -1;
+  int best = -1;
+  float bestD = 0.0f, bestDepth = 0.0f;
+  for (int f = 0; f < 6; ++f) {
+    const glm::vec3 q = cam.project(g.faceCentre(f));
+    const float d = std::max(std::abs(px.x - q.x), std::abs(px.y - q.y)); // a square handle
+    if (d > opt.facePixels + 2.0f) continue;
+    // Two handles under the pointer (faces seen edge-on): the nearer one to the viewer.
+    if (best < 0 || d < bestD - 1.0f || (d <= bestD + 1.0f && q.z < bestDepth)) {
+      best = f;
+      bestD = d;
+      bestDepth = q.z;
+    }
+  }
+  return best;
 }
 
 Gizmo makeGizmo(const render::Camera& cam, GizmoKind kind, int component, const glm::vec3& origin,

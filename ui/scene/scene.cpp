@@ -212,7 +212,12 @@ PickHit pick(const Scene& scene, const render::Ray& ray) {
     auto t = hitLocal(it, local, n);
     if (!t) continue;
     PickHit& best = it.transparent ? glass : opaque;
-    if (!best || *t < best.t) {
+    // A keep-out inside the glass wins over the glass around it, wherever it is hit.
+    const bool overGlass =
+        best && scene.items[size_t(best.item)].role == ItemRole::Enclosure && it.role == ItemRole::Keepout;
+    const bool underKeepout =
+        best && scene.items[size_t(best.item)].role == ItemRole::Keepout && it.role == ItemRole::Enclosure;
+    if (!best || overGlass || (*t < best.t && !underKeepout)) {
       best.item = int(i);
       best.t = *t;
       best.point = ray.at(*t);

@@ -36,8 +36,7 @@ void addEnclosure(const Device& device, Scene& scene) {
     SceneItem ki = SceneItem::polytope(std::move(kv), h.triangles, keepoutColor());
     ki.role = ItemRole::Keepout;
     ki.sub = int(k);
-    ki.transparent = true;
-    ki.pickable = false;
+    ki.transparent = true; // picked through the glass: a click on it selects it (its gizmo)
     scene.items.push_back(std::move(ki));
   }
 }

@@ -17,7 +17,11 @@ void clickSelect(AppState& s, const PickHit& hit, bool additive) {
   int owner = -1;
   if (hit) {
     const SceneItem& it = s.scene.items[size_t(hit.item)];
-    if (it.role != ItemRole::Enclosure) owner = it.owner;
+    if (it.role == ItemRole::Keepout && !additive) {
+      selectKeepout(s, it.sub);
+      return;
+    }
+    if (it.role != ItemRole::Enclosure && it.role != ItemRole::Keepout) owner = it.owner;
   }
   if (owner < 0 && additive) return;
   selectComponent(s, owner, additive);
@@ -49,6 +53,23 @@ bool handlePointer(AppState& s, WorkspaceInput& in, const PointerState& p, const
     }
     if (p.released[0] || !p.down[0]) {
       endHandleDrag(s, in.drag);
+      in.gesture = Gesture::None;
+      s.gizmo.hot = -1;
+      changed = true;
+    }
+    if (changed) s.requestRedraw(true);
+    return changed;
+  }
+  if (in.gesture == Gesture::KeepoutHandle) {
+    float t = 0.0f;
+    // Measured along the handle's axis through where it was at the press: a fixed frame.
+    if (p.delta != glm::vec2(0.0f) &&
+        axisParameter(rayAt(s, p.pos, ws), in.dragOrigin, axisVector(in.keepoutDrag.axis), t)) {
+      updateKeepoutDrag(s, in.keepoutDrag, t, 0.5f);
+      changed = true;
+    }
+    if (p.released[0] || !p.down[0]) {
+      endKeepoutDrag(s, in.keepoutDrag);
       in.gesture = Gesture::None;
       s.gizmo.hot = -1;
       changed = true;
@@ -93,7 +114,23 @@ bool handlePointer(AppState& s, WorkspaceInput& in, const PointerState& p, const
     return false;
   }
 
-  if (p.pressed[0] && !p.shift && s.gizmo.visible) {
+  if (p.pressed[0] && !p.shift && s.gizmo.visible && s.gizmo.keepout >= 0) {
+    // A keep-out: a face handle resizes it (the opposite face stays), an arrow moves it.
+    const glm::vec2 px = p.pos - glm::vec2(ws.x, ws.y);
+    const int face = pickFaceHandle(s.gizmo, s.camera, px);
+    const int axis = face >= 0 ? face / 2 : pickGizmo(s.gizmo, s.camera, px);
+    const glm::vec3 at = face >= 0 ? s.gizmo.faceCentre(face) : s.gizmo.origin;
+    float t = 0.0f;
+    if (axis >= 0 && axisParameter(rayAt(s, p.pos, ws), at, axisVector(axis), t)) {
+      in.gesture = Gesture::KeepoutHandle;
+      in.dragOrigin = at;
+      s.gizmo.hot = face >= 0 ? 3 + face : axis;
+      beginKeepoutDrag(s, in.keepoutDrag, s.gizmo.keepout, axis, face >= 0 ? face % 2 : -1, t);
+      s.requestRedraw(true);
+      return true;
+    }
+  }
+  if (p.pressed[0] && !p.shift && s.gizmo.visible && s.gizmo.keepout < 0) {
     const int axis = pickGizmo(s.gizmo, s.camera, p.pos - glm::vec2(ws.x, ws.y));
     if (axis >= 0) {
       if (s.gizmo.kind == GizmoKind::Rotate) {
@@ -127,7 +164,9 @@ bool handlePointer(AppState& s, WorkspaceInput& in, const PointerState& p, const
     changed = true;
   }
   if (s.gizmo.visible && p.delta != glm::vec2(0.0f)) {
-    const int hot = pickGizmo(s.gizmo, s.camera, p.pos - glm::vec2(ws.x, ws.y));
+    const glm::vec2 px = p.pos - glm::vec2(ws.x, ws.y);
+    const int face = pickFaceHandle(s.gizmo, s.camera, px);
+    const int hot = face >= 0 ? 3 + face : pickGizmo(s.gizmo, s.camera, px);
     if (hot != s.gizmo.hot) {
       s.gizmo.hot = hot;
       changed = true;

@@ -7,6 +7,7 @@
 #include "ui/scene/layout.h"
 #include "ui/state/app_state.h"
 #include "ui/state/editing.h"
+#include "ui/state/enclosure_edit.h"
 
 #include <glm/vec2.hpp>
 
@@ -24,7 +25,7 @@ struct PointerState {
   bool captured = false; // ImGui wants the mouse (over a window, or a drag that began on one)
 };
 
-enum class Gesture { None, Orbit, Pan, Handle };
+enum class Gesture { None, Orbit, Pan, Handle, KeepoutHandle };
 
 struct WorkspaceInputOptions {
   float clickSlop = 4.0f; // pixels a press may travel and still count as a click
@@ -38,7 +39,8 @@ struct WorkspaceInput {
   glm::vec2 pressPos{0.0f};
   float travel = 0.0f;        // pixels moved since the press
   HandleDrag drag;            // Gesture::Handle: the gizmo arrow being dragged
-  glm::vec3 dragOrigin{0.0f}; // gizmo origin at the press
+  glm::vec3 dragOrigin{0.0f}; // gizmo origin at the press (a keep-out's: the handle's point)
+  KeepoutDrag keepoutDrag;    // Gesture::KeepoutHandle: a keep-out's arrow or face handle
 };
 
 // Updates camera, hover and selection in `state`; returns true when the view must be redrawn.

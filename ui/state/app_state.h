@@ -59,11 +59,13 @@ struct PathPrompt {
 struct Selection {
   std::vector<int> components; // document component indices
   bool enclosure = false;
-  bool empty() const { return components.empty() && !enclosure; }
+  int keepout = -1; // a keep-out of the enclosure (then no components): the gizmo moves and resizes it
+  bool empty() const { return components.empty() && !enclosure && keepout < 0; }
   bool contains(int component) const;
   void clear() {
     components.clear();
     enclosure = false;
+    keepout = -1;
   }
 };
 

@@ -4,6 +4,7 @@
 #include "core/io/file_io.h"
 #include "ui/jobs/jobs.h"
 #include "ui/state/editing.h"
+#include "ui/state/enclosure_edit.h"
 #include "ui/state/part_editor.h"
 
 #include <glm/trigonometric.hpp>
@@ -227,7 +228,7 @@ const char* disabledReason(const AppState& s, const DocumentServices& sv, Action
     return s.automatic == AutoState::Idle ? "Start automatic design first" : "";
   case Action::Delete:
     if (running) return busy;
-    return s.selection.components.empty() ? "Select a component first" : "";
+    return s.selection.components.empty() && s.selection.keepout < 0 ? "Select a component first" : "";
   case Action::Plan:
     if (!hasDoc(s)) return noDoc;
     if (running) return busy;
@@ -356,6 +357,10 @@ void apply(AppState& s, const DocumentServices& sv, Action a) {
     s.setStatus("Stopped the optimizer: its best design so far is in the workspace (Undo brings back yours)");
     return;
   case Action::Delete:
+    if (s.selection.keepout >= 0) {
+      (void)removeKeepout(s, s.selection.keepout);
+      return;
+    }
     removeComponents(s, s.selection.components);
     return;
   case Action::EditCopy:
@@ -640,8 +645,14 @@ void applyHighlights(Scene& scene, const Selection& sel, int hovered, const std:
   for (size_t i = 0; i < scene.items.size(); ++i) {
     SceneItem& it = scene.items[i];
     // Drawn in their own colours; showCollidingSweeps / showAccessCorridors show them.
-    if (it.role == ItemRole::Sweep || it.role == ItemRole::Corridor || it.role == ItemRole::Keepout) {
+    if (it.role == ItemRole::Sweep || it.role == ItemRole::Corridor) {
       it.highlight = Highlight::None;
+      continue;
+    }
+    if (it.role == ItemRole::Keepout) { // its own colour; the view brightens its edges
+      it.highlight = it.sub == sel.keepout ? Highlight::Selected
+                     : int(i) == hovered   ? Highlight::Hovered
+                                           : Highlight::None;
       continue;
     }
     const bool isEnclosure = it.role == ItemRole::Enclosure || it.role == ItemRole::Printed;

@@ -4,6 +4,7 @@
 #include "ui/jobs/jobs.h"
 #include "ui/scene/scene_builder.h"
 #include "ui/state/controller.h"
+#include "ui/state/enclosure_edit.h"
 #include "ui/state/snapping.h"
 
 #include <algorithm>
@@ -117,6 +118,7 @@ void documentChanged(AppState& s, bool check) {
   auto& sel = s.selection.components;
   sel.erase(std::remove_if(sel.begin(), sel.end(), [&](int c) { return c >= s.document->componentCount(); }),
             sel.end());
+  if (s.selection.keepout >= int(s.document->device->enclosure.keepouts().size())) s.selection.keepout = -1;
   if (check) {
     s.analysis = analyze(*s.document);
     s.infeasibleComponents = s.analysis.conflicts;
@@ -413,6 +415,7 @@ void selectAll(AppState& s) {
 
 void selectComponent(AppState& s, int c, bool additive) {
   if (!additive) s.selection.clear();
+  s.selection.keepout = -1; // parts or a keep-out, not both
   if (c >= 0) {
     auto& v = s.selection.components;
     auto it = std::find(v.begin(), v.end(), c);
@@ -433,6 +436,20 @@ void updateGizmo(AppState& s) {
   const int c = selectedComponent(s);
   const int hot = s.gizmo.hot;
   s.gizmo = Gizmo{};
+  const int k = s.selection.keepout;
+  if (k >= 0 && s.document && s.document->device &&
+      size_t(k) < s.document->device->enclosure.keepouts().size() && !s.runner.running() && !s.anim.active &&
+      s.tool != Tool::Measure) {
+    // A keep-out: arrows that move it and face handles that resize it (no rotation: Translate in
+    // every tool).
+    const Aabb b = keepoutBounds(s.document->device->enclosure.keepouts()[size_t(k)]);
+    s.gizmo = makeGizmo(s.camera, GizmoKind::Translate, -1, toGlm(0.5 * (b.lo + b.hi)));
+    s.gizmo.keepout = k;
+    s.gizmo.boxLo = toGlm(b.lo);
+    s.gizmo.boxHi = toGlm(b.hi);
+    s.gizmo.hot = hot;
+    return;
+  }
   if (c < 0 || !validComponent(s, c) || s.runner.running() || s.anim.active || s.tool == Tool::Measure)
     return;
   glm::vec3 lo, hi;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace mw::ui {
@@ -28,6 +29,12 @@ bool within(const Aabb& a, const Aabb& room, double eps = 1e-6) {
   for (int k = 0; k < 3; ++k)
     if (a.lo[k] < room.lo[k] - eps || a.hi[k] > room.hi[k] + eps) return false;
   return true;
+}
+
+std::string formatMm(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.1f", v);
+  return buf;
 }
 
 bool validKeepout(const AppState& s, int k) {
@@ -135,16 +142,16 @@ bool addKeepout(AppState& s, const Vec3& where) {
                          withKeepout(e, e.keepouts().size(), boxCorners(defaultKeepoutBox(e, where))));
 }
 
-bool setKeepoutBounds(AppState& s, int k, const Aabb& box) {
-  if (!validKeepout(s, k)) return false;
-  const Enclosure& e = s.document->device->enclosure;
+Result<Enclosure> withKeepoutBounds(const Enclosure& e, int k, const Aabb& box) {
+  MW_ASSERT(k >= 0 && size_t(k) < e.keepouts().size(), "withKeepoutBounds: no such keep-out");
   const Keepout& K = e.keepouts()[size_t(k)];
   const Aabb old = keepoutBounds(K);
+  const std::string name = "Keep-out " + std::to_string(k);
+  static const char* axes[] = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a)
-    if (!(std::isfinite(box.lo[a]) && std::isfinite(box.hi[a]) && box.hi[a] - box.lo[a] >= 1.0)) {
-      s.setStatus("Keep-out " + std::to_string(k) + ": each side must be at least 1 mm", true);
-      return false;
-    }
+    if (!(std::isfinite(box.lo[a]) && std::isfinite(box.hi[a]) && box.hi[a] - box.lo[a] >= 1.0))
+      return Status::badInput(name + ": each side must be at least 1 mm (" + axes[a] + " would be " +
+                              formatMm(box.hi[a] - box.lo[a]) + ")");
   // An affine map of the bounds: a box stays a box, any convex keep-out stays convex.
   std::vector<Vec3> pts;
   for (const Vec3& p : K.points) {
@@ -153,13 +160,102 @@ bool setKeepoutBounds(AppState& s, int k, const Aabb& box) {
       q[a] = box.lo[a] + (p[a] - old.lo[a]) * (box.hi[a] - box.lo[a]) / (old.hi[a] - old.lo[a]);
     pts.push_back(q);
   }
-  return commitEnclosure(s, "Move keep-out " + std::to_string(k), withKeepout(e, size_t(k), pts));
+  auto enc = withKeepout(e, size_t(k), pts);
+  if (!enc) return Status::badInput(name + ": " + enc.message());
+  return enc;
+}
+
+bool setKeepoutBounds(AppState& s, int k, const Aabb& box) {
+  if (!validKeepout(s, k)) return false;
+  return commitEnclosure(s, "Move keep-out " + std::to_string(k),
+                         withKeepoutBounds(s.document->device->enclosure, k, box));
 }
 
 bool removeKeepout(AppState& s, int k) {
   if (!validKeepout(s, k)) return false;
-  return commitEnclosure(s, "Remove keep-out " + std::to_string(k),
-                         withKeepout(s.document->device->enclosure, size_t(k), {}));
+  const int selected = s.selection.keepout;
+  s.selection.keepout = -1; // the indices after k shift down
+  if (commitEnclosure(s, "Remove keep-out " + std::to_string(k),
+                      withKeepout(s.document->device->enclosure, size_t(k), {})))
+    return true;
+  s.selection.keepout = selected;
+  return false;
+}
+
+void selectKeepout(AppState& s, int k) {
+  s.selection.clear();
+  if (validKeepout(s, k)) s.selection.keepout = k;
+  updateGizmo(s);
+  refreshHighlights(s);
+}
+
+Aabb draggedKeepoutBounds(const Aabb& start, int axis, int face, double delta) {
+  MW_ASSERT(axis >= 0 && axis < 3 && face >= -1 && face <= 1, "draggedKeepoutBounds: bad handle");
+  Aabb b = start;
+  if (face != 1) b.lo[axis] += delta;
+  if (face != 0) b.hi[axis] += delta;
+  return b;
+}
+
+void beginKeepoutDrag(AppState& s, KeepoutDrag& d, int k, int axis, int face, float t) {
+  d = KeepoutDrag{};
+  if (!validKeepout(s, k)) return;
+  d.active = true;
+  d.keepout = k;
+  d.axis = axis;
+  d.face = face;
+  d.startT = t;
+  d.startBox = d.box = keepoutBounds(s.document->device->enclosure.keepouts()[size_t(k)]);
+  d.before = *s.document;
+}
+
+void updateKeepoutDrag(AppState& s, KeepoutDrag& d, float t, float step) {
+  if (!d.active || !s.document || !s.document->device) return;
+  double delta = double(t - d.startT);
+  if (step > 0) delta = std::round(delta / double(step)) * double(step);
+  const Aabb box = draggedKeepoutBounds(d.startBox, d.axis, d.face, delta);
+  if (box.lo.isApprox(d.box.lo) && box.hi.isApprox(d.box.hi)) return;
+  d.box = box;
+  auto enc = withKeepoutBounds(d.before->device->enclosure, d.keepout, box);
+  if (!enc) {
+    d.refused = enc.message();
+    s.setStatus(d.refused, true);
+    return;
+  }
+  d.refused.clear();
+  auto dev = std::make_shared<Device>(*d.before->device);
+  dev->enclosure = std::move(enc).value();
+  s.document->device = std::move(dev);
+  documentChanged(s, false); // checked at the release
+  static const char* axes[] = {"x", "y", "z"};
+  s.setStatus("Keep-out " + std::to_string(d.keepout) + ": " + axes[d.axis] + " " + formatMm(box.lo[d.axis]) +
+              " to " + formatMm(box.hi[d.axis]));
+}
+
+bool endKeepoutDrag(AppState& s, KeepoutDrag& d) {
+  if (!d.active) return false;
+  d.active = false;
+  if (!s.document || !d.before) return false;
+  const bool moved = !(d.box.lo.isApprox(d.startBox.lo) && d.box.hi.isApprox(d.startBox.hi));
+  const std::string name = "keep-out " + std::to_string(d.keepout);
+  if (!moved || !d.refused.empty()) {
+    s.document = std::move(*d.before); // as at the press: no undo step
+    d.before.reset();
+    documentChanged(s, true);
+    if (!d.refused.empty()) s.setStatus(d.refused + "; " + name + " put back", true);
+    return false;
+  }
+  const std::string label = std::string(d.face < 0 ? "Move " : "Resize ") + name;
+  s.history.record(label, *d.before);
+  d.before.reset();
+  s.document->dirty = true;
+  documentChanged(s, true);
+  const Aabb& b = d.box;
+  s.setStatus((d.face < 0 ? "Moved " : "Resized ") + name + " to x " + formatMm(b.lo.x()) + ".." +
+              formatMm(b.hi.x()) + ", y " + formatMm(b.lo.y()) + ".." + formatMm(b.hi.y()) + ", z " +
+              formatMm(b.lo.z()) + ".." + formatMm(b.hi.z()) +
+              (s.analysis.valid ? "" : "  (red parts are in conflict)"));
+  return true;
 }
 
 bool setPortAccess(AppState& s, int c, int box, const std::optional<Access>& access) {

@@ -18,6 +18,7 @@
 #include "ui/scene/workspace_input.h"
 #include "ui/state/controller.h"
 #include "ui/state/editing.h"
+#include "ui/state/enclosure_edit.h"
 #include "ui/state/part_editor.h"
 #include "ui/view/analysis_panels.h"
 #include "ui/view/imgui_layer.h"
@@ -238,6 +239,24 @@ void writeTrace(const std::string& path, const AppState& st, const PanelContext&
       for (const ComponentBox& b : c.boxes) access += b.access ? 1 : 0;
     std::snprintf(buf, sizeof buf, "keepouts %zu\naccessports %d\n", dv.enclosure.keepouts().size(), access);
     t += buf;
+    // Each keep-out's bounds and where to click it (the middle of its top, on screen); the
+    // selected one and its face handles (0..5: -x +x -y +y -z +z).
+    for (size_t k = 0; k < dv.enclosure.keepouts().size(); ++k) {
+      const Aabb b = keepoutBounds(dv.enclosure.keepouts()[k]);
+      const glm::vec3 q =
+          st.camera.project(toGlm(Vec3(0.5 * (b.lo.x() + b.hi.x()), 0.5 * (b.lo.y() + b.hi.y()), b.hi.z())));
+      std::snprintf(buf, sizeof buf, "keepout %zu %.3f %.3f %.3f %.3f %.3f %.3f\nkeepoutpx %zu %.0f %.0f\n",
+                    k, b.lo.x(), b.lo.y(), b.lo.z(), b.hi.x(), b.hi.y(), b.hi.z(), k, q.x + ws.x, q.y + ws.y);
+      t += buf;
+    }
+    std::snprintf(buf, sizeof buf, "keepoutsel %d\n", st.selection.keepout);
+    t += buf;
+    if (st.gizmo.visible && st.gizmo.keepout >= 0)
+      for (int f = 0; f < 6; ++f) {
+        const glm::vec3 q = st.camera.project(st.gizmo.faceCentre(f));
+        std::snprintf(buf, sizeof buf, "facehandle %d %.1f %.1f\n", f, q.x + ws.x, q.y + ws.y);
+        t += buf;
+      }
   }
   t += std::string("confirm ") + (st.confirmDiscard != Action::Count ? "1" : "0") + "\n"; // unsaved prompt
   if (st.prompt.isOpen()) t += "promptpath " + st.prompt.path() + "\n";

@@ -136,7 +136,7 @@ void portAccess(PanelContext& ctx, int c) {
 }
 
 // The enclosure's keep-outs: the bounds of each, moved and resized with drags (one undo step per
-// drag), and removed.
+// drag), selected for the workspace's gizmo, and removed.
 void keepoutList(PanelContext& ctx) {
   AppState& st = ctx.state;
   const Enclosure& e = st.document->device->enclosure;
@@ -160,7 +160,13 @@ void keepoutList(PanelContext& ctx) {
         size[a] = float(b.hi[a] - b.lo[a]);
       }
     }
-    ImGui::Text("%zu", k);
+    // The number selects it: the gizmo's arrows move it, its face handles resize it.
+    char id[16];
+    std::snprintf(id, sizeof id, "%zu", k);
+    if (ImGui::Selectable(id, st.selection.keepout == int(k), 0, ImGui::CalcTextSize("00")))
+      selectKeepout(st, int(k));
+    noteWidget(ctx, ("keepout_" + std::to_string(k)).c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Select: move it with the arrows, resize it by a face");
     ImGui::SameLine();
     ImGui::SetNextItemWidth(-60.0f * ctx.uiScale);
     const bool c1 = ImGui::DragFloat3("centre", centre, 0.5f, -1000.0f, 1000.0f, "%.1f");

@@ -124,8 +124,9 @@ Result<std::unique_ptr<WorkspaceView>> WorkspaceView::create(int samples) {
 bool WorkspaceView::ViewKey::operator==(const ViewKey& o) const {
   return geometry == o.geometry && scene == o.scene && sphere == o.sphere && viewProj == o.viewProj &&
          width == o.width && height == o.height && gizmo == o.gizmo && gizmoKind == o.gizmoKind &&
-         gizmoHot == o.gizmoHot && gizmoOrigin == o.gizmoOrigin && gizmoLength == o.gizmoLength &&
-         toggles == o.toggles && selection == o.selection;
+         gizmoHot == o.gizmoHot && gizmoOrigin == o.gizmoOrigin && gizmoLo == o.gizmoLo &&
+         gizmoHi == o.gizmoHi && gizmoLength == o.gizmoLength && toggles == o.toggles &&
+         selection == o.selection;
 }
 
 WorkspaceView::ViewKey WorkspaceView::keyOf(const AppState& s, int w, int h) const {
@@ -145,12 +146,15 @@ WorkspaceView::ViewKey WorkspaceView::keyOf(const AppState& s, int w, int h) con
   k.gizmoKind = int(s.gizmo.kind);
   k.gizmoHot = s.gizmo.hot;
   k.gizmoOrigin = s.gizmo.origin;
+  k.gizmoLo = s.gizmo.keepout >= 0 ? s.gizmo.boxLo : glm::vec3(0.0f);
+  k.gizmoHi = s.gizmo.keepout >= 0 ? s.gizmo.boxHi : glm::vec3(0.0f);
   k.gizmoLength = s.gizmo.length;
   k.toggles = (s.view.grid ? 1u : 0u) | (s.view.paths ? 2u : 0u) | (s.view.enclosure ? 4u : 0u) |
               (s.anim.active ? 8u : 0u) | (s.gizmo.locked[0] ? 16u : 0u) | (s.gizmo.locked[1] ? 32u : 0u) |
               (s.gizmo.locked[2] ? 64u : 0u);
   k.selection = 0;
   for (int c2 : s.selection.components) k.selection = k.selection * 31 + size_t(c2) + 1;
+  k.selection = k.selection * 31 + size_t(s.selection.keepout + 1);
   return k;
 }
 
@@ -298,7 +302,11 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
   for (size_t i = 0; i < scene.items.size(); ++i) {
     const SceneItem& it = scene.items[i];
     if (it.role == ItemRole::Keepout && it.visible) // dark edges: the keep-out reads as a solid cut-out
-      overlay_.addSegments(edgesOf(i), glm::vec4(0.10f, 0.10f, 0.16f, 0.95f), 1.8f);
+      overlay_.addSegments(edgesOf(i),
+                           it.highlight == Highlight::Selected  ? glm::vec4(0.55f, 0.80f, 1.0f, 1.0f)
+                           : it.highlight == Highlight::Hovered ? glm::vec4(0.42f, 0.46f, 0.60f, 1.0f)
+                                                                : glm::vec4(0.10f, 0.10f, 0.16f, 0.95f),
+                           it.highlight == Highlight::None ? 1.8f : 2.4f);
     else if (it.role == ItemRole::Corridor && it.visible)
       overlay_.addSegments(edgesOf(i), glm::vec4(it.color.r, it.color.g, it.color.b, 0.9f), 1.4f);
     if (it.role != ItemRole::Enclosure || !it.visible) continue;
@@ -354,6 +362,20 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
           overlay_.add(tip, tip - hl * d + 0.45f * hl * side, col, 3.0f);
       } else {
         overlay_.addPolyline(g.ring(a), col, g.hot == a ? 4.5f : 3.0f);
+      }
+    }
+    // A keep-out's face handles: a small square facing the viewer at the centre of each face, in
+    // its axis's colour (hot: yellow).
+    if (g.keepout >= 0) {
+      const glm::vec3 r = cam.right(), u = cam.up();
+      for (int f = 0; f < 6; ++f) {
+        const glm::vec3 c = g.faceCentre(f);
+        const float h = GizmoOptions{}.facePixels * cam.pixelSizeAt(c);
+        const glm::vec4 col = axisColor(f / 2, g.hot == 3 + f, false);
+        const glm::vec3 p[4] = {c - h * r - h * u, c + h * r - h * u, c + h * r + h * u, c - h * r + h * u};
+        for (int e = 0; e < 4; ++e) overlay_.add(p[e], p[(e + 1) % 4], col, g.hot == 3 + f ? 4.0f : 2.5f);
+        overlay_.add(p[0], p[2], col, 1.5f);
+        overlay_.add(p[1], p[3], col, 1.5f);
       }
     }
     render::LineStyle ls;

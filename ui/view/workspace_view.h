@@ -61,7 +61,7 @@ private:
     int width = 0, height = 0;
     bool gizmo = false;
     int gizmoKind = 0, gizmoHot = -1;
-    glm::vec3 gizmoOrigin{0.0f};
+    glm::vec3 gizmoOrigin{0.0f}, gizmoLo{0.0f}, gizmoHi{0.0f}; // lo, hi: a keep-out's face handles
     float gizmoLength = 0.0f;
     unsigned toggles = 0;
     size_t selection = 0;

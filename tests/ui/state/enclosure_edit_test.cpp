@@ -231,3 +231,155 @@ TEST_CASE("a concave mesh dropped on the window is decomposed once, on a worker,
   CHECK(s.history.undoCount() == 1);
 }
 #endif
+
+TEST_CASE("keep-out gizmo math: an arrow moves the whole box, a face handle only that face") {
+  const Aabb b{Vec3(0, 0, 0), Vec3(10, 20, 30)};
+  const Aabb moved = draggedKeepoutBounds(b, 0, -1, 5.0);
+  CHECK(moved.lo.isApprox(Vec3(5, 0, 0)));
+  CHECK(moved.hi.isApprox(Vec3(15, 20, 30)));
+  const Aabb high = draggedKeepoutBounds(b, 1, 1, 4.0); // +y face out, -y face stays
+  CHECK(high.lo.isApprox(Vec3(0, 0, 0)));
+  CHECK(high.hi.isApprox(Vec3(10, 24, 30)));
+  const Aabb low = draggedKeepoutBounds(b, 2, 0, -6.0); // -z face down, +z face stays
+  CHECK(low.lo.isApprox(Vec3(0, 0, -6)));
+  CHECK(low.hi.isApprox(Vec3(10, 20, 30)));
+}
+
+TEST_CASE("a general convex keep-out resized by a face scales about the opposite face") {
+  auto s = test::openState(test::assetPath("devices/access-port.device.json"));
+  // A wedge through the +x wall: its apex edge at x 30, its base at x 60, the full height.
+  std::vector<Vec3> wedge;
+  for (double z : {-5.0, 50.0})
+    for (const Vec3& p : {Vec3(30, 0, z), Vec3(60, -10, z), Vec3(60, 10, z)}) wedge.push_back(p);
+  const Enclosure& e0 = s->document->device->enclosure;
+  auto e1 = withKeepout(e0, 0, wedge);
+  REQUIRE(e1);
+  // The -x face (the apex) dragged 10 mm further in: x scales about x 60, y and z stay.
+  Aabb box = keepoutBounds(e1.value().keepouts()[0]);
+  box.lo.x() -= 10;
+  auto e2 = withKeepoutBounds(e1.value(), 0, box);
+  REQUIRE(e2);
+  const std::vector<Vec3>& pts = e2.value().keepouts()[0].points;
+  REQUIRE(pts.size() == wedge.size());
+  for (size_t i = 0; i < pts.size(); ++i) {
+    CHECK(pts[i].x() == Approx(wedge[i].x() == 30 ? 20.0 : 60.0));
+    CHECK(pts[i].y() == Approx(wedge[i].y()));
+    CHECK(pts[i].z() == Approx(wedge[i].z()));
+  }
+  // Flat, inside out, or no longer cutting into the hull: refused, naming the keep-out and why.
+  Aabb flat = box;
+  flat.hi.x() = flat.lo.x() + 0.5;
+  auto r1 = withKeepoutBounds(e1.value(), 0, flat);
+  REQUIRE_FALSE(r1);
+  CHECK(r1.message().find("Keep-out 0") != std::string::npos);
+  CHECK(r1.message().find("at least 1 mm") != std::string::npos);
+  Aabb away = box;
+  away.lo.x() += 100;
+  away.hi.x() += 100;
+  auto r2 = withKeepoutBounds(e1.value(), 0, away);
+  REQUIRE_FALSE(r2);
+  CHECK(r2.message().find("does not cut into") != std::string::npos);
+}
+
+TEST_CASE(
+    "a keep-out dragged by its gizmo: one undo step per drag, redo, saved, red parts; refusals put back") {
+  auto s = test::openState(test::assetPath("devices/access-port.device.json"));
+  REQUIRE(s->analysis.valid);
+  // A notch through the back (+y) wall above part b (x 16..46, y -10..10): clear of both parts.
+  REQUIRE(addKeepout(*s, Vec3(31, 42, 0)));
+  REQUIRE(s->analysis.valid);
+  const int b = s->document->device->indexOf("b");
+  const Aabb k0 = keepoutBounds(s->document->device->enclosure.keepouts()[0]);
+  auto bounds = [&] { return keepoutBounds(s->document->device->enclosure.keepouts()[0]); };
+
+  selectComponent(*s, b);
+  selectKeepout(*s, 0);
+  CHECK(s->selection.components.empty()); // a keep-out or parts, not both
+  REQUIRE(s->gizmo.visible);
+  CHECK(s->gizmo.keepout == 0);
+  CHECK(s->gizmo.component == -1);
+  CHECK(s->gizmo.boxLo == toGlm(k0.lo));
+  CHECK(s->gizmo.boxHi == toGlm(k0.hi));
+  CHECK(s->gizmo.faceCentre(3).y == Approx(k0.hi.y()));
+
+  // The x arrow, 7.3 mm in two updates: 0.5 mm steps (as a part's arrows), not checked until the
+  // release, one undo step.
+  const size_t undos = s->history.undoCount();
+  s->document->dirty = false;
+  KeepoutDrag d;
+  beginKeepoutDrag(*s, d, 0, 0, -1, 0.0f);
+  updateKeepoutDrag(*s, d, -3.2f);
+  updateKeepoutDrag(*s, d, -7.3f);
+  CHECK(s->checkPending);
+  CHECK(bounds().lo.x() == Approx(k0.lo.x() - 7.5));
+  CHECK(s->gizmo.origin.x == Approx(0.5 * (k0.lo.x() + k0.hi.x()) - 7.5)); // the gizmo follows
+  CHECK(s->history.undoCount() == undos);
+  REQUIRE(endKeepoutDrag(*s, d));
+  CHECK_FALSE(s->checkPending);
+  CHECK(s->history.undoCount() == undos + 1);
+  CHECK(s->history.undoLabel() == "Move keep-out 0");
+  CHECK(s->document->dirty);
+  CHECK(s->status.find("Moved keep-out 0") != std::string::npos);
+  const Aabb k1 = bounds();
+  CHECK(k1.hi.x() == Approx(k0.hi.x() - 7.5));
+  CHECK(k1.lo.y() == Approx(k0.lo.y()));
+  CHECK(k1.hi.z() == Approx(k0.hi.z()));
+  CHECK(s->analysis.valid);
+  // Saved in the device file as the spec's {"hull": [...]} and read back the same.
+  auto r = reopen(*s, "keepout_drag");
+  const Aabb kr = keepoutBounds(r->document->device->enclosure.keepouts()[0]);
+  CHECK(kr.lo.isApprox(k1.lo, 1e-9));
+  CHECK(kr.hi.isApprox(k1.hi, 1e-9));
+
+  // The -y face handle 8 mm towards b: the +y face stays; b now lies in the keep-out wall: red.
+  beginKeepoutDrag(*s, d, 0, 1, 0, 0.0f);
+  updateKeepoutDrag(*s, d, -8.0f);
+  REQUIRE(endKeepoutDrag(*s, d));
+  const Aabb k2 = bounds();
+  CHECK(k2.lo.y() == Approx(k1.lo.y() - 8.0));
+  CHECK(k2.hi.y() == Approx(k1.hi.y()));
+  CHECK(s->history.undoLabel() == "Resize keep-out 0");
+  CHECK_FALSE(s->analysis.valid);
+  CHECK(red(*s, b));
+
+  // Undo: back to k1 and valid; redo: k2 and red again; undo once more.
+  apply(*s, defaultServices(), Action::Undo);
+  CHECK(bounds().lo.y() == Approx(k1.lo.y()));
+  CHECK(s->analysis.valid);
+  apply(*s, defaultServices(), Action::Redo);
+  CHECK(bounds().lo.y() == Approx(k2.lo.y()));
+  CHECK(red(*s, b));
+  apply(*s, defaultServices(), Action::Undo);
+  REQUIRE(s->analysis.valid);
+
+  // Up 200 mm, off the hull: refused at the release, put back, no undo step, the reason said.
+  const size_t steps = s->history.undoCount();
+  beginKeepoutDrag(*s, d, 0, 2, -1, 0.0f);
+  updateKeepoutDrag(*s, d, 200.0f);
+  CHECK_FALSE(endKeepoutDrag(*s, d));
+  CHECK(bounds().lo.isApprox(k1.lo));
+  CHECK(s->history.undoCount() == steps);
+  CHECK(s->statusIsError);
+  CHECK(s->status.find("does not cut into") != std::string::npos);
+  CHECK(s->status.find("put back") != std::string::npos);
+  // The +y face dragged past the -y one: inside out, refused the same way.
+  beginKeepoutDrag(*s, d, 0, 1, 1, 0.0f);
+  updateKeepoutDrag(*s, d, -40.0f);
+  CHECK_FALSE(endKeepoutDrag(*s, d));
+  CHECK(bounds().hi.isApprox(k1.hi));
+  CHECK(s->status.find("at least 1 mm") != std::string::npos);
+  // Off the hull and back within the same drag: what counts is where it ends.
+  beginKeepoutDrag(*s, d, 0, 2, -1, 0.0f);
+  updateKeepoutDrag(*s, d, 200.0f);
+  updateKeepoutDrag(*s, d, 2.0f);
+  CHECK(endKeepoutDrag(*s, d));
+  CHECK(bounds().lo.z() == Approx(k1.lo.z() + 2.0));
+  CHECK(s->history.undoCount() == steps + 1);
+
+  // Delete with the keep-out selected removes it (one undo step).
+  selectKeepout(*s, 0);
+  apply(*s, defaultServices(), Action::Delete);
+  CHECK(s->document->device->enclosure.keepouts().empty());
+  CHECK(s->selection.keepout == -1);
+  CHECK_FALSE(s->gizmo.visible);
+}
