@@ -22,7 +22,7 @@ const std::array<ActionInfo, size_t(Action::Count)> kInfo = {{
     {"Quit", "Close Mountwise", ctrl('Q'), "Ctrl+Q"},
     {"Undo", "Undo the last edit", ctrl('Z'), "Ctrl+Z"},
     {"Redo", "Redo the last undone edit", ctrlShift('Z'), "Ctrl+Shift+Z"},
-    {"Delete", "Remove the selected parts", key(261), "Del"},
+    {"Delete", "Remove the selected parts (or keep-out)", key(261), "Del"},
     {"Select", "Pick parts in the workspace", key('Q'), "Q"},
     {"Move", "Translate the selected part with the widget", key('W'), "W"},
     {"Rotate", "Turn the selected part by quarter turns", key('E'), "E"},
@@ -94,6 +94,8 @@ std::vector<ControlRow> controlRows() {
                                   {"Click", "Select a part (Shift: add or remove)"},
                                   {"Drag an arrow of the selected part", "Move it (Alt: no snapping)"},
                                   {"Click a ring (Rotate tool)", "Turn a quarter turn"},
+                                  {"Click a keep-out, drag an arrow or a face handle",
+                                   "Move it, or move that face (the opposite face stays)"},
                                   {"Drag from the palette", "Add a part"}};
   for (size_t i = 0; i < kInfo.size(); ++i) {
     const ActionInfo& a = kInfo[i];

@@ -14,6 +14,9 @@
 #  10  `mountwise --no-recover` starts the app
 #  K   (issue 12) a keep-out box dragged from the palette cuts a notch; Ctrl+Z / Ctrl+Shift+Z; saved
 #  A   (issue 11) a port's access checkbox in the inspector turns it off; Ctrl+Z turns it on
+#  G   (issue 12) the keep-out clicked in the workspace gets the gizmo: its x arrow dragged moves it,
+#      its -x face handle resizes it (the +x face stays); Ctrl+S saves each in robot.device.json,
+#      Ctrl+Z puts it back (saved again)
 # Screenshots of the measurement, the file browser and the unsaved prompt go to $OUT (the user
 # guide's pictures are taken from them).
 # Exit 77 (ctest: skipped) without xvfb-run or xdotool.
@@ -210,6 +213,81 @@ waitfor "the reopened project" 30 bash -c "grep -q '^status Opened $OUT/robot.de
 poke
 [ "$(parts)" = "$SAVED" ] || fail "robot.device.json reopened with other positions: $(parts) vs $SAVED"
 ok "4: Save As 'robot' wrote robot.design.json + robot.device.json; reopened with the same layout"
+
+# ---- G: the keep-out's gizmo, with the real mouse --------------------------------------------
+# Keep-out 0's bounds (lo x y z, hi x y z): from the trace, or from a saved device file.
+kbox() { awk '$1 == "keepout" && $2 == 0 { print $3, $4, $5, $6, $7, $8; exit }' "$TRACE"; }
+kbox_file() {
+  python3 -c "import json, sys; h = json.load(open(sys.argv[1]))['enclosure']['keepouts'][0]['hull']
+print(*['%.3f' % f(p[i] for p in h) for f in (min, max) for i in range(3)])" "$1"
+}
+# BOX_A BOX_B TEST: python on the two boxes (a, b lists of 6), e.g. 'abs(a[0] - b[0]) < 1e-3'.
+kcmp() { python3 -c "import sys; a = [float(v) for v in sys.argv[1].split()]; b = [float(v) for v in sys.argv[2].split()]; sys.exit(0 if ($3) else 1)" "$1" "$2"; }
+same() { kcmp "$1" "$2" 'all(abs(x - y) < 2e-3 for x, y in zip(a, b))'; }
+kbox_is() { same "$(kbox)" "$1"; }                                # (waitfor re-runs it)
+saved_is() { same "$(kbox_file "$OUT/robot.device.json")" "$1"; }
+saved_as() { # BOX: Ctrl+S writes it into robot.device.json
+  xdotool key ctrl+s
+  waitfor "the save" 20 has dirty 0
+  waitfor "keep-out $1 in robot.device.json" 20 saved_is "$1"
+}
+K0=$(kbox)
+[ -n "$K0" ] || fail "no keep-out in the trace"
+read -r KX KY <<<"$(awk '$1 == "keepoutpx" && $2 == 0 { print $3, $4; exit }' "$TRACE")"
+xdotool mousemove "$KX" "$KY"; sleep 0.3; xdotool click 1
+waitfor "the keep-out selected" 20 has keepoutsel 0
+waitfor "its gizmo" 20 bash -c "grep -q '^facehandle 5 ' '$TRACE'"
+sleep 0.5; poke; shot keepout-gizmo
+# A point on the x arrow clear of the face handles, and 35% of the arrow's length towards -x.
+read -r AX AY BX BY <<<"$(python3 - "$TRACE" <<'PY'
+import sys
+h, faces = None, []
+for line in open(sys.argv[1]):
+    f = line.split()
+    if f[:2] == ["handle", "0"]: h = [float(v) for v in f[2:6]]
+    if f and f[0] == "facehandle": faces.append((float(f[2]), float(f[3])))
+ox, oy, ex, ey = h
+for t in (0.75, 0.85, 0.65, 0.95, 0.55):
+    x, y = ox + t * (ex - ox), oy + t * (ey - oy)
+    if all(max(abs(x - u), abs(y - v)) > 14 for u, v in faces): break
+print(round(x), round(y), round(x - 0.35 * (ex - ox)), round(y - 0.35 * (ey - oy)))
+PY
+)"
+drag "$AX" "$AY" "$BX" "$BY"
+waitfor "the keep-out moved" 30 bash -c "grep -q '^status Moved keep-out 0 to' '$TRACE'"
+waitfor "its check" 30 has pending 0
+K1=$(kbox)
+kcmp "$K0" "$K1" 'b[0] < a[0] - 2 and abs((b[3] - b[0]) - (a[3] - a[0])) < 1e-3 and a[1:3] == b[1:3] and a[4:] == b[4:]' ||
+  fail "the x arrow did not move the keep-out along -x only: $K0 -> $K1"
+[ "$(field undo)" -ge 1 ] || fail "no undo step for the drag"
+saved_as "$K1"
+xdotool key ctrl+z
+waitfor "the move undone" 20 kbox_is "$K0"
+saved_as "$K0"
+# The -x face handle 40 px further along -x: the keep-out grows inwards, its +x face stays.
+read -r FX FY BX BY <<<"$(python3 - "$TRACE" <<'PY'
+import sys
+h, face = None, None
+for line in open(sys.argv[1]):
+    f = line.split()
+    if f[:2] == ["handle", "0"]: h = [float(v) for v in f[2:6]]
+    if f[:2] == ["facehandle", "0"]: face = (float(f[2]), float(f[3]))
+ox, oy, ex, ey = h
+n = ((ex - ox) ** 2 + (ey - oy) ** 2) ** 0.5
+print(round(face[0]), round(face[1]), round(face[0] - 40 * (ex - ox) / n), round(face[1] - 40 * (ey - oy) / n))
+PY
+)"
+drag "$FX" "$FY" "$BX" "$BY"
+waitfor "the keep-out resized" 30 bash -c "grep -q '^status Resized keep-out 0 to' '$TRACE'"
+waitfor "its check" 30 has pending 0
+K2=$(kbox)
+kcmp "$K0" "$K2" 'b[0] < a[0] - 2 and abs(b[3] - a[3]) < 1e-3 and a[1:3] == b[1:3] and a[4:] == b[4:]' ||
+  fail "the -x face handle did not move only the -x face: $K0 -> $K2"
+saved_as "$K2"
+xdotool key ctrl+z
+waitfor "the resize undone" 20 kbox_is "$K0"
+saved_as "$K0"
+ok "G: keep-out 0 clicked, x arrow dragged: x ${K0%% *} -> ${K1%% *}, saved; -x face dragged: -> ${K2%% *} (+x face kept), saved; Ctrl+Z restores each (saved)"
 
 # ---- 9: the unsaved-changes prompt ------------------------------------------------------------
 xdotool key ctrl+a; sleep 0.3; xdotool key Delete
