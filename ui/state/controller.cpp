@@ -632,6 +632,8 @@ void dropPart(AppState& s, const DocumentServices& sv, const PartInfo& part, con
   if (first) frameScene(s);
   if (part.kind == PartKind::Component && s.document->componentCount() > 0)
     selectComponent(s, s.document->componentCount() - 1);
+  if (isKeepoutEntry(part)) // the new keep-out, with its widget: where it goes next is a drag away
+    selectKeepout(s, int(s.document->device->enclosure.keepouts().size()) - 1);
   const std::string notice = std::move(s.document->dropNotice);
   s.document->dropNotice.clear();
   s.setStatus("Added " + part.name + (notice.empty() ? "" : ": " + notice) +

@@ -143,7 +143,8 @@ void keepoutList(PanelContext& ctx) {
   heading("KEEP-OUTS  (cut out of the enclosure)");
   if (ImGui::SmallButton("Add keep-out box")) {
     const Aabb hb = e.bounds();
-    (void)addKeepout(st, Vec3(hb.hi.x(), 0.5 * (hb.lo.y() + hb.hi.y()), hb.lo.z()));
+    if (addKeepout(st, Vec3(hb.hi.x(), 0.5 * (hb.lo.y() + hb.hi.y()), hb.lo.z())))
+      selectKeepout(st, int(st.document->device->enclosure.keepouts().size()) - 1);
   }
   noteWidget(ctx, "add_keepout");
   if (ImGui::IsItemHovered())
