@@ -211,13 +211,9 @@ PickHit pick(const Scene& scene, const render::Ray& ray) {
     glm::vec3 n(0.0f, 0.0f, 1.0f);
     auto t = hitLocal(it, local, n);
     if (!t) continue;
-    PickHit& best = it.transparent ? glass : opaque;
-    // A keep-out inside the glass wins over the glass around it, wherever it is hit.
-    const bool overGlass =
-        best && scene.items[size_t(best.item)].role == ItemRole::Enclosure && it.role == ItemRole::Keepout;
-    const bool underKeepout =
-        best && scene.items[size_t(best.item)].role == ItemRole::Keepout && it.role == ItemRole::Enclosure;
-    if (!best || overGlass || (*t < best.t && !underKeepout)) {
+    // A keep-out is drawn as a dark solid and picked as one: in front of a part it is what is hit.
+    PickHit& best = it.transparent && it.role != ItemRole::Keepout ? glass : opaque;
+    if (!best || *t < best.t) {
       best.item = int(i);
       best.t = *t;
       best.point = ray.at(*t);

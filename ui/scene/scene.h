@@ -114,7 +114,8 @@ struct PickHit {
 };
 
 // The nearest pickable item along the ray. Transparent items (the enclosure) are hit only when
-// nothing opaque is, so parts inside the glass stay clickable.
+// nothing opaque is, so parts inside the glass stay clickable; a keep-out (translucent, but drawn
+// as a dark solid) is picked like an opaque item.
 PickHit pick(const Scene& scene, const render::Ray& ray);
 
 inline glm::vec3 toGlm(const Vec3& v) { return glm::vec3(float(v.x()), float(v.y()), float(v.z())); }
