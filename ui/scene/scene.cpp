@@ -211,7 +211,8 @@ PickHit pick(const Scene& scene, const render::Ray& ray) {
     glm::vec3 n(0.0f, 0.0f, 1.0f);
     auto t = hitLocal(it, local, n);
     if (!t) continue;
-    PickHit& best = it.transparent ? glass : opaque;
+    // A keep-out is drawn as a dark solid and picked as one: in front of a part it is what is hit.
+    PickHit& best = it.transparent && it.role != ItemRole::Keepout ? glass : opaque;
     if (!best || *t < best.t) {
       best.item = int(i);
       best.t = *t;
