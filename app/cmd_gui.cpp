@@ -1,7 +1,7 @@
 // `mountwise gui [DEVICE] [--screenshot PNG] [--frames N] [--size WxH] [--empty] [--select ID]
 //  [--move ID:X,Y,Z[;ID:X,Y,Z...]] [--animate FRACTION] [--auto] [--stall-seconds S]
 //  [--save-on-exit DESIGN] [--export-preview DIR] [--insertion-map] [--bench-frames N] [--threads K]
-//  [--no-recover] [--bench-phases] [--bench-still] [--samples N]
+//  [--no-recover] [--bench-phases] [--bench-still] [--bench-skip PARTS] [--samples N]
 //  [--edit-part PART.json|BOARD.kicad_pcb]`.
 #include "app/cli_args.h"
 
@@ -19,7 +19,8 @@ namespace mw::app {
 int cmdGui(int argc, char** argv, int first) {
   Args a(argc, argv, first,
          {"--screenshot", "--frames", "--size", "--select", "--move", "--animate", "--stall-seconds",
-          "--save-on-exit", "--export-preview", "--bench-frames", "--threads", "--samples", "--edit-part"},
+          "--save-on-exit", "--export-preview", "--bench-frames", "--threads", "--samples", "--edit-part",
+          "--bench-skip"},
          {"--empty", "--auto", "--insertion-map", "--no-recover", "--bench-phases", "--bench-still"});
   if (!a.error.empty()) return badInput(a.error);
   ui::GuiOptions opt;
@@ -55,6 +56,11 @@ int cmdGui(int argc, char** argv, int first) {
   }
   opt.benchPhases = a.has("--bench-phases");
   opt.benchStill = a.has("--bench-still");
+  if (const auto* s = a.get("--bench-skip")) {
+    std::string bad;
+    if (!ui::parseViewParts(*s, opt.benchSkip, bad))
+      return badInput("--bench-skip: unknown part '" + bad + "' (expected " + ui::kViewPartNames + ")");
+  }
   if (const auto* n = a.get("--samples")) {
     opt.samples = std::atoi(n->c_str());
     if (opt.samples < 1 || opt.samples > 16) return badInput("--samples: expected 1 to 16 (MSAA samples)");

@@ -30,6 +30,8 @@ Opens the desktop app on DEVICE (a device or design file), or on the bundled exa
   --bench-frames N        time N frames, print the median and 95th percentile
   --bench-phases          with --bench-frames: also time each drawing phase
   --bench-still           with --bench-frames: a still camera instead of orbiting 2 px a frame
+  --bench-skip PARTS      with --bench-frames: leave out parts of the picture (comma list of
+                          backdrop, opaque, grid, lines, glass, overlay, imgui) to see their cost
   --samples N             MSAA samples of the 3-D view, 1 to 16
   --threads K             optimizer chain threads (1 to 64)
   --no-recover            do not offer to recover unsaved work

@@ -1,13 +1,16 @@
 #!/usr/bin/env bash
 # Frame time of the desktop app under Xvfb with Mesa's software GL (llvmpipe), in two parts:
 #
-# 1. The drawing itself (issue 16, item 12; target: median <= 40 ms): the clumsy robot
-#    (assets/devices/clumsy.json) at 1400x860, every frame drawing the whole 3-D view as when
+# 1. The drawing itself (issue 16, item 12; target: median <= 40 ms on an idle machine): the clumsy
+#    robot (assets/devices/clumsy.json) at 1400x860, every frame drawing the whole 3-D view as when
 #    orbiting (`mountwise gui DEVICE --bench-frames N`: input, panels, the 3-D view, ImGui, swap,
-#    glFinish). Prints each run, the median run, its process CPU time per frame (llvmpipe's
-#    threads included: less sensitive to other load than wall time), the GL time per drawing phase
-#    (a run with --bench-phases), and the load average before and after: the machine is shared,
-#    so quote medians with the load they were measured under.
+#    glFinish). Each round runs every variant once, interleaved: the whole frame, the frame with
+#    one part of the picture left out (--bench-skip PART: what it costs is the difference), all
+#    parts left out, and the still (anti-aliased) picture. Prints each round's whole frame, the
+#    breakdown, the median frame, its p90, the process CPU time per frame (user+sys of all threads,
+#    llvmpipe's included, over the measured frames: less sensitive to other load than wall time),
+#    the GL time per drawing phase (a run with --bench-phases), and the load average before, during
+#    and after: the machine is shared, so quote medians with the load they were measured under.
 # 2. The optimizer at work (--auto) against idle, with 30 components: the UI thread only takes
 #    the optimizer's lock-free snapshot once a frame, so it must never wait for it. ("poll": the
 #    hand-over itself; "logic": everything before the GL draw.) With --auto the optimizer is
@@ -18,7 +21,8 @@
 #
 #   --build    the build folder holding app/mountwise (default: the first build*/ that has one)
 #   --frames   measured frames per run (part 1: 60, part 2: 300), after 30 warm-up frames
-#   --repeat   runs per mode (part 1: 5; part 2: 3, interleaved idle/running); the median is reported
+#   --repeat   rounds (part 1: 5, each running all 10 variants; part 2: 3, interleaved idle/running);
+#              the median is reported
 #   --size     window size (part 1: 1400x860, part 2: 1600x1000)
 #   --device   part 1's device (default assets/devices/clumsy.json)
 #   --threads  optimizer chain threads (default: the app's own, min(2, cores))
@@ -40,7 +44,7 @@ while [ $# -gt 0 ]; do
     --threads) threads="$2"; shift ;;
     --device) device="$2"; shift ;;
     --part) part="$2"; shift ;;
-    -h|--help) sed -n '2,29p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,33p' "$0"; exit 0 ;;
     *) echo "frame_bench: unknown argument '$1'" >&2; exit 2 ;;
   esac
   shift
@@ -58,30 +62,56 @@ TMP=$(mktemp -d)
 trap 'rm -rf "$TMP"' EXIT
 export LIBGL_ALWAYS_SOFTWARE=1
 field() { sed -n "s/.* $1=\([^ ]*\).*/\1/p"; }
+glxinfo_renderer() { # what draws: the GL renderer string the app logs (llvmpipe and its threads)
+  echo "GL: llvmpipe (LIBGL_ALWAYS_SOFTWARE=1), LP_NUM_THREADS=${LP_NUM_THREADS:-default (cores)}"
+}
 
 # ---- Part 1: the drawing of the clumsy robot ---------------------------------------------------
 if [ -z "$part" ] || [ "$part" = 1 ]; then
   f1=${frames:-60} r1=${repeat:-5} s1=${size:-1400x860}
   [ -f "$device" ] || { echo "frame_bench: no device $device" >&2; exit 2; }
-  echo "part 1: $(basename "$device") at $s1, $r1 runs of $f1 frames; load before: $(cut -d' ' -f1-3 /proc/loadavg)"
+  echo "part 1: $(basename "$device") at $s1, orbiting 2 px a frame (every frame draws the whole 3-D view),"
+  echo "  $r1 rounds of $f1 frames after 30 warm-up frames; $(glxinfo_renderer)"
+  echo "  load before: $(cut -d' ' -f1-3 /proc/loadavg) (1, 5, 15 min; $(nproc) cores)"
   one() { # EXTRA...
     xvfb-run -a -s "-screen 0 1920x1080x24" "$MW" gui "$device" --size "$s1" --frames 30 --bench-frames "$f1" \
       --no-recover "$@" 2>"$TMP/err.log" | grep '^frame_' || { cat "$TMP/err.log" >&2; return 1; }
   }
-  meds=() cpus=()
+  # Each round runs every variant once, interleaved, so the machine's load falls on all alike: the
+  # whole frame, then the frame with one part of the picture left out (--bench-skip), then all of
+  # them (what remains: input, panels' logic, clear, swap), then the still picture (--bench-still:
+  # the anti-aliased frame drawn once the motion stops).
+  variants=(none backdrop opaque grid lines glass overlay imgui
+            backdrop,opaque,grid,lines,glass,overlay,imgui still)
+  : >"$TMP/runs.txt"
   for r in $(seq 1 "$r1"); do
-    l=$(one | grep '^frame_bench'); echo "  $l"
-    meds+=("$(field median_ms <<<"$l")"); cpus+=("$(field cpu_median_ms <<<"$l")")
+    for v in "${variants[@]}"; do
+      if [ "$v" = still ]; then l=$(one --bench-still | grep '^frame_bench'); else l=$(one --bench-skip "$v" | grep '^frame_bench'); fi
+      echo "$v $(field median_ms <<<"$l") $(field p90_ms <<<"$l") $(field cpu_mean_ms <<<"$l") $(cut -d' ' -f1 /proc/loadavg)" >>"$TMP/runs.txt"
+      [ "$v" = none ] && echo "  round $r: $l"
+    done
   done
   echo "  phases (a run with --bench-phases: glFinish after each phase, so their sum exceeds a frame):"
   one --bench-phases | grep '^frame_phases' | sed 's/^/  /'
-  "$PY" - "${meds[@]}" -- "${cpus[@]}" <<'EOF'
+  "$PY" - "$TMP/runs.txt" <<'EOF2'
 import statistics, sys
-a = sys.argv[1:]; cut = a.index('--')
-m, c = [float(x) for x in a[:cut]], [float(x) for x in a[cut + 1:]]
-med = statistics.median(m)
-print(f"part 1: median frame {med:.2f} ms (runs {min(m):.1f}..{max(m):.1f}), CPU per frame {statistics.median(c):.2f} ms; target <= 40 ms: {'met' if med <= 40 else 'NOT met'}")
-EOF
+runs = {}
+for line in open(sys.argv[1]):
+    v, med, p90, cpu, load = line.split()
+    runs.setdefault(v, []).append((float(med), float(p90), float(cpu), float(load)))
+def m(v, k): return statistics.median(r[k] for r in runs[v])
+full = runs["none"]
+med, p90, cpu = m("none", 0), m("none", 1), m("none", 2)
+print(f"  breakdown: what leaving one part out saves (median over {len(full)} rounds; wall ms and process CPU ms per frame)")
+print(f"  {'left out':<12} {'frame ms':>9} {'saves':>7} {'CPU ms':>8} {'saves':>7}")
+names = {"none": "(nothing)", "backdrop,opaque,grid,lines,glass,overlay,imgui": "all 7 parts", "still": "(still, MSAA)"}
+for v in runs:
+    fm, fc = m(v, 0), m(v, 2)
+    print(f"  {names.get(v, v):<12} {fm:9.2f} {med - fm:7.2f} {fc:8.2f} {cpu - fc:7.2f}")
+print(f"part 1: median frame {med:.2f} ms, p90 {p90:.2f} ms (runs {min(r[0] for r in full):.1f}..{max(r[0] for r in full):.1f}), "
+      f"CPU per frame {cpu:.2f} ms; target <= 40 ms median: {'met' if med <= 40 else 'NOT met'} "
+      f"(load during the runs {min(r[3] for r in full):.2f}..{max(r[3] for r in full):.2f})")
+EOF2
   echo "part 1: load after: $(cut -d' ' -f1-3 /proc/loadavg)"
 fi
 [ "$part" = 1 ] && exit 0

@@ -38,6 +38,7 @@
 #include <cstdlib>
 #include <ctime>
 #include <filesystem>
+#include <numeric>
 #include <thread>
 
 namespace mw::ui {
@@ -150,6 +151,7 @@ struct FrameBench {
   std::vector<double> imguiMs;
   int imguiVertices = 0; // of the last frame
   int runningFrames = 0, snapshots = 0, restarts = 0;
+  int uploadsAtStart = 0, meshUploads = 0; // the view's mesh rebuilds during the measured frames
   static double processCpuMs() {
     timespec t{};
     clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
@@ -163,12 +165,15 @@ struct FrameBench {
   void print(const char* mode, int components, int width, int height, int samples) const {
     // mode: idle or running (the optimizer), then orbit or still (the camera)
     std::printf(
-        "frame_bench mode=%s components=%d size=%dx%d samples=%d frames=%zu median_ms=%.2f p95_ms=%.2f "
-        "max_ms=%.2f cpu_median_ms=%.2f logic_median_ms=%.2f poll_median_ms=%.3f poll_max_ms=%.3f "
-        "optimizer_running_frames=%d optimizer_restarts=%d\n",
+        "frame_bench mode=%s components=%d size=%dx%d samples=%d frames=%zu median_ms=%.2f p90_ms=%.2f "
+        "p95_ms=%.2f max_ms=%.2f cpu_median_ms=%.2f cpu_mean_ms=%.2f logic_median_ms=%.2f "
+        "poll_median_ms=%.3f poll_max_ms=%.3f optimizer_running_frames=%d optimizer_restarts=%d "
+        "mesh_uploads=%d\n",
         mode, components, width, height, samples, frameMs.size(), quantile(frameMs, 0.5),
-        quantile(frameMs, 0.95), quantile(frameMs, 1.0), quantile(cpuMs, 0.5), quantile(logicMs, 0.5),
-        quantile(pollMs, 0.5), quantile(pollMs, 1.0), runningFrames, restarts);
+        quantile(frameMs, 0.9), quantile(frameMs, 0.95), quantile(frameMs, 1.0), quantile(cpuMs, 0.5),
+        cpuMs.empty() ? 0.0 : std::accumulate(cpuMs.begin(), cpuMs.end(), 0.0) / double(cpuMs.size()),
+        quantile(logicMs, 0.5), quantile(pollMs, 0.5), quantile(pollMs, 1.0), runningFrames, restarts,
+        meshUploads);
     if (!phases.empty()) {
       auto med = [&](double ViewPhases::*f) {
         std::vector<double> v;
@@ -426,13 +431,17 @@ PointerState pointerFromImGui() {
 // ---- Draw: clear the window, the 3-D workspace, then ImGui on top.
 // `imguiMs`: the time of ImGui's draw (with `finishImGui`, its GL work included).
 void drawFrame(Window& window, WorkspaceView& view, ImGuiLayer& layer, AppState& state, const Layout& layout,
-               bool finishImGui, double& imguiMs) {
+               bool finishImGui, bool drawImGui, double& imguiMs) {
   const glm::ivec2 fb = window.framebufferSize();
   const glm::vec2 winSize = window.windowSize();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, fb.x, fb.y);
   glClearColor(0.118f, 0.126f, 0.141f, 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT);
+  // Depth too: the moving 3-D view is drawn straight into the window and needs it clear, and an
+  // unscissored clear is the cheap one under software GL (WorkspaceView::render).
+  glClearDepth(1.0);
+  glDepthMask(GL_TRUE);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   const float pxScale = winSize.x > 0 ? float(fb.x) / winSize.x : 1.0f;
   {
     PartSceneSwap swap(state); // the part editor's scene in the workspace while it is open
@@ -442,7 +451,7 @@ void drawFrame(Window& window, WorkspaceView& view, ImGuiLayer& layer, AppState&
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, fb.x, fb.y);
   const auto t0 = std::chrono::steady_clock::now();
-  layer.endFrame();
+  layer.endFrame(drawImGui);
   if (finishImGui) glFinish();
   imguiMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -514,6 +523,7 @@ Result<GuiResources> createResources(const GuiOptions& opt) {
   r.view = std::move(view).value();
   // The bench times the drawing itself: every frame draws the 3-D view, as while orbiting.
   r.view->setAlwaysRedraw(opt.benchFrames > 0);
+  if (opt.benchFrames > 0) r.view->setSkipped(opt.benchSkip);
   return r;
 }
 
@@ -528,10 +538,12 @@ struct FrameTimes {
 // one's) and recorded after the warm-up frames; true after the last one, when the figures are
 // printed.
 bool benchFrameDone(Window& window, const AppState& state, const GuiOptions& opt, const FrameTimes& t,
-                    const ViewPhases& phases, int samples, int frame, FrameBench& bench) {
+                    const ViewPhases& phases, const WorkspaceView& view, int frame, FrameBench& bench) {
   glFinish();
   window.swapBuffers();
+  if (frame == opt.frames) bench.uploadsAtStart = view.uploads();
   if (frame > opt.frames) {
+    bench.meshUploads = view.uploads() - bench.uploadsAtStart;
     bench.frameMs.push_back(msSince(t.start));
     bench.cpuMs.push_back(FrameBench::processCpuMs() - t.cpuStart);
     bench.pollMs.push_back(t.pollMs);
@@ -545,9 +557,10 @@ bool benchFrameDone(Window& window, const AppState& state, const GuiOptions& opt
   }
   if (frame < opt.frames + opt.benchFrames) return false;
   const glm::ivec2 fb = window.framebufferSize();
-  const std::string mode =
-      std::string(opt.automatic ? "running" : "idle") + (opt.benchStill ? "-still" : "-orbit");
-  bench.print(mode.c_str(), state.document ? state.document->componentCount() : 0, fb.x, fb.y, samples);
+  const std::string mode = std::string(opt.automatic ? "running" : "idle") +
+                           (opt.benchStill ? "-still" : "-orbit") + " skipped=" + viewPartList(opt.benchSkip);
+  bench.print(mode.c_str(), state.document ? state.document->componentCount() : 0, fb.x, fb.y,
+              view.samples());
   return true;
 }
 
@@ -653,14 +666,13 @@ int runGui(const GuiOptions& opt) {
 
     times.logicMs = msSince(times.start);
     drawFrame(window, *resources->view, resources->layer, state, layout, bench && opt.benchPhases,
-              times.imguiMs);
+              !(bench && (opt.benchSkip & kViewImGui)), times.imguiMs);
     ++frame;
     if (state.framesOwed > 0) --state.framesOwed;
     if (resources->view->refinePending()) state.framesOwed = std::max(state.framesOwed, 1); // anti-aliased
 
     if (bench) {
-      if (benchFrameDone(window, state, opt, times, phases, resources->view->samples(), frame, benchStats))
-        break;
+      if (benchFrameDone(window, state, opt, times, phases, *resources->view, frame, benchStats)) break;
       continue;
     }
     if (shot && frame >= opt.frames &&

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "core/base/math.h"
+#include "ui/view/view_parts.h"
 
 #include <string>
 #include <vector>
@@ -35,6 +36,7 @@ struct GuiOptions {
   bool benchStill = false;    // with benchFrames: a still camera (the anti-aliased picture each
                               // frame) instead of orbiting 2 px a frame (the moving picture)
   int samples = -1;           // MSAA samples of the 3-D view; -1: the default (WorkspaceViewOptions)
+  unsigned benchSkip = 0;     // with benchFrames: ViewPart bits left out of every frame (what each costs)
   bool recover = true;        // offer a newer autosave for recovery (never in scripted runs)
   int threads = 0;            // optimizer chain threads; 0: min(2, hardware threads)
   std::string editPart;       // open the part editor on this component file (a copy in the user

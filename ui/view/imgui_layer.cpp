@@ -209,9 +209,9 @@ void ImGuiLayer::beginFrame(const std::vector<InputEvent>& input) {
   }
 }
 
-void ImGuiLayer::endFrame() {
+void ImGuiLayer::endFrame(bool draw) {
   ImGui::Render();
-  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+  if (draw) ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }
 
 } // namespace mw::ui

@@ -33,7 +33,8 @@ public:
   // ImGui::NewFrame. `cursor`: where the pointer is before the first event arrives.
   void beginFrame(const std::vector<InputEvent>& input);
   void setInitialCursor(glm::vec2 cursor, bool inside);
-  void endFrame(); // ImGui::Render() and the OpenGL draw of its lists into the bound framebuffer
+  // ImGui::Render() and (`draw`) the OpenGL draw of its lists into the bound framebuffer.
+  void endFrame(bool draw = true);
   const Fonts& fonts() const { return fonts_; }
 
 private:

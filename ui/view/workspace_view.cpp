@@ -209,25 +209,30 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
     return it->second;
   };
   const render::Camera& cam = s.camera;
+  auto drawn = [&](unsigned part) { return (skipped_ & part) == 0; };
   glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_TRUE);
   glClearColor(0.16f, 0.17f, 0.19f, 1.0f);
   glClearDepth(1.0);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  // Drawn straight into the window, whose depth drawFrame() has just cleared with its colour: a
+  // clear here would be scissored to the workspace, which Mesa's llvmpipe can only do by drawing
+  // a quad over it (colour and depth), about 1.7 ms of CPU per frame at 1400x860.
+  if (!direct) glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
   // Opaque parts, then the backdrop only where they left the depth buffer clear.
   meshes_.begin(cam);
-  for (size_t i = 0; i < scene.items.size(); ++i) {
+  for (size_t i = 0; i < scene.items.size() && drawn(kViewOpaque); ++i) {
     const SceneItem& it = scene.items[i];
     if (!it.visible || it.transparent) continue;
     meshes_.submit(cache_[i], it.transform, styleOf(it));
   }
   meshes_.flush();
   phase(&ViewPhases::opaque);
-  backdrop_.draw(glm::vec3(0.30f, 0.33f, 0.38f), glm::vec3(0.13f, 0.14f, 0.16f), true);
+  if (drawn(kViewBackdrop))
+    backdrop_.draw(glm::vec3(0.30f, 0.33f, 0.38f), glm::vec3(0.13f, 0.14f, 0.16f), true);
   phase(&ViewPhases::backdrop);
 
-  if (s.view.grid) {
+  if (s.view.grid && drawn(kViewGrid)) {
     render::GridOptions g;
     g.height = scene.floorZ() - 0.05f;
     glm::vec3 lo, hi;
@@ -266,7 +271,7 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
       lines_.addPolyline(p.points, col, s.selection.contains(p.owner) ? 3.0f : 1.6f);
     }
   }
-  if (!lines_.empty()) lineRenderer_.draw(lines_, cam);
+  if (!lines_.empty() && drawn(kViewLines)) lineRenderer_.draw(lines_, cam);
   phase(&ViewPhases::lines);
 
   // Glass enclosure, and the insertion-direction sphere around the selected part.
@@ -278,12 +283,12 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
     sphereRevision_ = s.insertion.sphereRevision;
   }
   meshes_.begin(cam);
-  for (size_t i = 0; i < scene.items.size(); ++i) {
+  for (size_t i = 0; i < scene.items.size() && drawn(kViewGlass); ++i) {
     const SceneItem& it = scene.items[i];
     if (!it.visible || !it.transparent) continue;
     meshes_.submit(cache_[i], it.transform, styleOf(it));
   }
-  if (sphere) {
+  if (sphere && drawn(kViewGlass)) {
     render::MeshStyle st;
     st.transparent = true;
     const glm::mat4 model =
@@ -316,10 +321,10 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
     else if (it.shape == ItemShape::Box)
       overlay_.addSegments(render::boxEdges(glm::min(it.a, it.b), glm::max(it.a, it.b)), sweepEdge, 1.8f);
   }
-  if (!overlay_.empty()) lineRenderer_.draw(overlay_, cam);
+  if (!overlay_.empty() && drawn(kViewOverlay)) lineRenderer_.draw(overlay_, cam);
 
   // The part's current approach on the sphere: a white arrow coming in from where it starts.
-  if (sphere) {
+  if (sphere && drawn(kViewOverlay)) {
     overlay_.clear();
     const InsertionMapResult& r = s.insertion.result;
     const Vec3 u = approachDirection(r.currentAlpha, r.currentBeta);
@@ -339,7 +344,7 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
   }
 
   // The gizmo, over everything.
-  if (s.gizmo.visible) {
+  if (s.gizmo.visible && drawn(kViewOverlay)) {
     overlay_.clear();
     const Gizmo& g = s.gizmo;
     for (int a = 0; a < 3; ++a) {

@@ -18,6 +18,7 @@
 #include "render/mesh_renderer.h"
 #include "ui/scene/layout.h"
 #include "ui/state/app_state.h"
+#include "ui/view/view_parts.h"
 
 #include <map>
 #include <memory>
@@ -52,6 +53,8 @@ public:
   void setAlwaysRedraw(bool on) { alwaysRedraw_ = on; }
   // Times each phase (with a glFinish after it) into `phases`; null: off.
   void setPhaseTimer(ViewPhases* phases) { phases_ = phases; }
+  // ViewPart bits to leave out (the frame bench's --bench-skip); 0: everything drawn.
+  void setSkipped(unsigned parts) { skipped_ = parts; }
 
 private:
   // Everything the picture depends on, to tell whether it must be drawn again.
@@ -86,6 +89,7 @@ private:
   ViewKey drawn_;
   bool haveDrawn_ = false, alwaysRedraw_ = false;
   ViewPhases* phases_ = nullptr;
+  unsigned skipped_ = 0;
 };
 
 } // namespace mw::ui
