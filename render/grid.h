@@ -1,7 +1,6 @@
 // The ground grid: a plane z = height drawn by a procedural shader (anti-aliased lines from
 // screen-space derivatives, minor lines fading out before they alias, a fade towards the horizon),
-// with the world x and y axes tinted. Drawn after opaque meshes, without depth writes, either as
-// the plane itself (draw) or together with the backdrop (drawOnBackdrop).
+// with the world x and y axes tinted. Drawn after opaque meshes, without depth writes.
 #pragma once
 
 #include "render/math/camera.h"
@@ -31,18 +30,10 @@ public:
   ~Grid();
 
   void draw(const Camera& camera, const GridOptions& options);
-  // The backdrop (a vertical gradient, `top` to `bottom`) and the grid over it in one pass at the
-  // far plane, only where the depth buffer is still clear: under software GL a second full pass
-  // and its blending cost more than the lines themselves (issue 16, item 12). Exact when nothing
-  // opaque lies between the camera and the plane's visible part, i.e. with the camera above the
-  // plane and everything on or above it: the caller checks the camera and otherwise draws the
-  // backdrop and then draw().
-  void drawOnBackdrop(const Camera& camera, const GridOptions& options, const glm::vec3& top,
-                      const glm::vec3& bottom);
 
 private:
-  ShaderProgram program_, floorProgram_;
-  GLuint vao_ = 0; // attribute-less: the quad (the triangle) comes from gl_VertexID
+  ShaderProgram program_;
+  GLuint vao_ = 0; // attribute-less: the quad comes from gl_VertexID
 };
 
 } // namespace mw::render

@@ -228,24 +228,19 @@ Status WorkspaceView::render(AppState& s, const Rect& ws, float scale, int fbHei
   }
   meshes_.flush();
   phase(&ViewPhases::opaque);
-  const glm::vec3 backTop(0.30f, 0.33f, 0.38f), backBottom(0.13f, 0.14f, 0.16f);
-  render::GridOptions g;
-  g.height = scene.floorZ() - 0.05f;
-  glm::vec3 lo, hi;
-  // Faded out at 1.5 diagonals: the floor near the device, not to the horizon (each grid pixel is
-  // shaded in software GL).
-  if (scene.bounds(lo, hi)) g.fadeRadius = std::max(250.0f, 1.5f * glm::length(hi - lo));
-  const bool grid = s.view.grid && drawn(kViewGrid), backdrop = drawn(kViewBackdrop);
-  // Seen from above, the parts hide the floor wherever they cover it, so the grid can be drawn
-  // with the backdrop, behind everything, in one pass (a third of the frame's CPU before).
-  const bool together = grid && backdrop && cam.eye().z > g.height;
-  if (together) {
-    grid_.drawOnBackdrop(cam, g, backTop, backBottom);
-  } else if (backdrop) {
-    backdrop_.draw(backTop, backBottom, true);
-  }
+  if (drawn(kViewBackdrop))
+    backdrop_.draw(glm::vec3(0.30f, 0.33f, 0.38f), glm::vec3(0.13f, 0.14f, 0.16f), true);
   phase(&ViewPhases::backdrop);
-  if (grid && !together) grid_.draw(cam, g);
+
+  if (s.view.grid && drawn(kViewGrid)) {
+    render::GridOptions g;
+    g.height = scene.floorZ() - 0.05f;
+    glm::vec3 lo, hi;
+    // Faded out at 1.5 diagonals: the floor near the device, not to the horizon (each grid pixel is
+    // shaded in software GL).
+    if (scene.bounds(lo, hi)) g.fadeRadius = std::max(250.0f, 1.5f * glm::length(hi - lo));
+    grid_.draw(cam, g);
+  }
   phase(&ViewPhases::grid);
 
   // Outlines, paths.
