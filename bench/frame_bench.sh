@@ -86,7 +86,11 @@ if [ -z "$part" ] || [ "$part" = 1 ]; then
   : >"$TMP/runs.txt"
   for r in $(seq 1 "$r1"); do
     for v in "${variants[@]}"; do
-      if [ "$v" = still ]; then l=$(one --bench-still | grep '^frame_bench'); else l=$(one --bench-skip "$v" | grep '^frame_bench'); fi
+      case "$v" in
+        none) l=$(one | grep '^frame_bench') ;;
+        still) l=$(one --bench-still | grep '^frame_bench') ;;
+        *) l=$(one --bench-skip "$v" | grep '^frame_bench') ;;
+      esac
       echo "$v $(field median_ms <<<"$l") $(field p90_ms <<<"$l") $(field cpu_mean_ms <<<"$l") $(cut -d' ' -f1 /proc/loadavg)" >>"$TMP/runs.txt"
       [ "$v" = none ] && echo "  round $r: $l"
     done
