@@ -31,8 +31,10 @@ add_test(NAME ui_part_editor_verify COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TES
          MW_SHARED_DIR=${MW_SHARED_DIR} MW_PYTHON=${MW_PYTHON} bash ${CMAKE_CURRENT_SOURCE_DIR}/view/verify_e2e_design.sh)
 set_tests_properties(ui_part_editor_end_to_end PROPERTIES FIXTURES_SETUP part_editor_design)
 set_tests_properties(ui_part_editor_verify PROPERTIES FIXTURES_REQUIRED part_editor_design)
-# The soak (tests/ui/view/soak_test.sh, MW_SOAK_SECONDS / MW_SOAK_SEED) is not registered yet: it has
-# not passed on this machine. Session 12, load 15-17 (llvmpipe at ~1.3 frames/s): the 20-s form took
-# 80-130 s and failed in the final Save As (the dialog did not take the path; docs/benchmarks.md).
+# The soak's short form: 20 s of random input from seed 1, then the last save reopened (the 10-minute
+# form: MW_SOAK_SECONDS=600, docs/benchmarks.md). Its waits are on the app's traced state, in frames
+# drawn, so a slow llvmpipe frame makes it longer, not failed.
+add_test(NAME ui_soak COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV} MW_SOAK_SECONDS=20 MW_SOAK_SEED=1
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/view/soak_test.sh)
 set_tests_properties(ui_screenshots ui_end_to_end ui_issue16 ui_part_editor_end_to_end ui_part_editor_verify
-                     PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+                     ui_soak PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -240,7 +240,7 @@ void writeTrace(const std::string& path, const AppState& st, const PanelContext&
     t += buf;
   }
   t += std::string("confirm ") + (st.confirmDiscard != Action::Count ? "1" : "0") + "\n"; // unsaved prompt
-  if (st.prompt.isOpen()) t += "promptpath " + st.prompt.path() + "\n";
+  if (st.prompt.isOpen()) t += "promptpath " + st.prompt.path() + "\nprompterror " + st.prompt.error + "\n";
   t += partEditorTrace(st, glm::vec2(ws.x, ws.y));
   for (const auto& [name, c] : ctx.widgetCentres) {
     std::snprintf(buf, sizeof buf, "widget %s %.0f %.0f\n", name.c_str(), c.x, c.y);

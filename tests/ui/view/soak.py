@@ -90,29 +90,12 @@ def frame():
     return int(trace().get("frame", "0") or 0)
 
 
-class Deadline:
-    """Passed once `seconds` have gone by and the app has drawn `frames` frames since: on a loaded
-    machine llvmpipe draws about one frame a second, and what the app does takes frames, not
-    seconds. A frozen app still ends it, at 10 x `seconds`."""
-
-    def __init__(self, seconds, frames=20):
-        self.t0, self.f0, self.seconds, self.frames = time.time(), frame(), seconds, frames
-
-    def passed(self):
-        elapsed = time.time() - self.t0
-        return elapsed > 10 * self.seconds or (elapsed > self.seconds and frame() - self.f0 >= self.frames)
-
-
-def wait_for(what, seconds, cond, frames=20):
-    end = Deadline(seconds, frames)
-    while True:
-        alive()
-        t = trace()
-        if cond(t):
-            return t
-        if end.passed():
-            fail("timed out waiting for " + what)
-        time.sleep(0.2)
+def wait_for(what, cond, frames=30):
+    """wait_state, failing the soak when the state does not come."""
+    t = wait_state(cond, frames=frames)
+    if t is None:
+        fail(f"waiting for {what}: {frames} frames drawn without it")
+    return t
 
 
 def xdo(*args):
@@ -145,69 +128,107 @@ def idle(t):
     return t.get("auto") == "idle"
 
 
+def poke():
+    """One pixel of pointer motion and back: the app draws a frame, and so writes its trace, only
+    for input (or while something runs)."""
+    xdo("mousemove_relative", 1, 0)
+    time.sleep(0.1)
+    xdo("mousemove_relative", "--", -1, 0)
+
+
+def wait_state(cond, frames=15, seconds=600):
+    """Waits for the app's state, not for a time: the trace `t` with cond(t), or None once the app
+    has drawn `frames` frames since the call without reaching it (it runs, the state does not come:
+    the input was lost or refused), or after `seconds` without it (a frozen app). Pokes the pointer
+    every 2 s so that an idle app draws (and traces) its state; on a loaded machine llvmpipe draws
+    about one frame a second, so no fixed time is short enough or long enough."""
+    f0, t0, last_poke = frame(), time.time(), time.time()
+    while True:
+        alive()
+        t = trace()
+        if cond(t):
+            return t
+        if int(t.get("frame", "0") or 0) - f0 >= frames or time.time() - t0 > seconds:
+            return None
+        if time.time() - last_poke > 2:
+            poke()
+            last_poke = time.time()
+        time.sleep(0.2)
+
+
+def text_field_focused(t):
+    return (t.get("imgui", "0 0 0").split(" ") + ["0", "0"])[1] == "1"
+
+
 def type_into_prompt(text):
-    """The open path prompt: replace its text and submit. The keys are held over a few frames
-    (llvmpipe frames are slow), and the text is checked in the trace before Enter."""
-    time.sleep(0.8)  # the text field takes the keyboard focus a frame after the prompt appears
-    for _ in range(4):
-        xdo("keydown", "ctrl", "keydown", "a")
-        time.sleep(0.6)
-        xdo("keyup", "a", "keyup", "ctrl")
-        time.sleep(0.3)
+    """The open path prompt: its text replaced by `text` (checked in the trace). False when the
+    text did not arrive after three tries."""
+    # The name field takes the keyboard focus in the frame after the prompt appears.
+    wait_state(lambda t: t.get("prompt") != "1" or text_field_focused(t), frames=10)
+    for _ in range(3):
+        if trace().get("prompt") != "1":
+            return False
+        key("ctrl+a")
         xdo("type", "--delay", 30, text)
-        end = Deadline(5, frames=5)
-        while not end.passed() and trace().get("promptpath") != text:
-            alive()
-            time.sleep(0.2)
-        if trace().get("promptpath") == text:
-            key("Return")
-            return True
-    key("Escape")
+        # The app's input queue hands ImGui a key or character a frame (so that none is lost):
+        # the text takes as many frames as it has characters.
+        if wait_state(lambda t: t.get("promptpath") == text or t.get("prompt") != "1", frames=len(text) + 30):
+            return trace().get("promptpath") == text
     return False
+
+
+def submit_prompt(text):
+    """Types `text` into the open prompt and presses Return until the app has answered: the prompt
+    closed ("done"), or it shows an error ("error: ..."; the prompt is left open), or the text would
+    not go in ("untyped"). "exists: press Save again to replace it" is answered with Return."""
+    if not type_into_prompt(text):
+        return "untyped"
+    answered = lambda t: t.get("prompt") != "1" or t.get("prompterror", "") != ""
+    for attempt in range(4):
+        key("Return")
+        t = wait_state(answered, frames=60)
+        if t is None:  # the app drew 60 frames and did not take the Return: press it again
+            note("prompt: Return not taken, pressing it again")
+            continue
+        if t.get("prompt") != "1":
+            return "done"
+        err = t.get("prompterror", "")
+        if "again to replace it" not in err:
+            return "error: " + err
+        # Replace: the same Return again; what answers it is the prompt closing or a new error.
+        answered = lambda t: t.get("prompt") != "1" or t.get("prompterror", "") not in ("", err)
+    return "error: no answer to Return"
+
+
+def close_prompt():
+    if trace().get("prompt") == "1":
+        key("Escape")
+        if not wait_state(lambda t: t.get("prompt") != "1", frames=60):
+            fail("the prompt did not close on Escape")
+    settle()
 
 
 def settle(frames=2):
     """After a dialog closes: a few frames until ImGui no longer wants text input (the frame that
     closes a text field still reports it, and the app ignores shortcuts then, as it should)."""
-    t = trace()
-    f0 = int(t.get("frame", "0") or 0)
-    end = Deadline(15)
-    while not end.passed():
-        alive()
-        t = trace()
-        wants_text = (t.get("imgui", "0 0 0").split(" ") + ["0", "0"])[1] == "1"
-        if int(t.get("frame", "0") or 0) >= f0 + frames and not wants_text and t.get("prompt") != "1":
-            return
-        time.sleep(0.1)
+    f0 = frame()
+    wait_state(lambda t: int(t.get("frame", "0") or 0) >= f0 + frames and not text_field_focused(t)
+               and t.get("prompt") != "1", frames=frames + 15)
 
 
 def save_as(path):
     """Save As through the dialog; True when the document is clean afterwards."""
     key("ctrl+shift+s")
-    wait_for("the Save As prompt", 10, lambda t: t.get("prompt") == "1")
-    typed = type_into_prompt(path)
-    note(f"save as {os.path.basename(path)}: typed {typed}")
-    # A Return pressed while the frame is slow is sometimes lost: press it again (a second press
-    # also answers "exists: press Save again to replace it").
-    for attempt in range(3):
-        end = Deadline(10, frames=10)
-        while trace().get("prompt") == "1" and not end.passed():
-            alive()
-            time.sleep(0.2)
-        if not typed or trace().get("prompt") != "1" or attempt == 2:
-            break
-        note("save as: the prompt is still open, Return again")
-        key("Return")
-    if trace().get("prompt") == "1":  # refused (nothing to save): close the prompt
-        note(f"save as: refused ({trace().get('status', '')})")
-        key("Escape")
-        wait_for("the prompt to close", 10, lambda t: t.get("prompt") == "0")
-        settle()
+    if not wait_state(lambda t: t.get("prompt") == "1", frames=15):
+        note("save as: the prompt did not open")
         return False
-    end = Deadline(10)
-    while trace().get("dirty") != "0" and not end.passed():
-        alive()
-        time.sleep(0.2)
+    answer = submit_prompt(path)
+    note(f"save as {os.path.basename(path)}: {answer}")
+    if answer != "done":  # refused (nothing to save, a write error) or the text would not go in
+        note(f"save as: not saved ({trace().get('status', '')})")
+        close_prompt()
+        return False
+    t = wait_state(lambda t: t.get("dirty") == "0", frames=15)
     settle()
     t = trace()
     note(f"save as: dirty {t.get('dirty')}, status {t.get('status', '')}")
@@ -280,12 +301,9 @@ def act_menu(t):
         return act_shortcut(t)
     h = heads[rng.choice(sorted(heads))]
     xdo("mousemove", int(float(h[1])), int(float(h[2])), "click", 1)
-    end = Deadline(5, frames=5)
-    items = []
-    while not end.passed() and not items:
-        alive()
-        time.sleep(0.2)
-        items = [w for w in trace()["widget"] if len(w) >= 3 and w[0].startswith("menuitem-")]
+    menu_items = lambda t: [w for w in t["widget"] if len(w) >= 3 and w[0].startswith("menuitem-")]
+    t = wait_state(lambda t: menu_items(t), frames=5, seconds=60)
+    items = menu_items(t) if t else []
     if not items:
         key("Escape")
         return
@@ -328,24 +346,23 @@ def act_open(t):
     if not saved or t.get("dirty") != "0" or not idle(t) or t.get("prompt") == "1":
         return act_save(t)
     key("ctrl+o")
-    wait_for("the Open prompt", 10, lambda t: t.get("prompt") == "1")
-    type_into_prompt(rng.choice(saved))
-    wait_for("the file to open", 20, lambda t: t.get("prompt") == "0")
-    settle()
+    if not wait_state(lambda t: t.get("prompt") == "1", frames=15):
+        return
+    answer = submit_prompt(rng.choice(saved))
+    note(f"open: {answer}")
+    close_prompt()
 
 
 def act_export(t):
     if t.get("prompt") == "1" or t.get("export") == "1":
         return
     key("ctrl+e")
-    time.sleep(0.5)
-    if trace().get("prompt") != "1":  # not enabled now (no enclosure, the optimizer running)
+    # Not enabled now (no enclosure, the optimizer running): no prompt after a few frames.
+    if not wait_state(lambda t: t.get("prompt") == "1", frames=4, seconds=30):
         return
-    type_into_prompt(os.path.join(OUT, "export"))
-    time.sleep(0.5)
-    if trace().get("prompt") == "1":  # refused (an invalid design): close it
-        key("Escape")
-    settle()
+    answer = submit_prompt(os.path.join(OUT, "export"))
+    note(f"export: {answer}")
+    close_prompt()  # refused (an invalid design): close it
 
 
 ACTIONS = [  # (weight, action)
@@ -423,7 +440,12 @@ def main():
     with open(LOG, "w") as logf:
         app = subprocess.Popen([MW, "gui", "--size", f"{W}x{H}", "--stall-seconds", "5", "--no-recover",
                                 "--save-on-exit", exit_design], stdout=logf, stderr=subprocess.STDOUT, env=env)
-    wait_for("the window", 120, lambda t: "frame" in t, frames=0)
+    t0 = time.time()
+    while "frame" not in trace():  # the first frame: no input reaches a window that is not there yet
+        alive()
+        if time.time() - t0 > 600:
+            fail("no window after 600 s")
+        time.sleep(0.5)
     xdo("search", "--sync", "--name", "Mountwise")
     start = time.time()
     steps = 0
@@ -433,13 +455,12 @@ def main():
         if t.get("discard") == "1":  # cannot happen by design: New / Open / Quit only when clean
             fail("the unsaved-changes dialog opened")
         if t.get("prompt") == "1":  # a prompt left open by an action: close it
-            key("Escape")
-            settle()
+            close_prompt()
             continue
         a = choose()
         counts[a.__name__] = counts.get(a.__name__, 0) + 1
         with open(os.path.join(OUT, "actions.log"), "a") as f:
-            f.write(f"{time.time() - start:7.1f} s  frame {t.get('frame', '?'):>6}  {a.__name__[4:]}\n")
+            f.write(f"{time.time() - T0:7.1f} s  frame {t.get('frame', '?'):>6}  {a.__name__[4:]}\n")
         a(t)
         steps += 1
     log(f"soak: {steps} actions in {time.time() - start:.0f} s, seed {SEED}: " +
@@ -448,11 +469,11 @@ def main():
     # ---- The end: stop the optimizer, save, quit.
     t = trace()
     if not idle(t):
-        stop = wait_for("the Stop button", 20, lambda t: any(len(b) >= 4 and b[3] == "Stop" for b in t["button"]))
+        stop = wait_for("the Stop button", lambda t: any(len(b) >= 4 and b[3] == "Stop" for b in t["button"]))
         b = [b for b in stop["button"] if len(b) >= 4 and b[3] == "Stop"][0]
         xdo("mousemove", int(float(b[1])), int(float(b[2])), "click", 1)
-        wait_for("automatic mode to stop", 60, idle)
-    wait_for("no pending check", 30, lambda t: t.get("pending") == "0")
+        wait_for("automatic mode to stop", idle, frames=120)
+    wait_for("no pending check", lambda t: t.get("pending") == "0", frames=120)
     final = os.path.join(OUT, "final.design.json")
     if not save_as(final):
         if trace().get("enclosure") != "1":
