@@ -29,13 +29,6 @@ using Mat4 = Eigen::Matrix4d;
 // glTF is read here (TinyGLTF); the others by OpenMesh (core/io/openmesh_reader.h).
 enum class MeshFormat { Stl, Obj, Off, Ply, Gltf };
 
-std::string fmtPoint(const Vec3& p) {
-  return "(" + formatNumber(p.x(), 4) + ", " + formatNumber(p.y(), 4) + ", " + formatNumber(p.z(), 4) + ")";
-}
-std::string count(size_t n, const std::string& word) {
-  if (n == 1) return "1 " + word;
-  return std::to_string(n) + " " + (word == "vertex" ? "vertices" : word == "mesh" ? "meshes" : word + "s");
-}
 std::string idx(const char* array, size_t i) { return std::string(array) + "[" + std::to_string(i) + "]"; }
 // Path-less messages: readMeshPoints prefixes "'path': " once.
 Status bad(const std::string& msg) { return Status::badInput(msg); }
@@ -131,7 +124,7 @@ Result<AccessorData> accessorData(const tinygltf::Model& m, int index, const std
                                   bool positions) {
   if (index < 0 || size_t(index) >= m.accessors.size())
     return bad(what + " accessor " + std::to_string(index) + " does not exist (the file has " +
-               count(m.accessors.size(), "accessor") + ")");
+               countText(m.accessors.size(), "accessor") + ")");
   const tinygltf::Accessor& a = m.accessors[size_t(index)];
   const std::string an = idx("accessors", size_t(index)) + " (" + what + ")";
   if (a.sparse.isSparse) return bad(an + ": sparse accessors are not supported");
@@ -164,12 +157,12 @@ Result<AccessorData> accessorData(const tinygltf::Model& m, int index, const std
   if (a.bufferView < 0) return bad(an + ": has no bufferView (all-zero accessors are not supported)");
   if (size_t(a.bufferView) >= m.bufferViews.size())
     return bad(an + ": bufferView " + std::to_string(a.bufferView) + " does not exist (the file has " +
-               count(m.bufferViews.size(), "bufferView") + ")");
+               countText(m.bufferViews.size(), "bufferView") + ")");
   const tinygltf::BufferView& v = m.bufferViews[size_t(a.bufferView)];
   const std::string vn = idx("bufferViews", size_t(a.bufferView));
   if (v.buffer < 0 || size_t(v.buffer) >= m.buffers.size())
     return bad(vn + ": buffer " + std::to_string(v.buffer) + " does not exist (the file has " +
-               count(m.buffers.size(), "buffer") + ")");
+               countText(m.buffers.size(), "buffer") + ")");
   const std::vector<unsigned char>& buf = m.buffers[size_t(v.buffer)].data;
   if (v.byteStride != 0 && v.byteStride < d.elementSize)
     return bad(vn + ": byteStride " + std::to_string(v.byteStride) + " is smaller than one element of " + an +
@@ -229,7 +222,7 @@ Result<std::vector<MeshInstance>> sceneMeshes(const tinygltf::Model& m, bool use
   const int si = m.defaultScene >= 0 ? m.defaultScene : 0;
   if (size_t(si) >= m.scenes.size())
     return bad("scene " + std::to_string(si) + " does not exist (the file has " +
-               count(m.scenes.size(), "scene") + ")");
+               countText(m.scenes.size(), "scene") + ")");
   std::vector<char> seen(m.nodes.size(), 0);
   std::vector<std::pair<int, Mat4>> todo;
   for (auto it = m.scenes[size_t(si)].nodes.rbegin(); it != m.scenes[size_t(si)].nodes.rend(); ++it)
@@ -240,7 +233,7 @@ Result<std::vector<MeshInstance>> sceneMeshes(const tinygltf::Model& m, bool use
     todo.pop_back();
     if (ni < 0 || size_t(ni) >= m.nodes.size())
       return bad("node " + std::to_string(ni) + " does not exist (the file has " +
-                 count(m.nodes.size(), "node") + ")");
+                 countText(m.nodes.size(), "node") + ")");
     if (seen[size_t(ni)]++)
       return bad(idx("nodes", size_t(ni)) + " appears twice in the scene (the nodes must form a tree)");
     const tinygltf::Node& node = m.nodes[size_t(ni)];
@@ -250,7 +243,7 @@ Result<std::vector<MeshInstance>> sceneMeshes(const tinygltf::Model& m, bool use
     if (node.mesh >= 0) {
       if (size_t(node.mesh) >= m.meshes.size())
         return bad(idx("nodes", size_t(ni)) + ".mesh: mesh " + std::to_string(node.mesh) +
-                   " does not exist (the file has " + count(m.meshes.size(), "mesh") + ")");
+                   " does not exist (the file has " + countText(m.meshes.size(), "mesh") + ")");
       out.push_back({node.mesh, world});
     }
     for (auto it = node.children.rbegin(); it != node.children.rend(); ++it) todo.emplace_back(*it, world);
@@ -308,7 +301,8 @@ Result<std::vector<Vec3>> gltfPoints(const std::string& bytes, bool binary, cons
         const unsigned char* e = pos->data + k * pos->stride;
         const Vec3 raw(leFloat(e), leFloat(e + 4), leFloat(e + 8));
         if (!isFinite(raw))
-          return bad(where + " POSITION vertex " + std::to_string(k) + " is not finite " + fmtPoint(raw));
+          return bad(where + " POSITION vertex " + std::to_string(k) + " is not finite " +
+                     meshPointText(raw));
         const Vec3 q = (inst.world * raw.homogeneous()).head<3>();
         p[k] = Vec3(s * q.x(), -s * q.z(), s * q.y()); // y up -> z up
         if (!isFinite(p[k]))
@@ -326,7 +320,7 @@ Result<std::vector<Vec3>> gltfPoints(const std::string& bytes, bool binary, cons
           if (ix[k] >= p.size())
             return bad(idx("accessors", size_t(prim.indices)) + " (" + where + " indices): index " +
                        std::to_string(ix[k]) + " at element " + std::to_string(k) +
-                       " is out of range (POSITION has " + count(p.size(), "vertex") + ")");
+                       " is out of range (POSITION has " + countText(p.size(), "vertex") + ")");
         }
       } else {
         ix.resize(p.size());
@@ -501,12 +495,12 @@ Result<Enclosure> enclosureFromMesh(const std::string& path, const MeshImportOpt
     so.hull = floatHullOptions();
     auto simple = simplifyHull(hull.value(), so);
     if (!simple)
-      return Status::badInput(where + "its convex hull has " + count(hull->vertices.size(), "vertex") + "; " +
-                              simple.message());
+      return Status::badInput(where + "its convex hull has " + countText(hull->vertices.size(), "vertex") +
+                              "; " + simple.message());
     const double loss = hull->volume > 0 ? 1 - simple->volume / hull->volume : 0;
     if (loss > opt.maxVolumeLoss)
       return Status::badInput(
-          where + "simplifying its convex hull from " + count(hull->vertices.size(), "vertex") + " to " +
+          where + "simplifying its convex hull from " + countText(hull->vertices.size(), "vertex") + " to " +
           std::to_string(simple->vertices.size()) + " loses " + formatNumber(100 * loss, 4) +
           "% of its volume, more than " + formatNumber(100 * opt.maxVolumeLoss, 4) +
           "%: allow more hull vertices (mountwise import --max-hull-vertices N)");
@@ -544,8 +538,8 @@ Result<Enclosure> enclosureFromMesh(const std::string& path, const MeshImportOpt
       depth = std::min(depth, hull->planeOffsets[k] - hull->planeNormals[k].dot(c));
     if (depth > 1.01 * opt.wallThickness || enc.message().find("the wall of face") != std::string::npos)
       return Status::badInput(where + "the enclosure geometry failed on its convex hull of " +
-                              count(hull->vertices.size(), "vertex") + " and " +
-                              count(hull->planeNormals.size(), "face") + " (" + enc.message() +
+                              countText(hull->vertices.size(), "vertex") + " and " +
+                              countText(hull->planeNormals.size(), "face") + " (" + enc.message() +
                               "); a mesh with fewer, larger triangles may import");
     return Status::badInput(where + enc.message());
   }

@@ -1,5 +1,7 @@
 #include "core/io/mesh_triangles.h"
 
+#include "core/base/format.h"
+
 #include <algorithm>
 
 namespace mw {
@@ -30,6 +32,15 @@ Result<std::vector<Vec3>> MeshTriangles::finish(const std::string& noTriangles) 
   std::sort(points.begin(), points.end(), less);
   points.erase(std::unique(points.begin(), points.end()), points.end());
   return std::move(points);
+}
+
+std::string meshPointText(const Vec3& p) {
+  return "(" + formatNumber(p.x(), 4) + ", " + formatNumber(p.y(), 4) + ", " + formatNumber(p.z(), 4) + ")";
+}
+
+std::string countText(uint64_t n, const std::string& word) {
+  if (n == 1) return "1 " + word;
+  return std::to_string(n) + " " + (word == "vertex" ? "vertices" : word == "mesh" ? "meshes" : word + "s");
 }
 
 } // namespace mw

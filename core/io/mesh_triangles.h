@@ -1,11 +1,12 @@
 // The points the mesh importer takes from a file: the vertices of its non-degenerate triangles.
 // Shared by the readers of core/io/mesh_import.cpp (glTF) and core/io/openmesh_reader.cpp (STL,
-// OBJ, OFF, PLY); internal to core/io.
+// OBJ, OFF, PLY), with the two ways their messages name things; internal to core/io.
 #pragma once
 
 #include "core/base/math.h"
 #include "core/base/result.h"
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -24,5 +25,10 @@ struct MeshTriangles {
   // triangle (`noTriangles` says why there are none) or when every triangle is degenerate.
   Result<std::vector<Vec3>> finish(const std::string& noTriangles);
 };
+
+// "(1.5, -2, 1e+09)": a point in a reader's message, four significant digits.
+std::string meshPointText(const Vec3& p);
+// "1 vertex", "3 vertices", "2 meshes", "0 triangles": a count and its noun.
+std::string countText(uint64_t n, const std::string& word);
 
 } // namespace mw

@@ -1,6 +1,5 @@
 #include "core/io/openmesh_reader.h"
 
-#include "core/base/format.h"
 #include "core/io/mesh_triangles.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -24,14 +23,6 @@ namespace mw {
 namespace {
 
 Status bad(const std::string& msg) { return Status::badInput(msg); }
-
-std::string fmtPoint(const Vec3& p) {
-  return "(" + formatNumber(p.x(), 4) + ", " + formatNumber(p.y(), 4) + ", " + formatNumber(p.z(), 4) + ")";
-}
-std::string count(uint64_t n, const std::string& word) {
-  if (n == 1) return "1 " + word;
-  return std::to_string(n) + " " + (word == "vertex" ? "vertices" : word + "s");
-}
 
 uint32_t le32(const unsigned char* p) {
   return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
@@ -99,7 +90,7 @@ Result<Layout> checkBinaryStl(const std::string& b, uint32_t n) {
       const Vec3 v(leFloat(tri + 12 * k), leFloat(tri + 12 * k + 4), leFloat(tri + 12 * k + 8));
       if (!isFinite(v))
         return bad("binary STL triangle " + std::to_string(i) + " vertex " + std::to_string(k) +
-                   " is not finite " + fmtPoint(v));
+                   " is not finite " + meshPointText(v));
     }
   }
   if (n == 0) return bad("no triangles found (the binary STL header says 0 triangles)");
@@ -146,7 +137,7 @@ Result<Layout> checkAsciiStl(const std::string& b) {
             (more ? ", then '" + c.substr(0, 20) + "'" : std::string(" (the file ends there: truncated?)")));
       if (!isFinite(p))
         return bad(at(line) + "vertex " + std::to_string(vertex) + " (facet " + std::to_string(facet) +
-                   ") is not finite " + fmtPoint(p));
+                   ") is not finite " + meshPointText(p));
       if (nv == 3) return bad(at(line) + "facet " + std::to_string(facet) + " has more than 3 vertices");
       ++nv;
       ++vertex;
@@ -181,9 +172,9 @@ Result<Layout> checkStl(const std::string& b) {
   // Text (an ASCII STL, or not a mesh at all) has no NUL byte; binary STL data nearly always does.
   if (std::memchr(b.data(), 0, b.size()) == nullptr) return checkAsciiStl(b);
   if (size >= 84)
-    return bad("binary STL header says " + count(n, "triangle") + " (" + std::to_string(expected) +
+    return bad("binary STL header says " + countText(n, "triangle") + " (" + std::to_string(expected) +
                " bytes) but the file has " + std::to_string(size) + " bytes (room for " +
-               count((size - 84) / 50, "triangle") + "): truncated or not an STL");
+               countText((size - 84) / 50, "triangle") + "): truncated or not an STL");
   return bad("no triangles found (" + std::to_string(size) +
              " bytes of binary data: not an STL or glTF mesh)");
 }
@@ -217,7 +208,7 @@ Result<Layout> checkObj(const std::string& b) {
           return bad(at + "vertex " + std::to_string(l.vertices + 1) + " needs 3 numbers" +
                      (word.empty() || k == 0 ? std::string() : ", got '" + word.substr(0, 20) + "'"));
       if (!isFinite(p))
-        return bad(at + "vertex " + std::to_string(l.vertices + 1) + " is not finite " + fmtPoint(p));
+        return bad(at + "vertex " + std::to_string(l.vertices + 1) + " is not finite " + meshPointText(p));
       ++l.vertices;
     } else if (key == "f") {
       int corners = 0;
@@ -231,7 +222,7 @@ Result<Layout> checkObj(const std::string& b) {
         const long long resolved = i > 0 ? i : (long long)(l.vertices) + 1 + i;
         if (resolved < 1 || resolved > (long long)(l.vertices))
           return bad(at + "face corner " + std::to_string(i) + " refers to a vertex that does not exist (" +
-                     count(l.vertices, "vertex") + " before this line)");
+                     countText(l.vertices, "vertex") + " before this line)");
         ++corners;
       }
       if (corners < 3)
@@ -250,7 +241,7 @@ Result<Layout> checkObj(const std::string& b) {
 Status checkRoom(uint64_t vertices, uint64_t faces, uint64_t vertexBytes, uint64_t faceBytes, uint64_t size) {
   const long double need = (long double)(vertices)*vertexBytes + (long double)(faces)*faceBytes;
   if (need > (long double)(size))
-    return bad("the header declares " + count(vertices, "vertex") + " and " + count(faces, "face") +
+    return bad("the header declares " + countText(vertices, "vertex") + " and " + countText(faces, "face") +
                ", more than " + std::to_string(size) + " bytes can hold (truncated, or a wrong header)");
   return Status::ok();
 }
@@ -296,7 +287,7 @@ Status checkCoordinates(const std::vector<std::string>& w, size_t first, uint64_
                  (first + size_t(k) < w.size() ? ", got '" + w[first + size_t(k)].substr(0, 20) + "'"
                                                : std::string()));
   if (!isFinite(p))
-    return bad(atLine(line) + "vertex " + std::to_string(v) + " is not finite " + fmtPoint(p));
+    return bad(atLine(line) + "vertex " + std::to_string(v) + " is not finite " + meshPointText(p));
   return Status::ok();
 }
 
@@ -366,7 +357,7 @@ Result<Layout> checkOff(const std::string& b, std::string& clean) {
       keyword + "\n" + std::to_string(c[0]) + " " + std::to_string(c[1]) + " " + std::to_string(c[2]) + "\n";
   for (uint64_t v = 0; v < l.vertices; ++v) {
     if (!lines.next(w, line))
-      return bad("the file ends after " + std::to_string(v) + " of its " + count(l.vertices, "vertex") +
+      return bad("the file ends after " + std::to_string(v) + " of its " + countText(l.vertices, "vertex") +
                  " (truncated?)");
     Status st = checkCoordinates(w, 0, v, line);
     if (!st) return st;
@@ -375,7 +366,7 @@ Result<Layout> checkOff(const std::string& b, std::string& clean) {
   }
   for (uint64_t f = 0; f < l.faces; ++f) {
     if (!lines.next(w, line))
-      return bad("the file ends after " + std::to_string(f) + " of its " + count(l.faces, "face") +
+      return bad("the file ends after " + std::to_string(f) + " of its " + countText(l.faces, "face") +
                  " (truncated?)");
     size_t used = 0;
     Status st = checkFace(w, 0, f, l.vertices, line, used);
@@ -648,21 +639,21 @@ Result<std::vector<Vec3>> readOpenMeshPoints(const std::string& bytes, MeshFileF
                (errors.empty() ? std::string() : ": " + firstLine(errors)) +
                (occurrences(errors, "end of file") ? " (truncated?)" : ""));
   if (occurrences(errors, "invalid vertex index"))
-    return bad(count(occurrences(errors, "invalid vertex index"), "face") +
+    return bad(countText(occurrences(errors, "invalid vertex index"), "face") +
                " refer to vertices that do not exist (indices count from 0)");
 
   size_t duplicated = 0; // vertices OpenMesh added to keep the mesh manifold
   for (const auto v : mesh.vertices()) duplicated += mesh.status(v).fixed_nonmanifold() ? 1 : 0;
   const uint64_t vertices = mesh.n_vertices() - duplicated;
   if (l.vertices > 0 && vertices != l.vertices)
-    return bad("OpenMesh read " + std::to_string(vertices) + " of the " + count(l.vertices, "vertex") +
+    return bad("OpenMesh read " + std::to_string(vertices) + " of the " + countText(l.vertices, "vertex") +
                (format == MeshFileFormat::Obj ? " of the file" : " its header declares") +
                " (a number it could not read, or the file is truncated)");
   // Faces it dropped because two corners are one vertex are degenerate, and counted as such.
   const uint64_t refused = format == MeshFileFormat::Stl ? 0 : occurrences(errors, "equal vertices");
   const uint64_t faces = mesh.n_faces() + refused;
   if (format != MeshFileFormat::Stl && faces != l.faces)
-    return bad("OpenMesh read " + std::to_string(faces) + " of the " + count(l.faces, "face") +
+    return bad("OpenMesh read " + std::to_string(faces) + " of the " + countText(l.faces, "face") +
                (format == MeshFileFormat::Obj ? " of the file" : " its header declares") + " (truncated?)");
 
   MeshTriangles t;
@@ -672,7 +663,8 @@ Result<std::vector<Vec3>> readOpenMeshPoints(const std::string& bytes, MeshFileF
   for (const auto v : mesh.vertices()) {
     const auto& p = mesh.point(v);
     if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-      return bad("vertex " + std::to_string(index) + " is not finite " + fmtPoint(Vec3(p[0], p[1], p[2])));
+      return bad("vertex " + std::to_string(index) + " is not finite " +
+                 meshPointText(Vec3(p[0], p[1], p[2])));
     ++index;
   }
   for (const auto f : mesh.faces()) {
@@ -686,7 +678,7 @@ Result<std::vector<Vec3>> readOpenMeshPoints(const std::string& bytes, MeshFileF
   // OpenMesh drops STL triangles two of whose corners are one point; none read of a file our checks
   // passed means it did not understand the file (a dialect), not that every triangle is degenerate.
   if (format == MeshFileFormat::Stl && mesh.n_faces() == 0 && mesh.n_vertices() == 0)
-    return bad("OpenMesh's STL reader read no triangle of the " + count(l.faces, "triangle") +
+    return bad("OpenMesh's STL reader read no triangle of the " + countText(l.faces, "triangle") +
                " in the file");
   // STL triangles OpenMesh dropped (corners that are one point) and faces it refused: zero area.
   const uint64_t dropped =
