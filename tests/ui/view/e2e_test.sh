@@ -25,19 +25,10 @@ export XDG_STATE_HOME="$OUT/state"
 APP=$!
 cleanup() { kill "$APP" 2>/dev/null || true; }
 trap cleanup EXIT
+# field, has, row, waitfor (and a drag and fail that this script replaces with its own below).
+# shellcheck source=e2e_lib.sh
+. "$(dirname "$0")/e2e_lib.sh"
 fail() { echo "FAIL: $*"; [ -n "${MW_E2E_GDB:-}" ] && gdb -p "$APP" -batch -ex "thread apply all bt 8" 2>/dev/null | grep -E "^#|^Thread" | head -60; echo "--- trace"; cat "$TRACE" 2>/dev/null || true; echo "--- app log"; cat "$OUT/app.log"; exit 1; }
-field() { awk -v k="$1" '$1 == k { $1 = ""; sub(/^ /, ""); print; exit }' "$TRACE" 2>/dev/null; }
-waitfor() { # DESCRIPTION SECONDS CONDITION...
-  local what="$1" secs="$2"; shift 2
-  local end=$((SECONDS + secs))
-  until "$@"; do
-    kill -0 "$APP" 2>/dev/null || fail "the app exited while waiting for $what"
-    [ $SECONDS -lt $end ] || fail "timed out waiting for $what"
-    sleep 0.2
-  done
-}
-has() { [ "$(field "$1")" = "$2" ]; }
-row() { awk -v id="$1" '$1 == "row" && $2 == id { print $3, $4; exit }' "$TRACE"; }
 # A drag with intermediate moves, so ImGui sees it over several frames.
 drag() { # X0 Y0 X1 Y1
   xdotool mousemove "$1" "$2"; sleep 0.3

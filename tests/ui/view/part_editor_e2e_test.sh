@@ -29,21 +29,12 @@ LIB="$XDG_DATA_HOME/mountwise/components"
 APP=$!
 cleanup() { kill "$APP" 2>/dev/null || true; }
 trap cleanup EXIT
+# field, has, row, waitfor (and a drag and fail that this script replaces with its own below).
+# shellcheck source=e2e_lib.sh
+. "$(dirname "$0")/e2e_lib.sh"
 fail() { echo "FAIL: $*"; echo "--- trace"; cat "$TRACE" 2>/dev/null || true; echo "--- app log"; cat "$OUT/app.log"; exit 1; }
-field() { awk -v k="$1" '$1 == k { $1 = ""; sub(/^ /, ""); print; exit }' "$TRACE" 2>/dev/null; }
 part() { awk -v k="$1" '$1 == "part" && $2 == k { $1 = ""; $2 = ""; sub(/^  /, ""); print; exit }' "$TRACE" 2>/dev/null; }
-waitfor() { # DESCRIPTION SECONDS CONDITION...
-  local what="$1" secs="$2"; shift 2
-  local end=$((SECONDS + secs))
-  until "$@"; do
-    kill -0 "$APP" 2>/dev/null || fail "the app exited while waiting for $what"
-    [ $SECONDS -lt $end ] || fail "timed out waiting for $what"
-    sleep 0.2
-  done
-}
-has() { [ "$(field "$1")" = "$2" ]; }
 haspart() { [ "$(part "$1")" = "$2" ]; }
-row() { awk -v id="$1" '$1 == "row" && $2 == id { print $3, $4; exit }' "$TRACE"; }
 widget() { awk -v n="$1" '$1 == "widget" && $2 == n { print $3, $4; exit }' "$TRACE"; }
 click() { # X Y: press and release over a few frames (ImGui reads the mouse once a frame)
   xdotool mousemove "$1" "$2"; sleep 0.4
