@@ -38,7 +38,8 @@ bool parseCount(const std::string& s, long lo, long hi, long& out) {
 int cmdDesign(int argc, char** argv, int first) {
   Args a(argc, argv, first,
          {"-o", "--seed", "--time-limit", "--threads", "--method", "--chains", "--stall", "--from",
-          "--plan-interval", "--block-iterations", "--balance-moves", "--balance-time"},
+          "--plan-interval", "--block-iterations", "--restart-iterations", "--balance-moves",
+          "--balance-time"},
          {"--no-incremental", "--quiet", "--reproducible", "--cpu-clock", "--no-balance", "--strict",
           "--numeric-gradient"});
   if (!a.error.empty()) return badInput(a.error);
@@ -84,6 +85,11 @@ int cmdDesign(int argc, char** argv, int first) {
     if (!parseCount(*s, 1, 4096, n))
       return badInput("--block-iterations: expected an integer from 1 to 4096");
     job.optimizer.blockIterations = int(n);
+  }
+  if (const auto* s = a.get("--restart-iterations")) {
+    if (!parseCount(*s, 0, 1000000000, n))
+      return badInput("--restart-iterations: expected an integer from 0 (never) to 1000000000");
+    job.optimizer.restartIterations = uint64_t(n);
   }
   // The balance refiner runs after convergence when the device has a "balance" goal.
   if (const auto* s = a.get("--balance-moves")) {
@@ -140,9 +146,12 @@ int cmdDesign(int argc, char** argv, int first) {
         std::fprintf(stderr, "%s%s\n", tty ? "\n" : "", e.message.c_str());
       } else if (e.kind == JobEventKind::Progress && e.elapsed - lastLine >= (tty ? 0.1 : 1.0)) {
         lastLine = e.elapsed;
-        std::fprintf(stderr, "%sstage %d/%d  best J %.4g  iterations %llu  %.1f s%s", tty ? "\r" : "",
+        const std::string restarts =
+            e.progress.restarts > 0 ? "  restarts " + std::to_string(e.progress.restarts) : std::string();
+        std::fprintf(stderr, "%sstage %d/%d  best J %.4g  iterations %llu%s  %.1f s%s", tty ? "\r" : "",
                      e.progress.stage, e.progress.stages, e.progress.bestCost,
-                     (unsigned long long)e.progress.iterations, e.elapsed, tty ? "   " : "\n");
+                     (unsigned long long)e.progress.iterations, restarts.c_str(), e.elapsed,
+                     tty ? "   " : "\n");
       }
     }
   }
