@@ -475,7 +475,8 @@ def main():
         wait_for("automatic mode to stop", idle, frames=120)
     wait_for("no pending check", lambda t: t.get("pending") == "0", frames=120)
     final = os.path.join(OUT, "final.design.json")
-    if not save_as(final):
+    # Up to three tries: a try that could not type the path closes the prompt cleanly (save_as).
+    if not any(save_as(final) for _ in range(3)):
         if trace().get("enclosure") != "1":
             fail("the soak ended without an enclosure to save")
         fail("the last Save As did not leave a clean document")
