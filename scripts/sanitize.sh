@@ -19,7 +19,7 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
   # Mesa's GL driver, unloaded at exit, leaves 112 bytes in 2 allocations that LeakSanitizer cannot
   # attribute to any frame; every other ASan and UBSan check stays on. The UI logic itself is leak
   # checked in the first run (ui_logic).
-  GUI_WINDOW='^(ui_screenshots|ui_end_to_end|ui_issue16|ui_part_editor_end_to_end|ui_part_editor_verify|ui_soak|install)$'
+  GUI_WINDOW='^(ui_screenshots|ui_end_to_end|ui_issue16|ui_part_editor_end_to_end|ui_part_editor_verify|install)$'
   # Not under ASan: the tests that run none of our C++ (Python and shell checks of the assets and the
   # sources), and check_agreement, the optimizer's designs on many seeds against the shared checker:
   # the code it runs is the optimizer and the checker, which core runs under ASan too, and its

@@ -2,7 +2,7 @@
 # Soak of the real window (Xvfb + Mesa software GL): random xdotool input from a fixed seed for a
 # fixed time, then the checks of soak.py (no crash, exit 0, no sanitizer report, the last save
 # reopens to the same design).
-#   MW_SOAK_SECONDS (default 60; ctest's ui_soak runs 20, the long run is 600), MW_SOAK_SEED (1).
+#   MW_SOAK_SECONDS (default 60; the short form is 20, not in ctest yet: tests/ui/CMakeLists.txt says why; the long run is 600), MW_SOAK_SEED (1).
 # Under the ASan build (scripts/sanitize.sh asan runs the ui_ tests there) an ASan or UBSan report
 # fails it. Exit 77 (ctest: skipped) without xvfb-run or xdotool.
 set -euo pipefail
