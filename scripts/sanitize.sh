@@ -39,7 +39,7 @@ if [ "$what" = tsan ] || [ "$what" = all ]; then
   build-tsan/tests/mw_core_tests "[job]" --order rand --rng-seed 1
   build-tsan/tests/mw_core_tests "the same seed gives the same design*"
 fi
-# Not in CI yet (it has not run to completion on this machine): the UI's workers under TSan,
+# Not in CI (its build costs about 10 more minutes; it passed on 2026-12-18, docs/benchmarks.md): the UI's workers under TSan,
 # headless. The GUI and the export are built too (not run: no display).
 if [ "$what" = tsan-ui ]; then
   cmake -S . -B build-tsan-ui -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMW_SANITIZE=thread -DMW_BUILD_GUI=ON \
