@@ -17,15 +17,22 @@ std::shared_ptr<const Device> smallDevice() {
   return std::make_shared<const Device>(deviceFromJson(kSmallBox));
 }
 
-DesignState runOptimizer(const Device& d, uint64_t seed, TaskRunner& runner, int maxIterations = 20000) {
-  OptimizerOptions o;
-  o.seed = seed;
+// Runs to convergence from the initial layout; `restarts` (if given) gets the restart count.
+DesignState runOptimizer(const Device& d, const OptimizerOptions& o, TaskRunner& runner,
+                         int maxIterations = 20000, int* restarts = nullptr) {
   Optimizer opt(d, o);
   opt.begin(initialState(d));
   for (int i = 0; i < maxIterations && !opt.iterate(runner); ++i) {
   }
   REQUIRE(opt.converged());
+  if (restarts) *restarts = opt.restarts();
   return opt.bestState();
+}
+
+DesignState runOptimizer(const Device& d, uint64_t seed, TaskRunner& runner, int maxIterations = 20000) {
+  OptimizerOptions o;
+  o.seed = seed;
+  return runOptimizer(d, o, runner, maxIterations);
 }
 
 bool sameState(const DesignState& a, const DesignState& b) {
@@ -70,13 +77,7 @@ TEST_CASE("a stuck stage restarts the search; the design stays deterministic and
     OptimizerOptions o;
     o.seed = 5;
     o.restartIterations = budget;
-    Optimizer opt(d, o);
-    opt.begin(initialState(d));
-    for (int i = 0; i < 20000 && !opt.iterate(runner); ++i) {
-    }
-    REQUIRE(opt.converged());
-    restarts = opt.restarts();
-    return opt.bestState();
+    return runOptimizer(d, o, runner, 20000, &restarts);
   };
   InlineRunner inl;
   ThreadPool pool(2);
