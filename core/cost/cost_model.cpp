@@ -24,9 +24,8 @@ CostModel::CostModel(const Device& device, const CostOptions& opt)
 }
 
 void CostModel::place(int c, const ComponentState& cs, PlacedComponent& out) const {
-  ComponentMount mount = buildMount(device_, c, cs.position, cs.rotation, cs.mountChoice, opt_.mount);
-  placeComponent(device_, c, cs.position, cs.rotation, buildPath(device_, c, cs, opt_.path), std::move(mount),
-                 out);
+  buildMount(device_, c, cs.position, cs.rotation, cs.mountChoice, opt_.mount, out.mount);
+  placeComponentAroundMount(device_, c, cs.position, cs.rotation, buildPath(device_, c, cs, opt_.path), out);
 }
 
 namespace {

@@ -105,10 +105,24 @@ Result<Polytope> Polytope::fromPoints(const std::vector<Vec3>& points) {
 }
 
 Polytope Polytope::fromAabb(const Aabb& box) {
-  MW_ASSERT(!box.empty(), "fromAabb of an empty box");
-  // Mount building makes several of these per screw and candidate: no growth reallocations, and no
-  // box axes (a polytope equal to its bounds always takes the kernels' box path).
   Polytope p;
+  p.assignAabb(box);
+  return p;
+}
+
+void Polytope::assignAabb(const Aabb& box) {
+  MW_ASSERT(!box.empty(), "fromAabb of an empty box");
+  // No growth reallocations, and no box axes (a polytope equal to its bounds always takes the
+  // kernels' box path).
+  Polytope& p = *this;
+  p.vertices.clear();
+  p.faceNormals.clear();
+  p.faceOffsets.clear();
+  p.edgeDirs.clear();
+  p.edges.clear();
+  p.boxAxes.clear();
+  p.satTable.clear();
+  p.boxAxesReady = false;
   p.vertices.reserve(8);
   p.faceNormals.reserve(6);
   p.faceOffsets.reserve(6);
@@ -132,7 +146,6 @@ Polytope Polytope::fromAabb(const Aabb& box) {
   }
   p.bounds = box;
   p.isAabb = true;
-  return p;
 }
 
 void Polytope::cacheBoxAxes() {

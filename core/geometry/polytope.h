@@ -48,6 +48,8 @@ struct Polytope {
   // Convex hull of the points with its features. Fails on degenerate (flat) sets.
   static Result<Polytope> fromPoints(const std::vector<Vec3>& points);
   static Polytope fromAabb(const Aabb& box);
+  // Becomes fromAabb(box), reusing this polytope's buffers (the optimizer rebuilds mounts per move).
+  void assignAabb(const Aabb& box);
 
   // Rebuilds boxAxes and satTable from vertices, faceNormals, faceOffsets, edgeDirs and edges.
   void cacheBoxAxes();

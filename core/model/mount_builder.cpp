@@ -150,12 +150,46 @@ bool blocksOwnCorridor(const Aabb& pieceBounds, const std::vector<Aabb>& corrido
   return false;
 }
 
+// Most candidates lose to a shorter one: an axis-aligned piece stays a world box (no polytope, no
+// allocation) until take() hands out the winner; the optimizer builds mounts at every move.
 struct Candidate {
   bool valid = false;
   double length = kInf;
-  MountPiece piece;
-  std::string problem;
+  MountPiece piece; // its solid is empty while lazyBox
+  Aabb box;         // the piece while lazyBox
+  bool lazyBox = false;
+  const char* problem = "";
+  const Aabb& bounds() const { return lazyBox ? box : piece.solid.bounds; }
+  MountPiece take() {
+    if (lazyBox) piece.solid = Polytope::fromAabb(box);
+    lazyBox = false;
+    return std::move(piece);
+  }
+  void takeInto(MountPiece& out) {
+    if (lazyBox)
+      out.solid.assignAabb(box);
+    else
+      out.solid = std::move(piece.solid);
+    lazyBox = false;
+    out.fastener = piece.fastener;
+    out.direction = piece.direction;
+    out.wallFace = piece.wallFace;
+    out.wallKeepout = piece.wallKeepout;
+  }
 };
+
+// Appends to a mount whose first `used` pieces are this build's; later ones are buffers to reuse.
+MountPiece& nextPiece(ComponentMount& m, size_t& used) {
+  if (used == m.pieces.size()) m.pieces.emplace_back();
+  return m.pieces[used++];
+}
+
+// Whether `box` may enter a keep-out: only then does it need its polytope for the exact test.
+bool nearKeepout(const Enclosure& enc, const Aabb& box) {
+  for (const auto& k : enc.keepouts())
+    if (box.gap(k.solid.bounds) < 0.0) return true;
+  return false;
+}
 
 // Extends `box` (frame coords) along frame axis `axis` with sign `sgn` until the centre of its far
 // face reaches `bite` into the wall the ray from `from` meets; reduces the bite near slanted faces.
@@ -192,6 +226,14 @@ Candidate extendToWall(const Enclosure& enc, const Frame& f, FrameBox box, int a
     if (f.axisAligned) {
       Aabb world;
       for (const auto& p : pts) world.extend(p);
+      if (!nearKeepout(enc, world)) {
+        c.valid = true;
+        c.length = (b.hi - b.lo).maxCoeff();
+        c.box = world;
+        c.lazyBox = true;
+        c.piece = std::move(piece);
+        return c;
+      }
       piece.solid = Polytope::fromAabb(world);
     } else {
       auto poly = Polytope::fromPoints(std::vector<Vec3>(pts.begin(), pts.end()));
@@ -211,11 +253,11 @@ Candidate extendToWall(const Enclosure& enc, const Frame& f, FrameBox box, int a
   return c;
 }
 
-bool hitsOwnBoxes(const MountPiece& piece, const std::vector<Aabb>& own) {
+bool hitsOwnBoxes(const Aabb& piece, const std::vector<Aabb>& own) {
   // Pieces are boxes in the screw frame; for axis-aligned frames this is exact, otherwise the
   // piece's bounds are a conservative stand-in (the checker has the final word).
   for (const auto& b : own)
-    if (aabbOverlap(piece.solid.bounds, b) > 1e-7) return true;
+    if (aabbOverlap(piece, b) > 1e-7) return true;
   return false;
 }
 
@@ -269,11 +311,11 @@ Candidate screwCandidate(const Enclosure& enc, const Vec3& tip, const Vec3& u, d
     double sgn = (direction == 1 || direction == 3) ? 1.0 : -1.0;
     c = extendToWall(enc, f, box, axis, sgn, tip, opt);
   }
-  if (c.valid && hitsOwnBoxes(c.piece, own)) {
+  if (c.valid && hitsOwnBoxes(c.bounds(), own)) {
     c.valid = false;
     c.problem = "would run into its own part";
   }
-  if (c.valid && blocksOwnCorridor(c.piece.solid.bounds, corridors)) {
+  if (c.valid && blocksOwnCorridor(c.bounds(), corridors)) {
     c.valid = false;
     c.problem = "would block its own port's access";
   }
@@ -326,14 +368,15 @@ Candidate cradleCandidate(const Enclosure& enc, const std::vector<Aabb>& own, co
   FrameBox box{Vec3(hu, c1 - s1, c2 - s2), Vec3(hu + 1e-3, c1 + s1, c2 + s2)};
   Vec3 from = hu * f.u + c1 * f.e1 + c2 * f.e2;
   Candidate c = extendToWall(enc, f, box, 0, 1.0, from, opt);
-  if (c.valid && hitsOwnBoxes(c.piece, own)) {
+  if (c.valid && hitsOwnBoxes(c.bounds(), own)) {
     c.valid = false;
     c.problem = "would run into its own part";
   }
-  if (c.valid && blocksOwnCorridor(c.piece.solid.bounds, corridors)) {
-    Aabb cut = c.piece.solid.bounds;
+  if (c.valid && blocksOwnCorridor(c.bounds(), corridors)) {
+    Aabb cut = c.bounds();
     if (cutAwayCorridors(cut, axis, corridors)) {
-      c.piece.solid = Polytope::fromAabb(cut);
+      c.box = cut;
+      c.lazyBox = true;
     } else {
       c.valid = false;
       c.problem = "would block its own port's access";
@@ -376,9 +419,9 @@ std::vector<MountPiece> clipCheeks(const Enclosure& enc, const std::vector<Aabb>
           hu * f.u + (side == 1 ? (at + 0.5 * t) * f.e1 + oc * f.e2 : oc * f.e1 + (at + 0.5 * t) * f.e2);
       Candidate c = extendToWall(enc, f, box, 0, 1.0, from, opt);
       // Like every piece: out of its own part and of its own access corridors.
-      if (!c.valid || hitsOwnBoxes(c.piece, own) || blocksOwnCorridor(c.piece.solid.bounds, corridors)) break;
+      if (!c.valid || hitsOwnBoxes(c.bounds(), own) || blocksOwnCorridor(c.bounds(), corridors)) break;
       c.piece.direction = direction;
-      out.push_back(std::move(c.piece));
+      out.push_back(c.take());
     }
     if (out.size() == 2) return out;
   }
@@ -390,8 +433,21 @@ std::vector<MountPiece> clipCheeks(const Enclosure& enc, const std::vector<Aabb>
 ComponentMount buildMount(const Device& device, int component, const Vec3& position, int rotation,
                           const std::vector<uint8_t>& choices, const MountOptions& opt) {
   ComponentMount m;
+  buildMount(device, component, position, rotation, choices, opt, m);
+  return m;
+}
+
+void buildMount(const Device& device, int component, const Vec3& position, int rotation,
+                const std::vector<uint8_t>& choices, const MountOptions& opt, ComponentMount& m) {
+  size_t used = 0;
+  m.problem.clear();
+  struct Trim { // every return leaves exactly the pieces of this build
+    ComponentMount& m;
+    size_t& used;
+    ~Trim() { m.pieces.resize(used); }
+  } trim{m, used};
   const Component& comp = device.components[size_t(component)];
-  if (!comp.mount) return m;
+  if (!comp.mount) return;
   const Enclosure& enc = device.enclosure;
   const AxisRotation& R = axisRotation(rotation);
   std::vector<Aabb> own;
@@ -412,16 +468,16 @@ ComponentMount buildMount(const Device& device, int component, const Vec3& posit
     if (best.valid) {
       best.piece.fastener = -1;
       const int d = best.piece.direction;
-      m.pieces.push_back(std::move(best.piece));
+      best.takeInto(nextPiece(m, used));
       if (comp.effectiveHolding() == Holding::Clip) {
         // No room for the cheeks leaves the cradle alone: still a sound mount (spec rule 4), and
         // immobilization then reports the part loose, so that the maker-ready test names it.
-        for (auto& p : clipCheeks(enc, own, bounds, corridors, d, opt)) m.pieces.push_back(std::move(p));
+        for (auto& p : clipCheeks(enc, own, bounds, corridors, d, opt)) nextPiece(m, used) = std::move(p);
       }
     } else {
       m.problem = "no solid wall can carry a cradle for it";
     }
-    return m;
+    return;
   }
 
   for (size_t k = 0; k < comp.fasteners.size(); ++k) {
@@ -460,9 +516,8 @@ ComponentMount buildMount(const Device& device, int component, const Vec3& posit
       continue;
     }
     best.piece.fastener = int(k);
-    m.pieces.push_back(std::move(best.piece));
+    best.takeInto(nextPiece(m, used));
   }
-  return m;
 }
 
 namespace {

@@ -20,6 +20,9 @@ struct MountOptions {
 // empty mount. Deterministic; allocates only the pieces.
 ComponentMount buildMount(const Device& device, int component, const Vec3& position, int rotation,
                           const std::vector<uint8_t>& choices = {}, const MountOptions& opt = {});
+// The same into `out`, reusing its pieces' buffers.
+void buildMount(const Device& device, int component, const Vec3& position, int rotation,
+                const std::vector<uint8_t>& choices, const MountOptions& opt, ComponentMount& out);
 
 // The choices that rebuild `saved` (a mount read from a design file, which stores the pieces but
 // not the directions): per fastener, the direction whose piece has the vertices of one of the saved

@@ -13,6 +13,12 @@ Aabb accessGrownBox(const Aabb& worldBox, const Vec3& dir, double clearance) {
 
 void placeComponent(const Device& device, int component, const Vec3& position, int rotation,
                     const std::vector<Vec3>& path, ComponentMount mount, PlacedComponent& out) {
+  out.mount = std::move(mount);
+  placeComponentAroundMount(device, component, position, rotation, path, out);
+}
+
+void placeComponentAroundMount(const Device& device, int component, const Vec3& position, int rotation,
+                               const std::vector<Vec3>& path, PlacedComponent& out) {
   const Component& c = device.components[size_t(component)];
   const AxisRotation& R = axisRotation(rotation);
   out.component = component;
@@ -79,7 +85,6 @@ void placeComponent(const Device& device, int component, const Vec3& position, i
     out.access.push_back(a);
   }
 
-  out.mount = std::move(mount);
   out.mountBounds = Aabb();
   for (const auto& p : out.mount.pieces) out.mountBounds.extend(p.solid.bounds);
 }

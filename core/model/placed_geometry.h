@@ -60,5 +60,8 @@ struct PlacedComponent {
 // Access corridors are built for every port box with access.
 void placeComponent(const Device& device, int component, const Vec3& position, int rotation,
                     const std::vector<Vec3>& path, ComponentMount mount, PlacedComponent& out);
+// The same with the mount already built into out.mount.
+void placeComponentAroundMount(const Device& device, int component, const Vec3& position, int rotation,
+                               const std::vector<Vec3>& path, PlacedComponent& out);
 
 } // namespace mw

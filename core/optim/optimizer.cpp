@@ -147,6 +147,7 @@ void Optimizer::startSearch(const DesignState& start, TaskRunner* runner, uint64
   active_.assign(size_t(n), 0);
   converged_ = false;
   bfgsStarted_ = false;
+  planChain_ = -1;
   progress_ = OptimizerProgress();
   const bool incremental = opt_.incremental && opt_.method != SearchMethod::BfgsOnly;
   if (incremental) {
@@ -612,6 +613,10 @@ int Optimizer::blockLength() const {
 // state is then the one the stage change or the checker gets).
 void Optimizer::chainBlock(int k, int steps) {
   Chain& ch = *chains_[size_t(k)];
+  if (k == planChain_) {
+    planFound_ = planMove(ch);
+    if (ch.valid) return; // the planner found an order and paths: nothing left to search
+  }
   const auto t0 = std::chrono::steady_clock::now();
   for (int s = 0; s < steps; ++s) {
     chainStep(k);
@@ -665,22 +670,21 @@ int Optimizer::bestChain() const {
 
 // The search often finds a collision-free layout long before it finds an order and paths that
 // assemble it; for a fixed layout the planner decides that directly.
-void Optimizer::planMove() {
-  Chain& ch = *chains_[size_t(bestChain())];
-  if (ch.valid) return;
+// It runs as the first part of the chain's next block, beside the other chains' blocks: it costs as
+// much as several blocks, and done between blocks it left the other threads idle.
+bool Optimizer::planMove(Chain& ch) {
   PlanOptions po;
   po.mount = opt_.cost.mount;
   po.world.path = opt_.cost.path;
   po.world.tolerance = opt_.validTolerance;
   po.fineSearch = false; // the grid costs thousands of sweeps: not worth it per move
   DesignState trial = ch.state;
-  ++progress_.planMoves;
-  if (!planState(device_, trial, po)) return;
-  ++progress_.planMovesFound;
+  if (!planState(device_, trial, po)) return false;
   ch.state = std::move(trial);
   ch.cache.reset(model_, ch.state, active_);
   ch.valid = ch.cache.valid(opt_.validTolerance);
   ch.bfgsVars.clear();
+  return true;
 }
 
 bool Optimizer::iterate(TaskRunner& runner) {
@@ -700,7 +704,16 @@ bool Optimizer::iterate(TaskRunner& runner) {
   std::stable_sort(schedule_.begin(), schedule_.end(), [this](int a, int b) {
     return chains_[size_t(a)]->blockSeconds > chains_[size_t(b)]->blockSeconds;
   });
+  if (planChain_ >= 0) { // the plan move is the longest task: first
+    auto it = std::find(schedule_.begin(), schedule_.end(), planChain_);
+    std::rotate(schedule_.begin(), it, it + 1);
+  }
   runner.parallelFor(int(chains_.size()), [this, steps](int i) { chainBlock(schedule_[size_t(i)], steps); });
+  if (planChain_ >= 0) {
+    ++progress_.planMoves;
+    if (planFound_) ++progress_.planMovesFound;
+    planChain_ = -1;
+  }
   const uint64_t before = progress_.iterations;
   progress_.iterations += uint64_t(steps);
   stageIterations_ += uint64_t(steps);
@@ -715,7 +728,10 @@ bool Optimizer::iterate(TaskRunner& runner) {
   }
 
   const bool lastStage = stageIndex_ >= stageOrder_.size();
-  if (lastStage && opt_.planInterval > 0 && due(opt_.planInterval)) planMove();
+  if (lastStage && opt_.planInterval > 0 && due(opt_.planInterval)) {
+    const int b = bestChain();
+    if (!chains_[size_t(b)]->valid) planChain_ = b; // planned at the start of the next block
+  }
 
   uint64_t evals = 0;
   double best = kInf;
@@ -820,6 +836,7 @@ void Optimizer::restartFrom(const DesignState& edited, bool keepRestarts) {
   }
   converged_ = false;
   progress_.converged = false;
+  planChain_ = -1;
   stageIterations_ = 0; // short blocks again: the edited state may be valid already
 }
 

@@ -147,7 +147,7 @@ private:
   bool samplePosition(const ComponentState& cs, int c, Rng& rng, Vec3& out) const;
   Vec3 sampleApproach(Rng& rng) const;
   int bestChain() const;
-  void planMove();
+  bool planMove(Chain& ch);
   // begin()'s work; `stream` separates the random streams of each restart.
   void startSearch(const DesignState& start, TaskRunner* runner, uint64_t stream);
   void restartSearch(TaskRunner& runner);
@@ -168,6 +168,8 @@ private:
   uint64_t restartBudget_ = 0;     // iterations a stage gets before the next restart (0: none)
   uint64_t evaluationsBefore_ = 0; // cost evaluations of the chains replaced by restarts
   std::vector<int> schedule_;      // chains in the order threads pick them up: longest block first
+  int planChain_ = -1;             // the chain whose next block starts with a plan move (-1: none)
+  bool planFound_ = false;         // that plan move's outcome (written by the chain's task)
   std::vector<uint8_t> active_;
   DesignState stageBase_; // the valid design of the previous stage
   OptimizerProgress progress_;

@@ -1,15 +1,44 @@
 #include "core/optim/task_runner.h"
 
+#include <chrono>
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
 namespace mw {
 
-ThreadPool::ThreadPool(int threads) {
+namespace {
+
+// Polls `done` for up to `micros` before the caller falls back to blocking. The optimizer's blocks
+// last about a millisecond and the gap between two is a few microseconds, while waking a sleeping
+// thread costs tens of microseconds (more in a VM): without this, the threads spent a tenth of the
+// run being woken. Yields between polls, so a pool larger than the machine still progresses.
+template <class Done>
+bool spinUntil(Done done, int micros) {
+  if (micros <= 0) return done();
+  const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(micros);
+  for (int round = 0;; ++round) {
+    for (int i = 0; i < 64; ++i) {
+      if (done()) return true;
+#if defined(__x86_64__) || defined(__i386__)
+      _mm_pause();
+#endif
+    }
+    if (std::chrono::steady_clock::now() >= until) return done();
+    if (round % 4 == 3) std::this_thread::yield();
+  }
+}
+
+} // namespace
+
+ThreadPool::ThreadPool(int threads, int spinMicros) : spinMicros_(spinMicros) {
   for (int i = 1; i < threads; ++i) workers_.emplace_back([this] { workerLoop(); });
 }
 
 ThreadPool::~ThreadPool() {
   {
     std::lock_guard<std::mutex> lock(m_);
-    stop_ = true;
+    stop_.store(true);
   }
   start_.notify_all();
   for (auto& t : workers_) t.join();
@@ -23,17 +52,18 @@ void ThreadPool::runTasks() {
 
 void ThreadPool::workerLoop() {
   uint64_t seen = 0;
+  auto started = [&] { return stop_.load() || generation_.load(std::memory_order_acquire) != seen; };
   while (true) {
-    {
+    if (!spinUntil(started, spinMicros_)) {
       std::unique_lock<std::mutex> lock(m_);
-      start_.wait(lock, [&] { return stop_ || generation_ != seen; });
-      if (stop_) return;
-      seen = generation_;
+      start_.wait(lock, started);
     }
+    if (stop_.load()) return;
+    seen = generation_.load(std::memory_order_acquire);
     runTasks();
-    {
-      std::lock_guard<std::mutex> lock(m_);
-      if (--pending_ == 0) done_.notify_all();
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+      std::lock_guard<std::mutex> lock(m_); // pairs with the predicate check in parallelFor's wait
+      done_.notify_all();
     }
   }
 }
@@ -48,13 +78,16 @@ void ThreadPool::parallelFor(int count, const std::function<void(int)>& task) {
     task_ = &task;
     count_ = count;
     next_.store(0);
-    pending_ = int(workers_.size());
-    ++generation_;
+    pending_.store(int(workers_.size()));
+    generation_.fetch_add(1, std::memory_order_release);
   }
   start_.notify_all();
   runTasks();
-  std::unique_lock<std::mutex> lock(m_);
-  done_.wait(lock, [&] { return pending_ == 0; });
+  auto finished = [&] { return pending_.load(std::memory_order_acquire) == 0; };
+  if (!spinUntil(finished, spinMicros_)) {
+    std::unique_lock<std::mutex> lock(m_);
+    done_.wait(lock, finished);
+  }
   task_ = nullptr;
 }
 

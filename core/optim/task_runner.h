@@ -33,7 +33,9 @@ public:
 // to whichever thread is free (callers put the longest first), not dealt out in advance.
 class ThreadPool final : public TaskRunner {
 public:
-  explicit ThreadPool(int threads);
+  // spinMicros: how long an idle thread polls for the next batch (and the caller for the end of
+  // one) before it sleeps; 0 sleeps at once.
+  explicit ThreadPool(int threads, int spinMicros = 200);
   ~ThreadPool() override;
   ThreadPool(const ThreadPool&) = delete;
   ThreadPool& operator=(const ThreadPool&) = delete;
@@ -50,10 +52,11 @@ private:
   std::condition_variable start_, done_;
   const std::function<void(int)>* task_ = nullptr;
   int count_ = 0;
-  std::atomic<int> next_{0}; // the next task index to hand out
-  uint64_t generation_ = 0;
-  int pending_ = 0;
-  bool stop_ = false;
+  std::atomic<int> next_{0};            // the next task index to hand out
+  std::atomic<uint64_t> generation_{0}; // a new batch of tasks
+  std::atomic<int> pending_{0};         // workers still busy with the batch
+  std::atomic<bool> stop_{false};
+  int spinMicros_;
 };
 
 } // namespace mw

@@ -132,7 +132,11 @@ TEST_CASE("the planner move gives a fixed layout its order and paths", "[optim][
   with.planInterval = 1;
   Optimizer opt(d, with);
   opt.begin(start);
-  CHECK(opt.iterate(inl)); // the first iteration's plan move assembles it
+  // The first iteration picks the chain to plan; the plan move opens that chain's next block (it
+  // runs beside the other chains' blocks) and assembles it.
+  CHECK_FALSE(opt.iterate(inl));
+  CHECK(opt.progress().planMoves == 0);
+  CHECK(opt.iterate(inl));
   CHECK(opt.progress().planMoves == 1);
   CHECK(opt.progress().planMovesFound == 1);
   const DesignState planned = opt.bestState();
