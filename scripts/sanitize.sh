@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Sanitizer builds (issue 7):
 #   ASan+UBSan over the whole test suite;
-#   TSan over the tests that start, pause, edit, resume and cancel the optimizer's worker;
-#   tsan-ui (not in CI yet): TSan over the UI logic's workers (mw_ui_tests, headless) and the export job.
-#   scripts/sanitize.sh [asan|tsan|tsan-ui|all]   (default all: asan and tsan)
+#   TSan over the tests that start, pause, edit, resume and cancel the optimizer's worker, and over
+#   the UI logic's workers (mw_ui_tests, headless) and the export job, in one build (build-tsan);
+#   scripts/sanitize.sh [asan|tsan|all]   (default all: asan and tsan; tsan-ui is another name for tsan)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 what=${1:-all}
@@ -30,27 +30,24 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
     -E "$GUI_WINDOW|$NOT_UNDER_ASAN"
   ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 scripts/ctest_no_skips.sh build-asan -R "$GUI_WINDOW"
 fi
-if [ "$what" = tsan ] || [ "$what" = all ]; then
+# One TSan build for all the threads of docs/architecture.md: the optimizer's worker (core), and the
+# UI logic's workers and the export job (headless: the GUI is configured so that mw_ui_logic and its
+# tests exist, but the window is never built or run). Only the three test binaries are built; CGAL's
+# two translation units are uninstrumented (core/export/CMakeLists.txt).
+if [ "$what" = tsan ] || [ "$what" = tsan-ui ] || [ "$what" = all ]; then
   cmake -S . -B build-tsan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMW_SANITIZE=thread \
-    -DMW_BUILD_GUI=OFF -DMW_BUILD_EXPORT=OFF -DMW_BUILD_BENCH=OFF >/dev/null
-  cmake --build build-tsan --target mw_core_tests
+    -DMW_BUILD_GUI=ON -DMW_BUILD_EXPORT=ON -DMW_BUILD_BENCH=OFF >/dev/null
+  cmake --build build-tsan --target mw_core_tests mw_ui_tests mw_export_tests
   export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
   # Repeated: start, pause, edit, resume, cancel, with two chain threads.
   build-tsan/tests/mw_core_tests "[job]" --order rand --rng-seed 1
   build-tsan/tests/mw_core_tests "the same seed gives the same design*"
-fi
-# Not in CI (its build costs about 10 more minutes; it passed on 2026-12-18, docs/benchmarks.md): the UI's workers under TSan,
-# headless. The GUI and the export are built too (not run: no display).
-if [ "$what" = tsan-ui ]; then
-  cmake -S . -B build-tsan-ui -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DMW_SANITIZE=thread -DMW_BUILD_GUI=ON \
-    -DMW_BUILD_EXPORT=ON -DMW_BUILD_BENCH=OFF >/dev/null
-  cmake --build build-tsan-ui --target mw_ui_tests mw_export_tests
-  export TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1
   # The UI logic's workers polled like the frame loop polls them: start / cancel / finish of
   # BackgroundTask (retired without waiting), stale results dropped, automatic mode, autosave and
   # recovery, the rattle / tool-access analysis, the insertion map, Export STL with its read-back.
-  XDG_STATE_HOME="$PWD/build-tsan-ui/ui-logic-state" build-tsan-ui/tests/ui/mw_ui_tests
+  XDG_STATE_HOME="$PWD/build-tsan/ui-logic-state" XDG_DATA_HOME="$PWD/build-tsan/ui-logic-data" \
+    build-tsan/tests/ui/mw_ui_tests
   # ExportJob itself: progress, cancel, the result handed over.
-  build-tsan-ui/tests/mw_export_tests "the export job runs on a worker*"
+  build-tsan/tests/mw_export_tests "the export job runs on a worker*"
 fi
 echo "sanitizers: clean"

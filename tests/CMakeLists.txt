@@ -31,8 +31,12 @@ file(GLOB MW_CORE_TEST_SOURCES CONFIGURE_DEPENDS core/io/*_test.cpp core/model/*
 add_executable(mw_core_tests ${MW_CORE_TEST_SOURCES})
 target_link_libraries(mw_core_tests PRIVATE mw_test_main mw_core)
 target_compile_definitions(mw_core_tests PRIVATE ${MW_TEST_DEFS} MW_MOUNTWISE="$<TARGET_FILE:mountwise>")
-# tests/core/plan/cmd_plan_test.cpp runs the real binary: build it with the tests.
-add_dependencies(mw_core_tests mountwise)
+# tests/core/plan/cmd_plan_test.cpp runs the real binary: build it with the tests. Not in the TSan
+# build (scripts/sanitize.sh): it runs only the workers' cases, and the binary would pull the whole
+# window (GUI, render, ImGui) into it.
+if(NOT MW_SANITIZE STREQUAL "thread")
+  add_dependencies(mw_core_tests mountwise)
+endif()
 add_test(NAME core COMMAND mw_core_tests "~[agreement]${MW_NOT_SLOW}")
 # The comparisons with ../shared/tools/verify_design.py: skipped (exit 77) where it or numpy is absent.
 add_test(NAME check_agreement COMMAND mw_core_tests "[agreement]")
