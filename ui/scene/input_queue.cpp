@@ -4,18 +4,32 @@
 
 namespace mw::ui {
 
+namespace {
+
+// GLFW's Shift, Control, Alt and Super keys, left and right (340..347).
+bool isModifierKey(int key) { return key >= 340 && key <= 347; }
+
+} // namespace
+
 std::vector<InputEvent> InputQueue::takeFrame() {
   std::vector<InputEvent> out;
   std::set<int> keysChanged, buttonsChanged;
-  bool typed = false, moved = false, scrolled = false;
+  bool typed = false, moved = false, scrolled = false, keyPressed = false;
   while (!events_.empty()) {
     const InputEvent& e = events_.front();
     bool fits = true;
     switch (e.kind) {
     case InputKind::Key:
       if (e.action == kInputRepeat) break;
-      fits = !keysChanged.count(e.code) && buttonsChanged.empty();
-      if (fits) keysChanged.insert(e.code);
+      // A modifier that changes after a key went down waits for the next frame: the frame's reader
+      // (ImGui) sees the modifiers as they are after the frame's events, so Ctrl released in the
+      // frame that pressed A would turn Ctrl+A into a plain A (xdotool and fast fingers release Ctrl
+      // first).
+      fits = !keysChanged.count(e.code) && buttonsChanged.empty() && !(keyPressed && isModifierKey(e.code));
+      if (fits) {
+        keysChanged.insert(e.code);
+        keyPressed |= e.action == kInputPress && !isModifierKey(e.code);
+      }
       break;
     case InputKind::Char:
       fits = buttonsChanged.empty();

@@ -45,6 +45,8 @@ public:
 
   // The events of the next frame, in order, up to (not including) the first one that would
   // - change a key or a mouse button that already changed in this frame,
+  // - press or release a modifier (Shift, Ctrl, Alt, Super) after another key was pressed (a chord
+  //   keeps its modifiers in the frame of its key),
   // - press or release a key, or type, after a mouse button changed (a click focuses the field
   //   first), or press a button after a key changed or text was typed,
   // - move the pointer or scroll after a button changed (a click lands where it was pressed), or

@@ -126,8 +126,17 @@ void drawFileDialog(PanelContext& ctx) {
   ImGui::SameLine();
   const float typeW = b.types.size() > 1 ? 300.0f * s : 0.0f;
   ImGui::SetNextItemWidth(typeW > 0 ? -typeW - 8.0f * s : -1.0f);
-  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  // The name field takes the keyboard with its text selected, so that typing replaces it. ImGui
+  // selects it only for a field it has not edited last (it keeps the old cursor of a recycled
+  // field), so each opening of the dialog gets a field of its own. UI thread only.
+  static int opening = 0;
+  if (ImGui::IsWindowAppearing()) {
+    ++opening;
+    ImGui::SetKeyboardFocusHere();
+  }
+  ImGui::PushID(opening);
   submit |= ImGui::InputText("##name", &b.name, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::PopID();
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(b.mode == BrowseMode::ChooseFolder
                           ? "A folder inside the one shown (made if new), or a whole path"

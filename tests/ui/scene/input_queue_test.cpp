@@ -127,3 +127,39 @@ TEST_CASE("a move after a button press goes to the next frame; repeats and focus
   q.push(InputEvent{InputKind::CursorEnter, 1, 0, 0, 0, 0});
   CHECK(q.takeFrame().size() == 2);
 }
+
+TEST_CASE("a chord keeps its modifier when the modifier is released first") {
+  // xdotool's `key ctrl+a` (and a quick hand) releases Ctrl before A. Frame by frame, the reader
+  // sees the key state after each frame's events: A must go down in a frame that ends with Ctrl
+  // still down, or the text field reads a plain A (Select All lost, the soak's typed path appended).
+  constexpr int kCtrl = 341, kShift = 340;
+  InputQueue q;
+  q.push(InputEvent::key(kCtrl, kInputPress));
+  q.push(InputEvent::key(kA, kInputPress, 2));
+  q.push(InputEvent::key(kCtrl, kInputRelease, 2));
+  q.push(InputEvent::key(kA, kInputRelease));
+  FrameReader reader;
+  auto f1 = q.takeFrame();
+  reader.frame(f1);
+  REQUIRE(f1.size() == 2); // Ctrl down, A down
+  CHECK(reader.down[kCtrl]);
+  CHECK(reader.down[kA]);
+  auto f2 = q.takeFrame();
+  REQUIRE(f2.size() == 2); // Ctrl up, A up
+  CHECK(q.empty());
+
+  // A modifier pressed after a key in the same frame is not the key's either (A, then Shift).
+  q.push(InputEvent::key(kA, kInputPress));
+  q.push(InputEvent::key(kShift, kInputPress));
+  CHECK(q.takeFrame().size() == 1);
+  CHECK(q.takeFrame().size() == 1);
+  // Modifiers first, then the key: one frame (Ctrl+Shift+S).
+  q.push(InputEvent::key(kA, kInputRelease));
+  q.push(InputEvent::key(kShift, kInputRelease));
+  q.takeFrame();
+  q.takeFrame();
+  q.push(InputEvent::key(kCtrl, kInputPress));
+  q.push(InputEvent::key(kShift, kInputPress, 2));
+  q.push(InputEvent::key('S', kInputPress, 3));
+  CHECK(q.takeFrame().size() == 3);
+}
