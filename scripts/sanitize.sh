@@ -26,6 +26,11 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
   # point, agreement, is a property of the normal build (ctest runs it there). Under ASan it alone
   # would take a third of CI's 60 minutes.
   NOT_UNDER_ASAN='^(check_agreement|assets|assets_validator|format|layering)$'
+  # ui_soak (the random-input soak's 15-s form) neither: the window tests above already run the view
+  # code under ASan, and CI's hour has no room for a second minute or two of random input at ASan's
+  # frame rate. The soak under ASan is a run by hand (docs/benchmarks.md): MOUNTWISE=build-asan/app/mountwise
+  # ASAN_OPTIONS=detect_leaks=0 MW_ASSETS_DIR=assets MW_SOAK_SECONDS=600 bash tests/ui/view/soak_test.sh
+  NOT_UNDER_ASAN="${NOT_UNDER_ASAN}|^ui_soak\$"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 scripts/ctest_no_skips.sh build-asan \
     -E "$GUI_WINDOW|$NOT_UNDER_ASAN"
   ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 scripts/ctest_no_skips.sh build-asan -R "$GUI_WINDOW"

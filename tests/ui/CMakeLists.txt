@@ -31,9 +31,11 @@ add_test(NAME ui_part_editor_verify COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TES
          MW_SHARED_DIR=${MW_SHARED_DIR} MW_PYTHON=${MW_PYTHON} bash ${CMAKE_CURRENT_SOURCE_DIR}/view/verify_e2e_design.sh)
 set_tests_properties(ui_part_editor_end_to_end PROPERTIES FIXTURES_SETUP part_editor_design)
 set_tests_properties(ui_part_editor_verify PROPERTIES FIXTURES_REQUIRED part_editor_design)
-# The soak (tests/ui/view/soak_test.sh, docs/benchmarks.md) is not in ctest yet: after an Open its
-# final Save As fails to type the path on the first try, so a 20-s run takes 58 to 250 s and depends
-# on the load. By hand: MOUNTWISE=build/app/mountwise MW_ASSETS_DIR=assets MW_SOAK_SECONDS=20
-# MW_SOAK_SEED=1 bash tests/ui/view/soak_test.sh
-set_tests_properties(ui_screenshots ui_end_to_end ui_issue16 ui_part_editor_end_to_end ui_part_editor_verify
+# The soak's short form (tests/ui/view/soak_test.sh: random xdotool input from seed 1 for 15 s, then
+# the last Save As reopened; docs/benchmarks.md). Its final Save As used to need retries: Ctrl+A
+# reached the name field without Ctrl (fixed in ui/scene/input_queue.cpp) and a reopened dialog kept
+# the old cursor (ui/view/file_dialog.cpp). The 10-minute run: MW_SOAK_SECONDS=600.
+add_test(NAME ui_soak COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV} MW_SOAK_SECONDS=15 MW_SOAK_SEED=1
+         bash ${CMAKE_CURRENT_SOURCE_DIR}/view/soak_test.sh)
+set_tests_properties(ui_screenshots ui_end_to_end ui_issue16 ui_part_editor_end_to_end ui_part_editor_verify ui_soak
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)

@@ -161,9 +161,11 @@ def text_field_focused(t):
 
 
 def type_into_prompt(text):
-    """The open path prompt: its text replaced by `text` (checked in the trace). False when the
-    text did not arrive after three tries."""
-    # The name field takes the keyboard focus in the frame after the prompt appears.
+    """The open path prompt: its name field replaced by `text` (checked in the trace). False when
+    the text did not arrive after three tries."""
+    # The name field takes the keyboard focus (its text selected) a frame or two after the prompt
+    # appears. Ctrl+A selects it again: xdotool releases Ctrl before A, and the app's input queue
+    # keeps Ctrl down in A's frame (ui/scene/input_queue.cpp), so Select All is never lost.
     wait_state(lambda t: t.get("prompt") != "1" or text_field_focused(t), frames=10)
     for _ in range(3):
         if trace().get("prompt") != "1":
@@ -171,9 +173,10 @@ def type_into_prompt(text):
         key("ctrl+a")
         xdo("type", "--delay", 30, text)
         # The app's input queue hands ImGui a key or character a frame (so that none is lost):
-        # the text takes as many frames as it has characters.
-        if wait_state(lambda t: t.get("promptpath") == text or t.get("prompt") != "1", frames=len(text) + 30):
-            return trace().get("promptpath") == text
+        # the text takes as many frames as it has characters. Wait for the whole name: the path
+        # (promptpath) already matches when the stem is in, the suffix being added.
+        if wait_state(lambda t: t.get("promptname") == text or t.get("prompt") != "1", frames=len(text) + 30):
+            return trace().get("promptname") == text and trace().get("promptpath") == text
     return False
 
 
@@ -475,8 +478,8 @@ def main():
         wait_for("automatic mode to stop", idle, frames=120)
     wait_for("no pending check", lambda t: t.get("pending") == "0", frames=120)
     final = os.path.join(OUT, "final.design.json")
-    # Up to three tries: a try that could not type the path closes the prompt cleanly (save_as).
-    if not any(save_as(final) for _ in range(3)):
+    # One try: the path always goes in now (the chord fix above); a failure here is a bug to look at.
+    if not save_as(final):
         if trace().get("enclosure") != "1":
             fail("the soak ended without an enclosure to save")
         fail("the last Save As did not leave a clean document")

@@ -2,9 +2,9 @@
 # Soak of the real window (Xvfb + Mesa software GL): random xdotool input from a fixed seed for a
 # fixed time, then the checks of soak.py (no crash, exit 0, no sanitizer report, the last save
 # reopens to the same design).
-#   MW_SOAK_SECONDS (default 60; the short form is 20, not in ctest yet: tests/ui/CMakeLists.txt says why; the long run is 600), MW_SOAK_SEED (1).
-# Under the ASan build (scripts/sanitize.sh asan runs the ui_ tests there) an ASan or UBSan report
-# fails it. Exit 77 (ctest: skipped) without xvfb-run or xdotool.
+#   MW_SOAK_SECONDS (default 60; ctest's ui_soak is 15, the long run 600), MW_SOAK_SEED (1).
+# Run against an ASan build's binary, an ASan or UBSan report fails it (scripts/sanitize.sh leaves
+# ui_soak out of CI's ASan run: see there). Exit 77 (ctest: skipped) without xvfb-run or xdotool.
 set -euo pipefail
 : "${MOUNTWISE:?path to the mountwise binary}"
 for tool in xvfb-run xdotool python3; do
