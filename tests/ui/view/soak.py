@@ -11,7 +11,7 @@ menus opened with the mouse and one of their items clicked, menu shortcuts (undo
 tools, animation, Plan), Automatic with pause / resume / stop, Save As,
 Open of a saved file, Export STL. The app reports its state through MW_GUI_TRACE.
 
-At the end: automatic mode stopped, a last Save As, Quit. Asserted: the app never died and exited 0;
+At the end: automatic mode stopped, a Save As, an Open of that file, a last Save As, Quit. Asserted: the app never died and exited 0;
 its log has no AddressSanitizer / UBSan / LeakSanitizer report; what it saved on exit
 (--save-on-exit, the document in memory) is the design of the last save; a fresh app opening the
 last save holds that design again (saved on its exit and compared). Exit 0 when all hold, else 1.
@@ -478,7 +478,21 @@ def main():
         wait_for("automatic mode to stop", idle, frames=120)
     wait_for("no pending check", lambda t: t.get("pending") == "0", frames=120)
     final = os.path.join(OUT, "final.design.json")
-    # One try: the path always goes in now (the chord fix above); a failure here is a bug to look at.
+    # Save, Open what was saved, then the last Save As: a Save As after an Open, whatever the random
+    # part did (it used to lose its typed path: Ctrl+A without Ctrl, a reopened dialog's old cursor).
+    # One try each: the path always goes in, so a failure here is a bug to look at.
+    before = os.path.join(OUT, "before-final.design.json")
+    if not save_as(before):
+        if trace().get("enclosure") != "1":
+            fail("the soak ended without an enclosure to save")
+        fail("the Save As before the last Open did not leave a clean document")
+    key("ctrl+o")
+    wait_for("the Open prompt", lambda t: t.get("prompt") == "1", frames=15)
+    answer = submit_prompt(before)
+    note(f"open {os.path.basename(before)}: {answer}")
+    if answer != "done":
+        fail(f"the last Open did not open {before}: {answer}")
+    settle()
     if not save_as(final):
         if trace().get("enclosure") != "1":
             fail("the soak ended without an enclosure to save")

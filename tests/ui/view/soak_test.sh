@@ -14,7 +14,10 @@ OUT="${MW_GUI_OUT:-$(mktemp -d)}/soak"
 if [ -z "${MW_SOAK_INNER:-}" ]; then
   rm -rf "$OUT"; mkdir -p "$OUT"
   export MW_SOAK_INNER=1 LIBGL_ALWAYS_SOFTWARE=1 MW_GUI_OUT="${MW_GUI_OUT:-$(dirname "$OUT")}"
-  exec xvfb-run -a -s "-screen 0 1920x1080x24" bash "$0"
+  # -r: no key autorepeat. On a loaded machine xdotool can be descheduled between a key's press and
+  # release for longer than the server's repeat delay (660 ms), and the server then types the key
+  # again ("desiggn.jjjson"); the soak never means to hold a key.
+  exec xvfb-run -a -s "-screen 0 1920x1080x24 -r" bash "$0"
 fi
 # A fresh state directory: no autosave of an earlier run offers itself.
 export XDG_STATE_HOME="$OUT/state"
