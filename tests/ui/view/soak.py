@@ -11,8 +11,8 @@ menus opened with the mouse and one of their items clicked, menu shortcuts (undo
 tools, animation, Plan), Automatic with pause / resume / stop, Save As,
 Open of a saved file, Export STL. The app reports its state through MW_GUI_TRACE.
 
-At the end: automatic mode stopped, a Save As, an Open of that file, a last Save As, Quit. Asserted: the app never died and exited 0;
-its log has no AddressSanitizer / UBSan / LeakSanitizer report; what it saved on exit
+At the end: automatic mode stopped, a Save As, an Open of that file, a last Save As, Quit.
+Asserted: the app never died and exited 0; its log has no AddressSanitizer / UBSan / LeakSanitizer report; what it saved on exit
 (--save-on-exit, the document in memory) is the design of the last save; a fresh app opening the
 last save holds that design again (saved on its exit and compared). Exit 0 when all hold, else 1.
 The same seed gives the same sequence of actions; what they hit depends on frame timing."""
@@ -177,6 +177,7 @@ def type_into_prompt(text):
         # (promptpath) already matches when the stem is in, the suffix being added.
         if wait_state(lambda t: t.get("promptname") == text or t.get("prompt") != "1", frames=len(text) + 30):
             return trace().get("promptname") == text and trace().get("promptpath") == text
+        note(f"prompt: the name reads {trace().get('promptname', '')!r}, typing it again")
     return False
 
 
