@@ -11,8 +11,8 @@ menus opened with the mouse and one of their items clicked, menu shortcuts (undo
 tools, animation, Plan), Automatic with pause / resume / stop, Save As,
 Open of a saved file, Export STL. The app reports its state through MW_GUI_TRACE.
 
-At the end: automatic mode stopped, a last Save As, Quit. Asserted: the app never died and exited 0;
-its log has no AddressSanitizer / UBSan / LeakSanitizer report; what it saved on exit
+At the end: automatic mode stopped, a Save As, an Open of that file, a last Save As, Quit.
+Asserted: the app never died and exited 0; its log has no AddressSanitizer / UBSan / LeakSanitizer report; what it saved on exit
 (--save-on-exit, the document in memory) is the design of the last save; a fresh app opening the
 last save holds that design again (saved on its exit and compared). Exit 0 when all hold, else 1.
 The same seed gives the same sequence of actions; what they hit depends on frame timing."""
@@ -161,9 +161,11 @@ def text_field_focused(t):
 
 
 def type_into_prompt(text):
-    """The open path prompt: its text replaced by `text` (checked in the trace). False when the
-    text did not arrive after three tries."""
-    # The name field takes the keyboard focus in the frame after the prompt appears.
+    """The open path prompt: its name field replaced by `text` (checked in the trace). False when
+    the text did not arrive after three tries."""
+    # The name field takes the keyboard focus (its text selected) a frame or two after the prompt
+    # appears. Ctrl+A selects it again: xdotool releases Ctrl before A, and the app's input queue
+    # keeps Ctrl down in A's frame (ui/scene/input_queue.cpp), so Select All is never lost.
     wait_state(lambda t: t.get("prompt") != "1" or text_field_focused(t), frames=10)
     for _ in range(3):
         if trace().get("prompt") != "1":
@@ -171,9 +173,11 @@ def type_into_prompt(text):
         key("ctrl+a")
         xdo("type", "--delay", 30, text)
         # The app's input queue hands ImGui a key or character a frame (so that none is lost):
-        # the text takes as many frames as it has characters.
-        if wait_state(lambda t: t.get("promptpath") == text or t.get("prompt") != "1", frames=len(text) + 30):
-            return trace().get("promptpath") == text
+        # the text takes as many frames as it has characters. Wait for the whole name: the path
+        # (promptpath) already matches when the stem is in, the suffix being added.
+        if wait_state(lambda t: t.get("promptname") == text or t.get("prompt") != "1", frames=len(text) + 30):
+            return trace().get("promptname") == text and trace().get("promptpath") == text
+        note(f"prompt: the name reads {trace().get('promptname', '')!r}, typing it again")
     return False
 
 
@@ -475,8 +479,22 @@ def main():
         wait_for("automatic mode to stop", idle, frames=120)
     wait_for("no pending check", lambda t: t.get("pending") == "0", frames=120)
     final = os.path.join(OUT, "final.design.json")
-    # Up to three tries: a try that could not type the path closes the prompt cleanly (save_as).
-    if not any(save_as(final) for _ in range(3)):
+    # Save, Open what was saved, then the last Save As: a Save As after an Open, whatever the random
+    # part did (it used to lose its typed path: Ctrl+A without Ctrl, a reopened dialog's old cursor).
+    # One try each: the path always goes in, so a failure here is a bug to look at.
+    before = os.path.join(OUT, "before-final.design.json")
+    if not save_as(before):
+        if trace().get("enclosure") != "1":
+            fail("the soak ended without an enclosure to save")
+        fail("the Save As before the last Open did not leave a clean document")
+    key("ctrl+o")
+    wait_for("the Open prompt", lambda t: t.get("prompt") == "1", frames=15)
+    answer = submit_prompt(before)
+    note(f"open {os.path.basename(before)}: {answer}")
+    if answer != "done":
+        fail(f"the last Open did not open {before}: {answer}")
+    settle()
+    if not save_as(final):
         if trace().get("enclosure") != "1":
             fail("the soak ended without an enclosure to save")
         fail("the last Save As did not leave a clean document")
