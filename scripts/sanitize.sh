@@ -47,6 +47,7 @@ if [ "$what" = tsan ] || [ "$what" = tsan-ui ] || [ "$what" = all ]; then
   # Repeated: start, pause, edit, resume, cancel, with two chain threads.
   build-tsan/tests/mw_core_tests "[job]" --order rand --rng-seed 1
   build-tsan/tests/mw_core_tests "the same seed gives the same design*"
+  build-tsan/tests/mw_core_tests "[threads]" # the chain threads' pool: polling, then sleeping
   # The UI logic's workers polled like the frame loop polls them: start / cancel / finish of
   # BackgroundTask (retired without waiting), stale results dropped, automatic mode, autosave and
   # recovery, the rattle / tool-access analysis, the insertion map, Export STL with its read-back.

@@ -59,13 +59,22 @@ inline ui::Highlight highlightOf(const ui::AppState& s, int component) {
   return ui::Highlight::None;
 }
 
+// A poll's own work on the UI thread (building the insertion map's sphere) is 5-15x slower under the
+// sanitizers, and more on a starved core; a join on a worker would still take longer than this.
+#if defined(__SANITIZE_THREAD__) || defined(__SANITIZE_ADDRESS__)
+constexpr int kPollLimitMs = 2500;
+#else
+constexpr int kPollLimitMs = 250;
+#endif
+
 // Polls like the frame loop (every poll timed) until nothing computes.
 inline void pump(ui::AppState& s, double seconds = 60.0) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   for (;;) {
     const auto t0 = std::chrono::steady_clock::now();
     ui::pollBackground(s);
-    CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(250)); // never waits on a worker
+    CHECK(std::chrono::steady_clock::now() - t0 <
+          std::chrono::milliseconds(kPollLimitMs)); // never waits on a worker
     if (!ui::backgroundBusy(s)) return;
     REQUIRE(std::chrono::steady_clock::now() < end);
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
