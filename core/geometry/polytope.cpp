@@ -138,8 +138,15 @@ Polytope Polytope::fromAabb(const Aabb& box) {
 void Polytope::cacheBoxAxes() {
   boxAxes.clear();
   satTable.clear();
+  faceEdgeMask.clear();
   boxAxesReady = false;
   if (vertices.empty() || edges.empty()) return;
+  if (edges.size() <= 64 &&
+      std::none_of(edges.begin(), edges.end(), [](const Edge& e) { return e.face0 == e.face1; })) {
+    faceEdgeMask.assign(faceNormals.size(), 0);
+    for (size_t i = 0; i < edges.size(); ++i)
+      for (int f : {edges[i].face0, edges[i].face1}) faceEdgeMask[size_t(f)] |= uint64_t(1) << i;
+  }
   // (dir, k) is kept when the arc of an edge with that direction crosses (or touches) the great
   // circle normal to e_k.
   std::vector<uint8_t> crosses(edgeDirs.size(), 0);

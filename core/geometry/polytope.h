@@ -4,6 +4,7 @@
 #include "core/base/math.h"
 #include "core/base/result.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace mw {
@@ -44,12 +45,16 @@ struct Polytope {
   // offset relative to vertices[0], o - n . vertices[0]; then for A box axes ux[A] uy[A] uz[A]
   // centre[A] halfWidth[A]. Relative, like the box axes, so that translating keeps it valid.
   std::vector<double> satTable;
+  // Face/edge adjacency: bit i of faceEdgeMask[f] is set when edges[i] joins face f (built with the
+  // tables; empty when there are more than 64 edges). Lets the kernels find the edges whose faces
+  // lie on both sides of a plane from one pass over the faces.
+  std::vector<uint64_t> faceEdgeMask;
 
   // Convex hull of the points with its features. Fails on degenerate (flat) sets.
   static Result<Polytope> fromPoints(const std::vector<Vec3>& points);
   static Polytope fromAabb(const Aabb& box);
 
-  // Rebuilds boxAxes and satTable from vertices, faceNormals, faceOffsets, edgeDirs and edges.
+  // Rebuilds boxAxes, satTable and faceEdgeMask from vertices, faceNormals, faceOffsets, edgeDirs and edges.
   void cacheBoxAxes();
 
   double volume() const;

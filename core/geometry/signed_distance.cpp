@@ -504,6 +504,40 @@ private:
     const double gg = z_.g.squaredNorm(), slack = kArcSlack * gg, parallel = kParallel2 * gg;
     const Polytope::Edge* edges = P_.edges.data();
     const size_t ne = P_.edges.size(), nf = P_.faceNormals.size();
+    const double *nx = P_.satTable.data(), *ny = nx + nf, *nz = ny + nf;
+    const Vec3* verts = P_.vertices.data();
+    auto tryEdge = [&](size_t i) {
+      const Polytope::Edge& e = edges[i];
+      const double a = std::abs(fg[e.face1]), b = std::abs(fg[e.face0]);
+      if (a * a + b * b <= parallel) return false;
+      double ux = a * nx[e.face0] + b * nx[e.face1], uy = a * ny[e.face0] + b * ny[e.face1],
+             uz = a * nz[e.face0] + b * nz[e.face1];
+      const double inv = 1.0 / std::sqrt(ux * ux + uy * uy + uz * uz);
+      ux *= inv, uy *= inv, uz *= inv;
+      // Z's minimum along u (u is normal to g) against the edge's value.
+      const Vec3& p0 = verts[e.v0];
+      const double gap = ux * (zc_.x() - p0.x()) + uy * (zc_.y() - p0.y()) + uz * (zc_.z() - p0.z()) -
+                         (std::abs(ux) * zh_.x() + std::abs(uy) * zh_.y() + std::abs(uz) * zh_.z());
+      return gap > best_ && record(gap, Vec3(ux, uy, uz), kEdgeG, int(i));
+    };
+    if (!P_.faceEdgeMask.empty()) {
+      // The crossing edges from the face/edge adjacency: an edge with exactly one face where
+      // n . g > 0 has the XOR of the faces' edge sets; one that passes the product test with both
+      // signs alike has a face with (n . g)^2 <= slack. A superset, checked exactly below, visited in
+      // edge order as in the scan.
+      const uint64_t* mask = P_.faceEdgeMask.data();
+      uint64_t odd = 0, near = 0;
+      for (size_t f = 0; f < nf; ++f) {
+        odd ^= mask[f] & (uint64_t(0) - uint64_t(fg[f] > 0));
+        near |= mask[f] & (uint64_t(0) - uint64_t(fg[f] * fg[f] <= slack));
+      }
+      for (uint64_t m = odd | near; m; m &= m - 1) {
+        const size_t i = size_t(__builtin_ctzll(m));
+        if (fg[edges[i].face0] * fg[edges[i].face1] > slack) continue;
+        if (tryEdge(i)) return true;
+      }
+      return false;
+    }
     // The crossing edges first, without a branch per edge.
     int buf[64];
     std::vector<int> heap;
@@ -514,22 +548,8 @@ private:
       cross[nc] = int(i);
       nc += fg[edges[i].face0] * fg[edges[i].face1] <= slack;
     }
-    const double *nx = P_.satTable.data(), *ny = nx + nf, *nz = ny + nf;
-    const Vec3* verts = P_.vertices.data();
-    for (size_t j = 0; j < nc; ++j) {
-      const Polytope::Edge& e = edges[cross[j]];
-      const double a = std::abs(fg[e.face1]), b = std::abs(fg[e.face0]);
-      if (a * a + b * b <= parallel) continue;
-      double ux = a * nx[e.face0] + b * nx[e.face1], uy = a * ny[e.face0] + b * ny[e.face1],
-             uz = a * nz[e.face0] + b * nz[e.face1];
-      const double inv = 1.0 / std::sqrt(ux * ux + uy * uy + uz * uz);
-      ux *= inv, uy *= inv, uz *= inv;
-      // Z's minimum along u (u is normal to g) against the edge's value.
-      const Vec3& p0 = verts[e.v0];
-      const double gap = ux * (zc_.x() - p0.x()) + uy * (zc_.y() - p0.y()) + uz * (zc_.z() - p0.z()) -
-                         (std::abs(ux) * zh_.x() + std::abs(uy) * zh_.y() + std::abs(uz) * zh_.z());
-      if (gap > best_ && record(gap, Vec3(ux, uy, uz), kEdgeG, cross[j])) return true;
-    }
+    for (size_t j = 0; j < nc; ++j)
+      if (tryEdge(size_t(cross[j]))) return true;
     return false;
   }
   // Z's own facets e_k x g (both sides: Z is centrally symmetric).
