@@ -398,9 +398,11 @@ private:
 //
 // For a pair apart, an axis often gives the distance without GJK (witness()): a face and the
 // support point beyond it, or two edges whose closest points lie inside both. The axes are tried
-// cheapest first and the test ends at the first positive gap: exact when it has such a witness,
-// else GJK starts from that axis (measured cheaper than testing the remaining axes for a better one
-// with a witness: capsule vs mount piece 270 -> 235 ns, kernel_bench, session 14).
+// cheapest first. The test ends at the first positive gap with such a witness; for a Z with a
+// segment (swept box, capsule) at the first positive gap, GJK starting from that axis when it has
+// no witness. That was measured cheaper than testing the remaining axes for a better one with a
+// witness for those (capsule vs mount piece 270 -> 235 ns, swept box 330 -> 317 ns, 100 hot pairs),
+// and dearer against a box (mount piece vs box 111 -> 131 ns: GJK against a box takes more steps).
 class PolyZonoSat {
 public:
   PolyZonoSat(const Polytope& P, const GjkCore& z, double cap)
@@ -408,7 +410,8 @@ public:
         tol_(1e-12 * (1.0 + P.bounds.size().maxCoeff() + P.bounds.hi.cwiseAbs().maxCoeff())) {}
 
   // The largest gap found (exact -depth when <= 0), a value >= cap as soon as one reaches it, or
-  // the first positive gap (a lower bound of the distance; exact() when it has a witness).
+  // the first positive gap with a witness (then exact()), or with a segment in Z the first positive
+  // gap (a lower bound of the distance; exact() when it has a witness).
   double run() {
     bboxAxes() || faces() || (z_.hasG && segmentEdges()) || (z_.hasG && z_.hasAxes && zFaces()) ||
         (z_.hasAxes && boxAxes());
@@ -422,13 +425,14 @@ public:
 private:
   enum Kind : int { kNone, kBBox, kFace, kEdgeG, kZFace, kBoxAxis };
 
-  // Ends the test when the gap reaches cap, or at a positive gap (apart: GJK or a witness decides).
+  // Ends the test when the gap reaches cap, at a positive gap with a witness, or with a segment in Z
+  // at any positive gap (GJK then gives the distance).
   bool record(double gap, const Vec3& n, Kind kind, int index) {
     if (!(gap > best_)) return false;
     best_ = gap, n_ = n, kind_ = kind, index_ = index;
     if (gap >= cap_) return true;
-    if (gap > 0) return exact_ = witness(), true;
-    return false;
+    if (gap > 0 && witness()) return exact_ = true;
+    return gap > 0 && z_.hasG; // Z with a segment: GJK from here (see the class comment)
   }
   // Two-sided: the gap of Z beyond P along u or -u.
   bool record2(double zLo, double zHi, double pLo, double pHi, const Vec3& u, Kind kind, int index) {
