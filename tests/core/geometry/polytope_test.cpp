@@ -2,6 +2,8 @@
 #include "core/geometry/shape.h"
 
 #include <catch2/catch.hpp>
+#include <cmath>
+#include <cstdint>
 
 using namespace mw;
 
@@ -208,4 +210,32 @@ TEST_CASE("polytope edges join two faces and name their direction", "[polytope]"
     CHECK(a.centre == Approx(0.5 * (mn + mx)).margin(1e-12));
     CHECK(a.halfWidth == Approx(0.5 * (mx - mn)).margin(1e-12));
   }
+}
+
+TEST_CASE("faceEdgeMask is the face/edge adjacency, and empty beyond 64 edges", "[polytope]") {
+  const Mat3 R = Eigen::AngleAxisd(0.3, Vec3(1, 2, 3).normalized()).toRotationMatrix();
+  std::vector<Vec3> cube;
+  for (const Vec3& v : boxPoints(Vec3(-1, -2, -3), Vec3(1, 2, 3))) cube.push_back(R * v);
+  std::vector<Vec3> ball; // 40 points on a sphere: 3 * 40 - 6 = 114 edges
+  for (int i = 0; i < 40; ++i) {
+    const double z = -1 + (2 * i + 1) / 40.0, r = std::sqrt(1 - z * z), a = 2.39996 * i;
+    ball.push_back(Vec3(r * std::cos(a), r * std::sin(a), z));
+  }
+  auto tet = Polytope::fromPoints({Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)});
+  auto c = Polytope::fromPoints(cube);
+  auto b = Polytope::fromPoints(ball);
+  REQUIRE(tet);
+  REQUIRE(c);
+  REQUIRE(b);
+  for (const Polytope* p : {&tet.value(), &c.value()}) {
+    REQUIRE(p->faceEdgeMask.size() == p->faceNormals.size());
+    for (size_t f = 0; f < p->faceNormals.size(); ++f)
+      for (size_t i = 0; i < p->edges.size(); ++i) {
+        const bool joins = p->edges[i].face0 == int(f) || p->edges[i].face1 == int(f);
+        CHECK(((p->faceEdgeMask[f] >> i) & 1) == uint64_t(joins));
+      }
+  }
+  CHECK(b->edges.size() > 64);
+  CHECK(b->faceEdgeMask.empty());
+  CHECK(b->boxAxesReady); // the kernels still have their tables; they scan the edges instead
 }
