@@ -5,8 +5,9 @@
 //
 //   kernel_bench [pairs-per-type=4000] [repeats=7] [pair-type-substring]
 //
-// Timing runs over the first 1000 pairs of each type, a working set that stays in L2 as a design's
-// shapes do while the optimizer or checker queries them over and over; accuracy over all of them.
+// Timing runs over the first 1000 pairs of each type, accuracy over all of them. A design's shapes
+// stay in L2 while the optimizer or checker queries them over and over; 1000 mount pieces (~4 KB of
+// tables each) do not, so the polytope rows include L3 traffic (docs/benchmarks.md, session 14).
 #include "core/base/rng.h"
 #include "core/geometry/ccd_reference.h"
 #include "core/geometry/signed_distance.h"
