@@ -398,8 +398,11 @@ private:
 //
 // For a pair apart, an axis often gives the distance without GJK (witness()): a face and the
 // support point beyond it, or two edges whose closest points lie inside both. The axes are tried
-// cheapest first and the test ends at the first positive gap with such a witness (measured
-// slightly cheaper than finding the best axis first).
+// cheapest first. The test ends at the first positive gap with such a witness; for a Z with a
+// segment (swept box, capsule) at the first positive gap, GJK starting from that axis when it has
+// no witness. That was measured cheaper than testing the remaining axes for a better one with a
+// witness for those (capsule vs mount piece 270 -> 235 ns, swept box 330 -> 317 ns, 100 hot pairs),
+// and dearer against a box (mount piece vs box 111 -> 131 ns: GJK against a box takes more steps).
 class PolyZonoSat {
 public:
   PolyZonoSat(const Polytope& P, const GjkCore& z, double cap)
@@ -407,7 +410,8 @@ public:
         tol_(1e-12 * (1.0 + P.bounds.size().maxCoeff() + P.bounds.hi.cwiseAbs().maxCoeff())) {}
 
   // The largest gap found (exact -depth when <= 0), a value >= cap as soon as one reaches it, or
-  // the first positive gap with a witness (then exact()).
+  // the first positive gap with a witness (then exact()), or with a segment in Z the first positive
+  // gap (a lower bound of the distance; exact() when it has a witness).
   double run() {
     bboxAxes() || faces() || (z_.hasG && segmentEdges()) || (z_.hasG && z_.hasAxes && zFaces()) ||
         (z_.hasAxes && boxAxes());
@@ -421,13 +425,14 @@ public:
 private:
   enum Kind : int { kNone, kBBox, kFace, kEdgeG, kZFace, kBoxAxis };
 
-  // Ends the test when the gap reaches cap, or at a positive gap with a witness.
+  // Ends the test when the gap reaches cap, at a positive gap with a witness, or with a segment in Z
+  // at any positive gap (GJK then gives the distance).
   bool record(double gap, const Vec3& n, Kind kind, int index) {
     if (!(gap > best_)) return false;
     best_ = gap, n_ = n, kind_ = kind, index_ = index;
     if (gap >= cap_) return true;
     if (gap > 0 && witness()) return exact_ = true;
-    return false;
+    return gap > 0 && z_.hasG; // Z with a segment: GJK from here (see the class comment)
   }
   // Two-sided: the gap of Z beyond P along u or -u.
   bool record2(double zLo, double zHi, double pLo, double pHi, const Vec3& u, Kind kind, int index) {
@@ -504,6 +509,40 @@ private:
     const double gg = z_.g.squaredNorm(), slack = kArcSlack * gg, parallel = kParallel2 * gg;
     const Polytope::Edge* edges = P_.edges.data();
     const size_t ne = P_.edges.size(), nf = P_.faceNormals.size();
+    const double *nx = P_.satTable.data(), *ny = nx + nf, *nz = ny + nf;
+    const Vec3* verts = P_.vertices.data();
+    auto tryEdge = [&](size_t i) {
+      const Polytope::Edge& e = edges[i];
+      const double a = std::abs(fg[e.face1]), b = std::abs(fg[e.face0]);
+      if (a * a + b * b <= parallel) return false;
+      double ux = a * nx[e.face0] + b * nx[e.face1], uy = a * ny[e.face0] + b * ny[e.face1],
+             uz = a * nz[e.face0] + b * nz[e.face1];
+      const double inv = 1.0 / std::sqrt(ux * ux + uy * uy + uz * uz);
+      ux *= inv, uy *= inv, uz *= inv;
+      // Z's minimum along u (u is normal to g) against the edge's value.
+      const Vec3& p0 = verts[e.v0];
+      const double gap = ux * (zc_.x() - p0.x()) + uy * (zc_.y() - p0.y()) + uz * (zc_.z() - p0.z()) -
+                         (std::abs(ux) * zh_.x() + std::abs(uy) * zh_.y() + std::abs(uz) * zh_.z());
+      return gap > best_ && record(gap, Vec3(ux, uy, uz), kEdgeG, int(i));
+    };
+    if (!P_.faceEdgeMask.empty()) {
+      // The crossing edges from the face/edge adjacency: an edge with exactly one face where
+      // n . g > 0 has the XOR of the faces' edge sets; one that passes the product test with both
+      // signs alike has a face with (n . g)^2 <= slack. A superset, checked exactly below, visited in
+      // edge order as in the scan.
+      const uint64_t* mask = P_.faceEdgeMask.data();
+      uint64_t odd = 0, near = 0;
+      for (size_t f = 0; f < nf; ++f) {
+        odd ^= mask[f] & (uint64_t(0) - uint64_t(fg[f] > 0));
+        near |= mask[f] & (uint64_t(0) - uint64_t(fg[f] * fg[f] <= slack));
+      }
+      for (uint64_t m = odd | near; m; m &= m - 1) {
+        const size_t i = size_t(__builtin_ctzll(m));
+        if (fg[edges[i].face0] * fg[edges[i].face1] > slack) continue;
+        if (tryEdge(i)) return true;
+      }
+      return false;
+    }
     // The crossing edges first, without a branch per edge.
     int buf[64];
     std::vector<int> heap;
@@ -514,22 +553,8 @@ private:
       cross[nc] = int(i);
       nc += fg[edges[i].face0] * fg[edges[i].face1] <= slack;
     }
-    const double *nx = P_.satTable.data(), *ny = nx + nf, *nz = ny + nf;
-    const Vec3* verts = P_.vertices.data();
-    for (size_t j = 0; j < nc; ++j) {
-      const Polytope::Edge& e = edges[cross[j]];
-      const double a = std::abs(fg[e.face1]), b = std::abs(fg[e.face0]);
-      if (a * a + b * b <= parallel) continue;
-      double ux = a * nx[e.face0] + b * nx[e.face1], uy = a * ny[e.face0] + b * ny[e.face1],
-             uz = a * nz[e.face0] + b * nz[e.face1];
-      const double inv = 1.0 / std::sqrt(ux * ux + uy * uy + uz * uz);
-      ux *= inv, uy *= inv, uz *= inv;
-      // Z's minimum along u (u is normal to g) against the edge's value.
-      const Vec3& p0 = verts[e.v0];
-      const double gap = ux * (zc_.x() - p0.x()) + uy * (zc_.y() - p0.y()) + uz * (zc_.z() - p0.z()) -
-                         (std::abs(ux) * zh_.x() + std::abs(uy) * zh_.y() + std::abs(uz) * zh_.z());
-      if (gap > best_ && record(gap, Vec3(ux, uy, uz), kEdgeG, cross[j])) return true;
-    }
+    for (size_t j = 0; j < nc; ++j)
+      if (tryEdge(size_t(cross[j]))) return true;
     return false;
   }
   // Z's own facets e_k x g (both sides: Z is centrally symmetric).
