@@ -122,6 +122,7 @@ void Polytope::assignAabb(const Aabb& box) {
   p.edges.clear();
   p.boxAxes.clear();
   p.satTable.clear();
+  p.faceEdgeMask.clear();
   p.boxAxesReady = false;
   p.vertices.reserve(8);
   p.faceNormals.reserve(6);
