@@ -16,6 +16,7 @@ Tune on scene seeds 1-3 and report 4-6 as held-out scenes (docs/benchmarks.md, "
 Writes <out>/frontier_<label>.csv.
 """
 import argparse
+import concurrent.futures
 import csv
 import os
 import re
@@ -78,6 +79,8 @@ def main():
     ap.add_argument("--time-limit", type=float, default=60, help="CPU seconds (design --cpu-clock)")
     ap.add_argument("--extra", default="", help="extra design arguments")
     ap.add_argument("--label", default="run")
+    ap.add_argument("--jobs", type=int, default=1,
+                    help="runs at once (each is limited in its own CPU seconds, so the figures hold)")
     ap.add_argument("--keep", help="directory to keep each scene, design and progress log in")
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "bench"))
     args = ap.parse_args()
@@ -93,18 +96,27 @@ def main():
         if args.keep:
             os.makedirs(args.keep, exist_ok=True)
             tmp = args.keep
+        jobs = []
         for n, fill in cells:
             for s in seeds:
                 dev = os.path.join(tmp, f"random-n{n}-f{int(round(fill * 100))}-s{s}.json")
                 with open(dev, "w") as f:
                     subprocess.run([sys.executable, args.gen, "random", "--n", str(n), "--fill", str(fill),
                                     "--seed", str(s)], stdout=f, check=True)
-                r = {"label": args.label, "n": n, "fill": fill, "scene_seed": s, "seed": args.seed,
-                     **run(args, dev, os.path.join(tmp, f"design-{args.label}-{n}-{int(round(fill * 100))}-{s}.json"))}
-                rows.append(r)
-                print(f"  n {n} fill {fill:.2f} scene {s}: {'VALID' if r['verified'] else 'no design'}"
-                      f" (exit {r['exit']})  {r['cpu_s']:.1f} CPU s  stage {r['stage']}/{r['stages']}"
-                      f"  J {r['best_J']:.3g}  restarts {r['restarts']}  backtracks {r['backtracks']}  RSS {r['rss_mb']} MB", flush=True)
+                jobs.append((n, fill, s, dev))
+
+        def one(job):
+            n, fill, s, dev = job
+            r = {"label": args.label, "n": n, "fill": fill, "scene_seed": s, "seed": args.seed,
+                 **run(args, dev, os.path.join(tmp, f"design-{args.label}-{n}-{int(round(fill * 100))}-{s}.json"))}
+            print(f"  n {n} fill {fill:.2f} scene {s}: {'VALID' if r['verified'] else 'no design'}"
+                  f" (exit {r['exit']})  {r['cpu_s']:.1f} CPU s  stage {r['stage']}/{r['stages']}"
+                  f"  J {r['best_J']:.3g}  restarts {r['restarts']}  backtracks {r['backtracks']}"
+                  f"  RSS {r['rss_mb']} MB", flush=True)
+            return r
+
+        with concurrent.futures.ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
+            rows = list(pool.map(one, jobs))
     print(f"\n{'cell':>12}  valid  scenes")
     for n, fill in cells:
         rs = [r for r in rows if r["n"] == n and r["fill"] == fill]

@@ -3,7 +3,10 @@
 // that bench/gradient_methods.py can run on a tree where only mw_core is built:
 //
 //   method_bench design DEVICE -o DESIGN --seed N --time-limit S --threads K --method M
-//                [--quiet] [--cpu-clock] [--numeric-gradient]
+//                [--quiet] [--cpu-clock] [--numeric-gradient] [--restart-iterations N] [--chains N]
+//                [--relocate-probability P] [--relocate-samples K] [--backtrack-stages B]
+//
+// It ends with one line on stderr: the stage reached, the best J, iterations and restarts.
 //
 // Exit 0 when the design is valid by our checker, 3 otherwise, 2 on bad input. No balance
 // refiner, no maker-ready stage: the plain search of `mountwise design --no-balance`.
@@ -53,6 +56,18 @@ int main(int argc, char** argv) {
       }
     } else if (a == "--cpu-clock")
       job.cpuClock = true;
+    else if (a == "--restart-iterations")
+      job.optimizer.restartIterations = std::strtoull(next().c_str(), nullptr, 10);
+    else if (a == "--relocate-probability")
+      job.optimizer.relocateProbability = std::atof(next().c_str());
+    else if (a == "--relocate-samples")
+      job.optimizer.relocateSamples = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--backtrack-stages")
+      job.optimizer.backtrackStages = std::max(0, std::atoi(next().c_str()));
+    else if (a == "--chains")
+      job.optimizer.chains = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--reproducible" || a == "--no-balance")
+      continue;
     else if (a == "--numeric-gradient")
       job.optimizer.analyticGradient = false;
     else if (a == "--quiet")
@@ -94,5 +109,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", w.message().c_str());
     return 2;
   }
+  // The line bench/frontier_bench.py reads (the format of `mountwise design`'s progress lines).
+  const OptimizerProgress& p = snap->progress;
+  std::fprintf(stderr, "stage %d/%d  best J %.4g  iterations %llu  restarts %d  backtracks %d  %.1f s\n",
+               p.stage, p.stages, p.bestCost, (unsigned long long)p.iterations, p.restarts, p.backtracks,
+               snap->elapsed);
   return report.valid() ? 0 : 3;
 }

@@ -100,8 +100,31 @@ std::vector<double> Optimizer::swapRates() const {
 void Optimizer::begin(const DesignState& start, TaskRunner* runner) {
   start_ = start;
   restartBudget_ = opt_.restartIterations;
+  backtrack_ = size_t(std::max(0, opt_.backtrackStages));
   evaluationsBefore_ = 0;
   startSearch(start, runner, 0);
+}
+
+// A stalled stage: back `backtrack_` stages (to the valid design found there) with fresh random
+// streams, the back-off doubling at each stall; once it would reach the first stage, a full restart.
+void Optimizer::stalled(TaskRunner& runner) {
+  if (backtrack_ == 0 || backtrack_ >= history_.size()) {
+    backtrack_ = size_t(std::max(0, opt_.backtrackStages));
+    restartSearch(runner);
+    return;
+  }
+  history_.resize(history_.size() - backtrack_);
+  backtrack_ *= 2;
+  const StageRecord& h = history_.back();
+  stageIndex_ = h.index;
+  progress_.stage = h.stage;
+  stageBase_ = h.base;
+  active_ = h.active;
+  ++progress_.backtracks;
+  const uint64_t stream = uint64_t(progress_.restarts + progress_.backtracks);
+  for (size_t k = 0; k < chains_.size(); ++k)
+    chains_[k]->rng.reseed(opt_.seed, (stream << 32) | uint64_t(k + 1));
+  startStage(stageBase_, runner);
 }
 
 // Back to the first stage with fresh random streams; the counts in progress_ go on.
@@ -109,12 +132,13 @@ void Optimizer::restartSearch(TaskRunner& runner) {
   const OptimizerProgress before = progress_;
   evaluationsBefore_ = before.evaluations;
   restartBudget_ *= 2;
-  startSearch(start_, &runner, uint64_t(before.restarts + 1));
+  startSearch(start_, &runner, uint64_t(before.restarts + before.backtracks + 1));
   progress_.iterations = before.iterations;
   progress_.evaluations = before.evaluations;
   progress_.planMoves = before.planMoves;
   progress_.planMovesFound = before.planMovesFound;
   progress_.restarts = before.restarts + 1;
+  progress_.backtracks = before.backtracks;
 }
 
 void Optimizer::startSearch(const DesignState& start, TaskRunner* runner, uint64_t stream) {
@@ -164,6 +188,7 @@ void Optimizer::startSearch(const DesignState& start, TaskRunner* runner, uint64
     progress_.stage = 1;
   }
   stageBase_ = base;
+  history_.assign(1, StageRecord{stageIndex_, progress_.stage, base, active_});
   schedule_.resize(size_t(N));
   std::iota(schedule_.begin(), schedule_.end(), 0);
   InlineRunner inl;
@@ -180,6 +205,8 @@ void Optimizer::startStage(const DesignState& base, TaskRunner& runner) {
   if (incremental && stageIndex_ >= 1 && stageIndex_ <= stageOrder_.size())
     added = stageOrder_[stageIndex_ - 1];
   stageIterations_ = 0;
+  stageImproved_ = 0;
+  stageBest_ = kInf;
   runner.parallelFor(N, [&](int k) { setUpChain(k, base, added); });
 }
 
@@ -364,6 +391,33 @@ void Optimizer::gradientStep(Chain& ch) {
   }
 }
 
+// Moves component c (in conflict) to the cheapest of opt_.relocateSamples random poses, as
+// placeNewComponent places a new part; the caller accepts or rejects it like any proposal.
+void Optimizer::relocate(Chain& ch, int c, std::vector<std::pair<int, ComponentState>>& old,
+                         std::vector<int>& changed) {
+  const Component& comp = device_.components[size_t(c)];
+  ComponentState best = ch.state.components[size_t(c)];
+  double bestCost = kInf;
+  for (int k = 0; k < std::max(1, opt_.relocateSamples); ++k) {
+    ComponentState cs = ch.state.components[size_t(c)];
+    const auto& rots = comp.rotationChoices();
+    cs.rotation = rots[size_t(ch.rng.below(int(rots.size())))];
+    cs.mountChoice.clear();
+    approachAngles(sampleApproach(ch.rng), cs.alpha, cs.beta);
+    samplePosition(cs, c, ch.rng, cs.position);
+    if (comp.hasAccess() && ch.rng.chance(0.5)) proposeAccessPose(device_, c, cs, ch.rng, innerBox_);
+    applyLocks(device_, c, cs);
+    const double cost = ch.cache.trialComponentCost(c, cs, ch.scratch);
+    if (cost < bestCost) {
+      bestCost = cost;
+      best = cs;
+    }
+  }
+  old.emplace_back(c, ch.state.components[size_t(c)]);
+  ch.state.components[size_t(c)] = best;
+  changed.push_back(c);
+}
+
 // One Metropolis-Hastings update with one of the proposals of Appendix C.
 bool Optimizer::proposeAndAccept(Chain& ch, double beta) {
   const int n = int(device_.components.size());
@@ -391,6 +445,16 @@ bool Optimizer::proposeAndAccept(Chain& ch, double beta) {
     for (int c : free)
       if (device_.components[size_t(c)].hasAccess()) withAccess.push_back(c);
   double r = withAccess.empty() || !rng.chance(opt_.accessMoveProbability) ? rng.uniform() : -1.0;
+  // A position move picks its part first. One in conflict jumps, now and then, to the best of a few
+  // sampled poses: at high fill the free room is often far away, beyond what Gaussian steps of a
+  // tuned sigma reach through the overlaps.
+  int c0 = -1;
+  bool relocateMove = false;
+  if (r >= 0 && r < 0.40 && !free.empty()) {
+    c0 = free[size_t(rng.below(int(free.size())))];
+    relocateMove = opt_.relocateProbability > 0 && ch.cache.componentPenetration(c0) > opt_.validTolerance &&
+                   rng.chance(opt_.relocateProbability);
+  }
   if (r < 0) { // the targeted turn
     int c = withAccess[size_t(rng.below(int(withAccess.size())))];
     ComponentState cs = s.components[size_t(c)];
@@ -399,8 +463,10 @@ bool Optimizer::proposeAndAccept(Chain& ch, double beta) {
     save(c);
     s.components[size_t(c)] = cs;
     changed.push_back(c);
+  } else if (relocateMove) {
+    relocate(ch, c0, old, changed);
   } else if (r < 0.40 && !free.empty()) { // Gaussian position step, rejection-sampled inside
-    int c = free[size_t(rng.below(int(free.size())))];
+    int c = c0;
     const Component& comp = device_.components[size_t(c)];
     Aabb b = axisRotation(s.components[size_t(c)].rotation).apply(comp.insideBounds());
     Vec3 p;
@@ -725,6 +791,10 @@ bool Optimizer::iterate(TaskRunner& runner) {
   }
   progress_.evaluations = evaluationsBefore_ + evals;
   progress_.bestCost = best;
+  if (best < stageBest_ * (1 - 0.01) - 1e-9) {
+    stageBest_ = best;
+    stageImproved_ = stageIterations_;
+  }
 
   int v = -1;
   for (size_t k = 0; k < chains_.size(); ++k) {
@@ -744,13 +814,17 @@ bool Optimizer::iterate(TaskRunner& runner) {
     chains_[k]->valid = false;
   }
   if (v < 0) {
-    if (restartBudget_ > 0 && stageIterations_ >= restartBudget_) restartSearch(runner);
+    // With back-offs a stage stalls when its best J has not improved by 1% for the budget's
+    // iterations (a stage that is still making way goes on); full restarts alone count from its start.
+    const uint64_t since = opt_.backtrackStages > 0 ? stageIterations_ - stageImproved_ : stageIterations_;
+    if (restartBudget_ > 0 && since >= restartBudget_) stalled(runner);
     return false;
   }
   stageBase_ = chains_[size_t(v)]->state;
   ++stageIndex_;
   active_[size_t(stageOrder_[stageIndex_ - 1])] = 1;
   ++progress_.stage;
+  history_.push_back(StageRecord{stageIndex_, progress_.stage, stageBase_, active_});
   startStage(stageBase_, runner);
   return false;
 }
@@ -821,6 +895,7 @@ void Optimizer::restartFrom(const DesignState& edited, bool keepRestarts) {
   converged_ = false;
   progress_.converged = false;
   stageIterations_ = 0; // short blocks again: the edited state may be valid already
+  stageImproved_ = 0;
 }
 
 } // namespace mw

@@ -44,7 +44,12 @@ struct OptimizerOptions {
   double pathConeDegrees = 20;        // approach directions are drawn within this cone around a lid normal
   double accessMoveProbability = 0.1; // on devices with access ports: share of proposals that turn a
                                       // part so that a port faces a wall or a lid (access_moves.h)
-  double ptShare = 0.8;               // PtThenBfgs: share of the time spent in PT
+  // A position move on a part in conflict (penetrating) is, with this probability, a jump to the
+  // cheapest of relocateSamples random poses instead of a Gaussian step (the frontier scenes of
+  // issue 13: at high fill the free room is rarely within a step). 0 turns it off.
+  double relocateProbability = 0.1;
+  int relocateSamples = 16;
+  double ptShare = 0.8; // PtThenBfgs: share of the time spent in PT
   // Interleaved and BFGS steps: the analytic gradient of J (cost_gradient.h); false gives the
   // central differences it replaced (2 evaluations of a component's terms per variable), kept as
   // the baseline of docs/benchmarks.md (`design --numeric-gradient`).
@@ -71,6 +76,12 @@ struct OptimizerOptions {
   // so the design depends on neither the machine nor the thread count. An edit made while paused
   // (restartFrom) turns them off: the user's layout is kept. 0: never restart.
   uint64_t restartIterations = 40000;
+  // A stalled stage (its best J not 1% lower for restartIterations iterations) first backs off this
+  // many stages (to the valid partial design found there) with fresh streams, twice as many at each
+  // further stall, and restarts fully (budget doubled) once that would reach the first stage: late
+  // stages of large scenes are not redone from scratch. 0: every stall is a full restart, counted
+  // from the stage's start.
+  int backtrackStages = 2;
   uint64_t seed = 1;
   CostOptions cost;
 };
@@ -84,7 +95,8 @@ struct OptimizerProgress {
   bool converged = false;   // the final stage reached a valid design
   int planMoves = 0;        // planner moves tried, and those that found a plan
   int planMovesFound = 0;
-  int restarts = 0; // full restarts (OptimizerOptions::restartIterations)
+  int restarts = 0;   // full restarts (OptimizerOptions::restartIterations)
+  int backtracks = 0; // stalls that backed off a few stages (OptimizerOptions::backtrackStages)
 };
 
 class Optimizer {
@@ -139,6 +151,8 @@ private:
   void chainStep(int k);
   void gradientStep(Chain& ch);
   bool proposeAndAccept(Chain& ch, double beta);
+  void relocate(Chain& ch, int c, std::vector<std::pair<int, ComponentState>>& old,
+                std::vector<int>& changed);
   void swapChains();
   void adaptTemperatures();
   void randomizeActive(Chain& ch);
@@ -151,6 +165,7 @@ private:
   // begin()'s work; `stream` separates the random streams of each restart.
   void startSearch(const DesignState& start, TaskRunner* runner, uint64_t stream);
   void restartSearch(TaskRunner& runner);
+  void stalled(TaskRunner& runner);
   bool usesTempering() const;
 
   const Device& device_;
@@ -169,6 +184,17 @@ private:
   uint64_t evaluationsBefore_ = 0; // cost evaluations of the chains replaced by restarts
   std::vector<int> schedule_;      // chains in the order threads pick them up: longest block first
   std::vector<uint8_t> active_;
+  // The start of every stage reached since the last full restart (where a stall backs off to).
+  struct StageRecord {
+    size_t index;
+    int stage;
+    DesignState base;
+    std::vector<uint8_t> active;
+  };
+  std::vector<StageRecord> history_;
+  size_t backtrack_ = 0;
+  uint64_t stageImproved_ = 0; // stageIterations_ when the stage's best J last fell by 1%
+  double stageBest_ = 0.0;
   DesignState stageBase_; // the valid design of the previous stage
   OptimizerProgress progress_;
   bool converged_ = false;

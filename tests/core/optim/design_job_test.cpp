@@ -17,15 +17,16 @@ std::shared_ptr<const Device> smallDevice() {
   return std::make_shared<const Device>(deviceFromJson(kSmallBox));
 }
 
-// Runs to convergence from the initial layout; `restarts` (if given) gets the restart count.
+// Runs to convergence from the initial layout; `progress` (if given) gets the final progress
+// (restart and back-off counts).
 DesignState runOptimizer(const Device& d, const OptimizerOptions& o, TaskRunner& runner,
-                         int maxIterations = 20000, int* restarts = nullptr) {
+                         int maxIterations = 20000, OptimizerProgress* progress = nullptr) {
   Optimizer opt(d, o);
   opt.begin(initialState(d));
   for (int i = 0; i < maxIterations && !opt.iterate(runner); ++i) {
   }
   REQUIRE(opt.converged());
-  if (restarts) *restarts = opt.restarts();
+  if (progress) *progress = opt.progress();
   return opt.bestState();
 }
 
@@ -71,25 +72,32 @@ TEST_CASE("the same seed gives the same design, whatever the thread count", "[op
 }
 
 TEST_CASE("a stuck stage restarts the search; the design stays deterministic and valid", "[optim]") {
-  // A budget of 16 iterations (one block) forces restarts on crusher's later stages.
+  // A budget of 16 iterations (one block) forces stalls on crusher's later stages: full restarts
+  // only (backtrackStages 0), or back-offs of a few stages first (the default).
   Device d = assetDevice("crusher.json");
-  auto run = [&](TaskRunner& runner, uint64_t budget, int& restarts) {
-    OptimizerOptions o;
-    o.seed = 5;
-    o.restartIterations = budget;
-    return runOptimizer(d, o, runner, 20000, &restarts);
-  };
-  InlineRunner inl;
-  ThreadPool pool(2);
-  int r1 = 0, r2 = 0, r0 = 0;
-  DesignState a = run(inl, 16, r1), b = run(pool, 16, r2), plain = run(inl, 0, r0);
-  CHECK(r1 > 0);
-  CHECK(r1 == r2);
-  CHECK(r0 == 0);
-  CHECK(sameState(a, b));
-  CheckReport r = checkDesign(d, realizeDesign(d, a));
-  for (const auto& i : r.issues) INFO(i.message);
-  CHECK(r.valid());
+  for (int backtrack : {0, 2}) {
+    INFO("backtrackStages " << backtrack);
+    auto run = [&](TaskRunner& runner, uint64_t budget, OptimizerProgress& p) {
+      OptimizerOptions o;
+      o.seed = 5;
+      o.restartIterations = budget;
+      o.backtrackStages = backtrack;
+      return runOptimizer(d, o, runner, 20000, &p);
+    };
+    InlineRunner inl;
+    ThreadPool pool(2);
+    OptimizerProgress p1, p2, p0;
+    DesignState a = run(inl, 16, p1), b = run(pool, 16, p2), plain = run(inl, 0, p0);
+    CHECK(p1.restarts + p1.backtracks > 0);
+    CHECK((backtrack == 0 ? p1.backtracks == 0 : p1.backtracks > 0));
+    CHECK(p1.restarts == p2.restarts);
+    CHECK(p1.backtracks == p2.backtracks);
+    CHECK(p0.restarts + p0.backtracks == 0);
+    CHECK(sameState(a, b));
+    CheckReport r = checkDesign(d, realizeDesign(d, a));
+    for (const auto& i : r.issues) INFO(i.message);
+    CHECK(r.valid());
+  }
 }
 
 TEST_CASE("an edit while paused turns restarts off: the user's layout is kept", "[optim]") {
