@@ -456,6 +456,12 @@ TEST_CASE(
     Device d = assetDevice(name);
     OptimizerOptions o;
     o.seed = 3;
+    // The search of session 13 (no relocation move, full restarts only): the 12 perturbations per
+    // device below reach access and keep-out issues from its designs. This case tests the two
+    // checkers' agreement, not the search; with today's defaults ushape-n8's design draws no
+    // keep-out issue from these 12 (docs/benchmarks.md, "Frontier (issue 13), session 14").
+    o.relocateProbability = 0;
+    o.backtrackStages = 0;
     Optimizer opt(d, o);
     opt.begin(initialState(d));
     InlineRunner inl;
