@@ -120,6 +120,7 @@ void Optimizer::stalled(TaskRunner& runner) {
   progress_.stage = h.stage;
   stageBase_ = h.base;
   active_ = h.active;
+  planChain_ = -1; // a plan move is for the final stage's layout
   ++progress_.backtracks;
   const uint64_t stream = uint64_t(progress_.restarts + progress_.backtracks);
   for (size_t k = 0; k < chains_.size(); ++k)
