@@ -296,7 +296,6 @@ void Optimizer::randomizeActive(Chain& ch) {
 
 // Best of opt_.initSamples placements of c into the chain's (valid) partial design, inserted last.
 void Optimizer::placeNewComponent(Chain& ch, int c) {
-  const Component& comp = device_.components[size_t(c)];
   auto& order = ch.state.order;
   order.erase(std::remove(order.begin(), order.end(), c), order.end());
   order.push_back(c);
@@ -304,9 +303,16 @@ void Optimizer::placeNewComponent(Chain& ch, int c) {
   others[size_t(c)] = 0;
   CostCache cache;
   cache.reset(model_, ch.state, others);
+  ch.state.components[size_t(c)] = bestSampledPose(ch, c, cache, opt_.initSamples);
+}
+
+// The cheapest under `cache` of `samples` random poses of c (rotation, approach, position, an
+// access pose half the time), each drawn from the chain's stream.
+ComponentState Optimizer::bestSampledPose(Chain& ch, int c, const CostCache& cache, int samples) {
+  const Component& comp = device_.components[size_t(c)];
   ComponentState best = ch.state.components[size_t(c)];
   double bestCost = kInf;
-  for (int s = 0; s < std::max(1, opt_.initSamples); ++s) {
+  for (int s = 0; s < std::max(1, samples); ++s) {
     ComponentState cs = ch.state.components[size_t(c)];
     const auto& rots = comp.rotationChoices();
     cs.rotation = rots[size_t(ch.rng.below(int(rots.size())))];
@@ -315,13 +321,13 @@ void Optimizer::placeNewComponent(Chain& ch, int c) {
     samplePosition(cs, c, ch.rng, cs.position);
     if (comp.hasAccess() && ch.rng.chance(0.5)) proposeAccessPose(device_, c, cs, ch.rng, innerBox_);
     applyLocks(device_, c, cs);
-    double cost = cache.trialComponentCost(c, cs, ch.scratch);
+    const double cost = cache.trialComponentCost(c, cs, ch.scratch);
     if (cost < bestCost) {
       bestCost = cost;
       best = cs;
     }
   }
-  ch.state.components[size_t(c)] = best;
+  return best;
 }
 
 namespace {
@@ -397,24 +403,7 @@ void Optimizer::gradientStep(Chain& ch) {
 // placeNewComponent places a new part; the caller accepts or rejects it like any proposal.
 void Optimizer::relocate(Chain& ch, int c, std::vector<std::pair<int, ComponentState>>& old,
                          std::vector<int>& changed) {
-  const Component& comp = device_.components[size_t(c)];
-  ComponentState best = ch.state.components[size_t(c)];
-  double bestCost = kInf;
-  for (int k = 0; k < std::max(1, opt_.relocateSamples); ++k) {
-    ComponentState cs = ch.state.components[size_t(c)];
-    const auto& rots = comp.rotationChoices();
-    cs.rotation = rots[size_t(ch.rng.below(int(rots.size())))];
-    cs.mountChoice.clear();
-    approachAngles(sampleApproach(ch.rng), cs.alpha, cs.beta);
-    samplePosition(cs, c, ch.rng, cs.position);
-    if (comp.hasAccess() && ch.rng.chance(0.5)) proposeAccessPose(device_, c, cs, ch.rng, innerBox_);
-    applyLocks(device_, c, cs);
-    const double cost = ch.cache.trialComponentCost(c, cs, ch.scratch);
-    if (cost < bestCost) {
-      bestCost = cost;
-      best = cs;
-    }
-  }
+  ComponentState best = bestSampledPose(ch, c, ch.cache, opt_.relocateSamples);
   old.emplace_back(c, ch.state.components[size_t(c)]);
   ch.state.components[size_t(c)] = best;
   changed.push_back(c);

@@ -157,6 +157,7 @@ private:
   void adaptTemperatures();
   void randomizeActive(Chain& ch);
   void placeNewComponent(Chain& ch, int c);
+  ComponentState bestSampledPose(Chain& ch, int c, const CostCache& cache, int samples);
   void bfgsStep(Chain& ch);
   bool samplePosition(const ComponentState& cs, int c, Rng& rng, Vec3& out) const;
   Vec3 sampleApproach(Rng& rng) const;
