@@ -151,7 +151,7 @@ bool blocksOwnCorridor(const Aabb& pieceBounds, const std::vector<Aabb>& corrido
 }
 
 // Most candidates lose to a shorter one: an axis-aligned piece stays a world box (no polytope, no
-// allocation) until take() hands out the winner; the optimizer builds mounts at every move.
+// allocation) until takeInto() hands out the winner; the optimizer builds mounts at every move.
 struct Candidate {
   bool valid = false;
   double length = kInf;
@@ -160,11 +160,6 @@ struct Candidate {
   bool lazyBox = false;
   const char* problem = "";
   const Aabb& bounds() const { return lazyBox ? box : piece.solid.bounds; }
-  MountPiece take() {
-    if (lazyBox) piece.solid = Polytope::fromAabb(box);
-    lazyBox = false;
-    return std::move(piece);
-  }
   void takeInto(MountPiece& out) {
     if (lazyBox)
       out.solid.assignAabb(box);
@@ -421,7 +416,7 @@ std::vector<MountPiece> clipCheeks(const Enclosure& enc, const std::vector<Aabb>
       // Like every piece: out of its own part and of its own access corridors.
       if (!c.valid || hitsOwnBoxes(c.bounds(), own) || blocksOwnCorridor(c.bounds(), corridors)) break;
       c.piece.direction = direction;
-      out.push_back(c.take());
+      c.takeInto(out.emplace_back());
     }
     if (out.size() == 2) return out;
   }
