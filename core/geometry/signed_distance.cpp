@@ -666,6 +666,10 @@ private:
   }
   // A bounding-box axis: Z's face normal to e_k against P's extreme vertices.
   bool bboxWitness() const {
+    // A capsule's core has no box: its end is a point, which lands within tol of one of P's
+    // vertices only in degenerate cases (GJK then gives the same distance). Skipping the vertex scan
+    // here saves a loop with data-dependent exits on most separated capsule pairs.
+    if (!z_.hasAxes) return false;
     const int k = index_;
     const bool above = n_[k] > 0; // Z beyond P along +e_k
     Vec3 lo = z_.lo, hi = z_.hi;
