@@ -186,8 +186,10 @@ double gjkRun(const GjkCore& a, const GjkCore& b, double cap, const Vec3* toward
     const Vec3 w = pa - pb;
     wMax = std::max(wMax, w.squaredNorm());
     const double vw = v.dot(w);
-    // v.w / |v| is a lower bound of the distance: enough to prove it is >= cap.
-    if (vw > 0 && (cap <= 0 || vw * vw >= cap * cap * vv)) return finish(vw / std::sqrt(vv), false);
+    // v.w / |v| is a lower bound of the distance: enough to prove it is >= cap. The cap tests come
+    // first: for a given query they go the same way every iteration (for cap = kInf both are false),
+    // so they predict well, while vw > 0 changes from one iteration to the next.
+    if ((cap <= 0 || vw * vw >= cap * cap * vv) && vw > 0) return finish(vw / std::sqrt(vv), false);
     if (vv - vw <= 1e-14 * vv) break;
     bool repeated = false;
     for (int i = 0; i < s.n; ++i) repeated = repeated || s.w[i] == w;
