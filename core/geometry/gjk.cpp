@@ -149,11 +149,23 @@ bool s3d(const Vec3* w, Closest& out) {
   return true;
 }
 
+// GjkCore::support with the sweep added by a select instead of a branch (p + 0 * g is p, also for
+// -0.0 up to the sign of a zero): the side of g changes from one support to the next, and that
+// branch mispredicts (docs/benchmarks.md, session 15). Polytopes keep the header's scan.
+inline Vec3 supportOf(const GjkCore& c, const Vec3& d) {
+  if (c.poly) return c.support(d);
+  Vec3 p(d.x() >= 0 ? c.hi.x() : c.lo.x(), d.y() >= 0 ? c.hi.y() : c.lo.y(),
+         d.z() >= 0 ? c.hi.z() : c.lo.z());
+  if (c.hasG) p += double(d.dot(c.g) > 0) * c.g;
+  return p;
+}
+
 template <bool Witness>
 double gjkRun(const GjkCore& a, const GjkCore& b, double cap, const Vec3* towardB, GjkWitness* wit) {
   Simplex s;
+  for (Vec3& w : s.w) w.setZero(); // the repeated-point test reads all three first slots
   auto push = [&](const Vec3& d) { // d: search direction in A - B
-    const Vec3 pa = a.support(d), pb = b.support(-d);
+    const Vec3 pa = supportOf(a, d), pb = supportOf(b, -d);
     s.w[s.n] = pa - pb;
     if constexpr (Witness) s.pa[s.n] = pa, s.pb[s.n] = pb;
     ++s.n;
@@ -182,7 +194,7 @@ double gjkRun(const GjkCore& a, const GjkCore& b, double cap, const Vec3* toward
   };
   for (int iter = 0; iter < 128; ++iter) {
     if (vv <= 1e-28 * wMax) return finish(0.0, true); // the origin is (numerically) in A - B
-    const Vec3 pa = a.support(-v), pb = b.support(v);
+    const Vec3 pa = supportOf(a, -v), pb = supportOf(b, v);
     const Vec3 w = pa - pb;
     wMax = std::max(wMax, w.squaredNorm());
     const double vw = v.dot(w);
@@ -191,8 +203,10 @@ double gjkRun(const GjkCore& a, const GjkCore& b, double cap, const Vec3* toward
     // so they predict well, while vw > 0 changes from one iteration to the next.
     if ((cap <= 0 || vw * vw >= cap * cap * vv) && vw > 0) return finish(vw / std::sqrt(vv), false);
     if (vv - vw <= 1e-14 * vv) break;
+    // w equal to a point of the simplex (s.n is 1 to 3 here): bitwise, without a branch per slot.
     bool repeated = false;
-    for (int i = 0; i < s.n; ++i) repeated = repeated || s.w[i] == w;
+    for (int i = 0; i < 3; ++i)
+      repeated |= (i < s.n) & (s.w[i].x() == w.x()) & (s.w[i].y() == w.y()) & (s.w[i].z() == w.z());
     if (repeated) break;
     s.w[s.n] = w;
     if constexpr (Witness) s.pa[s.n] = pa, s.pb[s.n] = pb;

@@ -404,6 +404,9 @@ private:
 // witness for those (capsule vs mount piece 270 -> 235 ns, swept box 330 -> 317 ns, 100 hot pairs),
 // and dearer against a box (mount piece vs box 111 -> 131 ns: GJK against a box takes more steps).
 class PolyZonoSat {
+  static inline const Vec3 kUnit[3] = {Vec3::UnitX(), Vec3::UnitY(),
+                                       Vec3::UnitZ()}; // without Unit(k)'s branches
+
 public:
   PolyZonoSat(const Polytope& P, const GjkCore& z, double cap)
       : P_(P), z_(z), cap_(cap), zh_(0.5 * (z.hi - z.lo)), zc_(0.5 * (z.lo + z.hi)),
@@ -437,7 +440,9 @@ private:
   // Two-sided: the gap of Z beyond P along u or -u.
   bool record2(double zLo, double zHi, double pLo, double pHi, const Vec3& u, Kind kind, int index) {
     const double above = zLo - pHi, below = pLo - zHi;
-    return above >= below ? record(above, u, kind, index) : record(below, -u, kind, index);
+    const bool up = above >= below; // which side: a select, not a branch (it mispredicts)
+    const double sign = up ? 1.0 : -1.0;
+    return record(up ? above : below, sign * u, kind, index);
   }
 
   double zMin(const Vec3& u) const { // min over Z of u . x
@@ -482,7 +487,7 @@ private:
   bool bboxAxes() {
     const Aabb bz = z_.bounds();
     for (int k = 0; k < 3; ++k)
-      if (record2(bz.lo[k], bz.hi[k], P_.bounds.lo[k], P_.bounds.hi[k], Vec3::Unit(k), kBBox, k)) return true;
+      if (record2(bz.lo[k], bz.hi[k], P_.bounds.lo[k], P_.bounds.hi[k], kUnit[k], kBBox, k)) return true;
     return false;
   }
   // P's faces, one-sided: gap = min over Z of n . x - o, from the structure-of-arrays table (the
@@ -559,19 +564,27 @@ private:
   }
   // Z's own facets e_k x g (both sides: Z is centrally symmetric).
   bool zFaces() {
+    // The three axes first, then one pass over P's vertices for all of them (one loop exit to
+    // predict instead of three), then the gaps in axis order as before.
+    Vec3 u[3];
+    bool ok[3];
     for (int k = 0; k < 3; ++k) {
-      const Vec3 c = Vec3::Unit(k).cross(z_.gUnit);
+      const Vec3 c = kUnit[k].cross(z_.gUnit);
       const double l2 = c.squaredNorm();
-      if (l2 <= kParallel2) continue;
-      const Vec3 u = c / std::sqrt(l2);
-      double p0 = kInf, p1 = -kInf;
-      for (const Vec3& v : P_.vertices) {
-        const double x = u.dot(v);
-        p0 = std::min(p0, x);
-        p1 = std::max(p1, x);
+      ok[k] = l2 > kParallel2;
+      u[k] = ok[k] ? Vec3(c / std::sqrt(l2)) : Vec3::Zero();
+    }
+    double p0[3] = {kInf, kInf, kInf}, p1[3] = {-kInf, -kInf, -kInf};
+    for (const Vec3& v : P_.vertices)
+      for (int k = 0; k < 3; ++k) {
+        const double x = u[k].dot(v);
+        p0[k] = std::min(p0[k], x);
+        p1[k] = std::max(p1[k], x);
       }
-      const double z0 = zMin(u), z1 = z0 + u.cwiseAbs().dot(z_.hi - z_.lo) + std::abs(u.dot(z_.g));
-      if (record2(z0, z1, p0, p1, u, kZFace, k)) return true;
+    for (int k = 0; k < 3; ++k) {
+      if (!ok[k]) continue;
+      const double z0 = zMin(u[k]), z1 = z0 + u[k].cwiseAbs().dot(z_.hi - z_.lo) + std::abs(u[k].dot(z_.g));
+      if (record2(z0, z1, p0[k], p1[k], u[k], kZFace, k)) return true;
     }
     return false;
   }
@@ -640,7 +653,7 @@ private:
     case kBBox:
       return bboxWitness();
     case kBoxAxis:
-      return edgesMeet(size_t(index_), Vec3::Unit(P_.boxAxes[size_t(index_)].k), false);
+      return edgesMeet(size_t(index_), kUnit[P_.boxAxes[size_t(index_)].k], false);
     case kEdgeG:
       return edgesMeet(size_t(index_), z_.gUnit, true);
     case kNone:
