@@ -1,6 +1,8 @@
 #include "core/geometry/gjk.h"
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace mw {
 namespace {
@@ -156,7 +158,17 @@ inline Vec3 supportOf(const GjkCore& c, const Vec3& d) {
   if (c.poly) return c.support(d);
   Vec3 p(d.x() >= 0 ? c.hi.x() : c.lo.x(), d.y() >= 0 ? c.hi.y() : c.lo.y(),
          d.z() >= 0 ? c.hi.z() : c.lo.z());
-  if (c.hasG) p += double(d.dot(c.g) > 0) * c.g;
+  if (c.hasG) { // g or 0 by a bit mask (GCC turns a ?: or a bool product here back into a branch)
+    const uint64_t m = uint64_t(0) - uint64_t(d.dot(c.g) > 0);
+    for (int k = 0; k < 3; ++k) {
+      uint64_t bits;
+      std::memcpy(&bits, &c.g[k], sizeof bits);
+      bits &= m;
+      double gk;
+      std::memcpy(&gk, &bits, sizeof gk);
+      p[k] += gk;
+    }
+  }
   return p;
 }
 

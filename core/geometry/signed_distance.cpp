@@ -440,9 +440,13 @@ private:
   // Two-sided: the gap of Z beyond P along u or -u.
   bool record2(double zLo, double zHi, double pLo, double pHi, const Vec3& u, Kind kind, int index) {
     const double above = zLo - pHi, below = pLo - zHi;
-    const bool up = above >= below; // which side: a select, not a branch (it mispredicts)
-    const double sign = up ? 1.0 : -1.0;
-    return record(up ? above : below, sign * u, kind, index);
+    // Which side, by selects, not a branch (it mispredicts): the larger gap, and +-1 with the sign
+    // bit set by a shift (GCC turns a ?: of two constants here into a branch).
+    const bool down = !(above >= below);
+    const uint64_t bits = 0x3ff0000000000000ULL | (uint64_t(down) << 63);
+    double sign;
+    std::memcpy(&sign, &bits, sizeof sign);
+    return record(std::max(above, below), sign * u, kind, index);
   }
 
   double zMin(const Vec3& u) const { // min over Z of u . x
