@@ -36,23 +36,44 @@ seed() { # TARGET CORPUS_DIR
   esac
 }
 
-failed=0
-for t in "${TARGETS[@]}"; do
-  corpus=build-fuzz/corpus/$t artifacts=build-fuzz/artifacts/$t
+# One target's run: its log in build-fuzz/TARGET.log, its verdict in build-fuzz/TARGET.verdict.
+fuzz_one() { # TARGET
+  local t=$1 corpus=build-fuzz/corpus/$1 artifacts=build-fuzz/artifacts/$1 max_len=65536
   mkdir -p "$corpus" "$artifacts"
   seed "$t" "$corpus"
-  echo "== $t: $(ls "$corpus" | wc -l) inputs in the corpus, $SECONDS_TO_RUN s"
-  max_len=65536
   [ "$t" = fuzz_kicad ] && max_len=262144
-  build-fuzz/tests/fuzz/$t "$corpus" -max_total_time="$SECONDS_TO_RUN" -max_len=$max_len -timeout=10 \
-    -rss_limit_mb=4096 -artifact_prefix="$artifacts/" -print_final_stats=1 >"build-fuzz/$t.log" 2>&1 || true
-  grep -E "^#[0-9]+[[:space:]]+(DONE|INITED)|stat::(number_of_executed_units|peak_rss_mb)|ERROR|SUMMARY" "build-fuzz/$t.log" || true
-  if ls "$artifacts"/crash-* "$artifacts"/timeout-* "$artifacts"/leak-* "$artifacts"/oom-* >/dev/null 2>&1 ||
-    ! grep -qE "^#[0-9]+[[:space:]]+DONE" "build-fuzz/$t.log"; then
-    echo "fuzz: $t FAILED (log build-fuzz/$t.log, inputs in $artifacts/)"
-    failed=1
-  else
-    echo "fuzz: $t: 0 crashes in $SECONDS_TO_RUN s"
+  {
+    echo "== $t: $(ls "$corpus" | wc -l) inputs in the corpus, $SECONDS_TO_RUN s"
+    build-fuzz/tests/fuzz/$t "$corpus" -max_total_time="$SECONDS_TO_RUN" -max_len=$max_len -timeout=10 \
+      -rss_limit_mb=4096 -artifact_prefix="$artifacts/" -print_final_stats=1 >"build-fuzz/$t.log" 2>&1 || true
+    grep -E "^#[0-9]+[[:space:]]+(DONE|INITED)|stat::(number_of_executed_units|peak_rss_mb)|ERROR|SUMMARY" "build-fuzz/$t.log" || true
+    if ls "$artifacts"/crash-* "$artifacts"/timeout-* "$artifacts"/leak-* "$artifacts"/oom-* >/dev/null 2>&1 ||
+      ! grep -qE "^#[0-9]+[[:space:]]+DONE" "build-fuzz/$t.log"; then
+      echo "fuzz: $t FAILED (log build-fuzz/$t.log, inputs in $artifacts/)"
+    else
+      echo "fuzz: $t: 0 crashes in $SECONDS_TO_RUN s"
+    fi
+  } >"build-fuzz/$t.verdict"
+}
+
+# MW_FUZZ_JOBS targets at a time (default 2, CI's two cores): each libFuzzer process is one thread,
+# so two of them on two cores get the same CPU seconds each as one alone; the three targets' 60 s
+# take 2 minutes instead of 3. Every target still runs its full SECONDS_TO_RUN.
+jobs_max=${MW_FUZZ_JOBS:-2}
+running=0
+for t in "${TARGETS[@]}"; do
+  if [ "$running" -ge "$jobs_max" ]; then
+    wait -n || true
+    running=$((running - 1))
   fi
+  rm -f "build-fuzz/$t.verdict"
+  fuzz_one "$t" &
+  running=$((running + 1))
+done
+wait || true
+failed=0
+for t in "${TARGETS[@]}"; do
+  cat "build-fuzz/$t.verdict" 2>/dev/null || echo "fuzz: $t FAILED (no verdict: its run stopped early)"
+  grep -q "^fuzz: $t: 0 crashes" "build-fuzz/$t.verdict" || failed=1
 done
 exit $failed

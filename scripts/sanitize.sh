@@ -31,9 +31,23 @@ if [ "$what" = asan ] || [ "$what" = all ]; then
   # frame rate. The soak under ASan is a run by hand (docs/benchmarks.md): MOUNTWISE=build-asan/app/mountwise
   # ASAN_OPTIONS=detect_leaks=0 MW_ASSETS_DIR=assets MW_SOAK_SECONDS=600 bash tests/ui/view/soak_test.sh
   NOT_UNDER_ASAN="${NOT_UNDER_ASAN}|^ui_soak\$"
+  # The two runs at the same time (CI time: they took 311 s + 253 s one after the other): the window
+  # tests hold RESOURCE_LOCK xvfb, so that run is one test at a time in effect, beside the headless
+  # run (two at a time, scripts/ctest_no_skips.sh). The window run's output is printed after the
+  # headless run's; either failing fails this step.
+  gui_log=build-asan/ctest-window-tests.log
+  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 MW_CTEST_JOBS=1 scripts/ctest_no_skips.sh build-asan \
+    -R "$GUI_WINDOW" >"$gui_log" 2>&1 &
+  gui_pid=$!
+  headless_rc=0 gui_rc=0
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 scripts/ctest_no_skips.sh build-asan \
-    -E "$GUI_WINDOW|$NOT_UNDER_ASAN"
-  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 scripts/ctest_no_skips.sh build-asan -R "$GUI_WINDOW"
+    -E "$GUI_WINDOW|$NOT_UNDER_ASAN" || headless_rc=$?
+  wait "$gui_pid" || gui_rc=$?
+  cat "$gui_log"
+  if [ "$headless_rc" != 0 ] || [ "$gui_rc" != 0 ]; then
+    echo "sanitize: ASan test runs failed (headless exit $headless_rc, window tests exit $gui_rc)"
+    exit 1
+  fi
 fi
 # One TSan build for all the threads of docs/architecture.md: the optimizer's worker (core), and the
 # UI logic's workers and the export job (headless: the GUI is configured so that mw_ui_logic and its

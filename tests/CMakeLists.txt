@@ -148,4 +148,5 @@ set_tests_properties(board_import PROPERTIES TIMEOUT 1800)
 # assets found relative to the binary, desktop entry, icon, MIME types, one screenshot.
 add_test(NAME install COMMAND ${CMAKE_COMMAND} -E env MW_BINARY_DIR=${CMAKE_BINARY_DIR} MW_SHARED_DIR=${MW_SHARED_DIR}
          bash ${CMAKE_CURRENT_SOURCE_DIR}/install/run_install_test.sh)
-set_tests_properties(install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# RESOURCE_LOCK xvfb: its screenshot runs under `xvfb-run -a`, like the window tests (tests/ui).
+set_tests_properties(install PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK xvfb)

@@ -39,3 +39,9 @@ add_test(NAME ui_soak COMMAND ${CMAKE_COMMAND} -E env ${MW_GUI_TEST_ENV} MW_SOAK
          bash ${CMAKE_CURRENT_SOURCE_DIR}/view/soak_test.sh)
 set_tests_properties(ui_screenshots ui_end_to_end ui_issue16 ui_part_editor_end_to_end ui_part_editor_verify ui_soak
                      PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+# ctest runs in parallel in CI (scripts/ctest_no_skips.sh, -j2): the window tests one at a time (two
+# `xvfb-run -a` started together can pick the same display number, and they share the user library
+# in gui-test-output/data), and first (COST, until ctest has measured times), so that they run in one
+# slot while the other slot works through the headless tests. The install test takes the same lock.
+set_tests_properties(ui_screenshots ui_end_to_end ui_issue16 ui_part_editor_end_to_end ui_part_editor_verify ui_soak
+                     PROPERTIES RESOURCE_LOCK xvfb COST 1000)
