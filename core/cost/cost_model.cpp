@@ -112,18 +112,23 @@ void CostCache::recomputeTotal() {
 double CostCache::update(const DesignState& state, const std::vector<int>& changed, bool orderChanged) {
   MW_ASSERT(model_, "CostCache used before reset");
   if (undo_.empty() && undoPlaced_.empty() && undoRank_.empty()) undoTotal_ = total_;
-  std::vector<uint8_t> isChanged(size_t(n_), 0);
+  std::vector<uint8_t>& isChanged = isChanged_;
+  isChanged.assign(size_t(n_), 0);
   for (int c : changed) {
     if (!active_[size_t(c)] || isChanged[size_t(c)]) continue;
     isChanged[size_t(c)] = 1;
     undoPlaced_.emplace_back(c, PlacedComponent());
+    if (!spare_.empty()) { // built into a spare's buffers (place() fills every field)
+      std::swap(undoPlaced_.back().second, spare_.back());
+      spare_.pop_back();
+    }
     std::swap(undoPlaced_.back().second, placed_[size_t(c)]);
     model_->place(c, state.components[size_t(c)], placed_[size_t(c)]);
     undo_.push_back({-1 - c, self_[size_t(c)]});
     self_[size_t(c)] = model_->selfTerm(placed_[size_t(c)]);
     ++evaluations_;
   }
-  std::vector<int> oldRank;
+  std::vector<int>& oldRank = oldRank_;
   if (orderChanged) {
     oldRank = rank_;
     if (undoRank_.empty()) undoRank_ = rank_;

@@ -125,6 +125,7 @@ public:
   double update(const DesignState& state, const std::vector<int>& changed, bool orderChanged);
   void commit() {
     undo_.clear();
+    for (auto& entry : undoPlaced_) spare_.push_back(std::move(entry.second));
     undoPlaced_.clear();
     undoRank_.clear();
   }
@@ -171,6 +172,12 @@ private:
   };
   std::vector<UndoTerm> undo_;
   std::vector<std::pair<int, PlacedComponent>> undoPlaced_;
+  // Placements replaced by committed or rolled-back updates, kept with their buffers: the next
+  // update builds into one of them instead of allocating a placement's dozen arrays (and, with
+  // chain threads, freeing memory another thread allocated).
+  std::vector<PlacedComponent> spare_;
+  std::vector<uint8_t> isChanged_; // update()'s scratch
+  std::vector<int> oldRank_;
   std::vector<int> undoRank_;
   double undoTotal_ = 0.0;
 };

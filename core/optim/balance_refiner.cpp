@@ -26,6 +26,7 @@ public:
     // layout they alone can plan is rare.
     plan_.arrangement = false;
     plan_.fineSearch = false;
+    plan_.explainStuck = false; // a failed move is dropped unexplained
     for (const auto& v : device.enclosure.inner().vertices) inner_.extend(v);
     for (int c = 0; c < n_; ++c) {
       const Component& comp = device.components[size_t(c)];

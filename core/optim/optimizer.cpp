@@ -733,7 +733,8 @@ bool Optimizer::planMove(Chain& ch) {
   po.mount = opt_.cost.mount;
   po.world.path = opt_.cost.path;
   po.world.tolerance = opt_.validTolerance;
-  po.fineSearch = false; // the grid costs thousands of sweeps: not worth it per move
+  po.fineSearch = false;   // the grid costs thousands of sweeps: not worth it per move
+  po.explainStuck = false; // a failed move is dropped unexplained
   DesignState trial = ch.state;
   if (!planState(device_, trial, po)) return false;
   ch.state = std::move(trial);

@@ -102,13 +102,23 @@ public:
           if (present[size_t(c)] && (step = removable(c, present, stage))) break;
       }
       if (!step) {
-        explainStuck(present, removal);
+        if (opt_.explainStuck) {
+          explainStuck(present, removal);
+        } else {
+          for (int c = 0; c < n; ++c)
+            if (present[size_t(c)]) res_.stuck.push_back(StuckPart{c, {}, {}, false});
+        }
         break;
       }
       present[size_t(step->component)] = 0;
       removal.push_back(*step);
     }
     res_.found = res_.stuck.empty();
+    if (!res_.found && !opt_.explainStuck) { // a plan move's failure: only the verdict is read
+      res_.design = layout_;
+      res_.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+      return std::move(res_);
+    }
 
     // Assembly order: the stuck parts (best effort) first, then the reverse of the removal.
     std::vector<PlanStep> steps;

@@ -34,6 +34,11 @@ struct PlanOptions {
   bool fineSearch = true; // when still stuck, try a latitude-longitude grid over the sphere
   double fineStepDeg = 3.0;
   bool buildMissingMounts = true; // a "mount": true part without pieces gets built ones
+  // When stuck: name what blocks each remaining part (StuckPart::reason, blockers, the
+  // explanation), and check the best-effort design. That searches every direction again for every
+  // part left; the optimizer's plan moves, which only need found / not found, turn it off (then a
+  // failed plan lists the stuck parts only, `design` is the layout and `check` stays empty).
+  bool explainStuck = true;
   MountOptions mount;
 };
 

@@ -203,6 +203,36 @@ TEST_CASE("an interlocked layout has no straight plan and the blocked parts are 
   CHECK(r2->check.valid());
 }
 
+TEST_CASE("a plan without explanations gives the same verdict and steps", "[plan]") {
+  PlanOptions quiet;
+  quiet.explainStuck = false;
+  // Stuck: the same parts are left, unexplained.
+  Device d = deviceFromJson(kInterlocked);
+  Design g = originLayout(d, {0, 1, 2});
+  auto full = planAssembly(d, g);
+  auto bare = planAssembly(d, g, quiet);
+  REQUIRE(full.isOk());
+  REQUIRE(bare.isOk());
+  CHECK_FALSE(bare->found);
+  REQUIRE(bare->stuck.size() == full->stuck.size());
+  for (size_t i = 0; i < bare->stuck.size(); ++i) CHECK(bare->stuck[i].component == full->stuck[i].component);
+  CHECK(bare->explanation.empty());
+  CHECK(bare->check.issues.empty());
+  // Found: the same plan, checked.
+  Device e = assetDevice("example-n8.device.json");
+  Design s = scramble(assetDesign("example-n8.design.json", e), 1);
+  auto a = planAssembly(e, s), b = planAssembly(e, s, quiet);
+  REQUIRE(a.isOk());
+  REQUIRE(b.isOk());
+  REQUIRE(b->found);
+  CHECK(b->check.valid());
+  REQUIRE(a->steps.size() == b->steps.size());
+  for (size_t i = 0; i < a->steps.size(); ++i) {
+    CHECK(a->steps[i].component == b->steps[i].component);
+    CHECK(a->steps[i].direction == b->steps[i].direction);
+  }
+}
+
 TEST_CASE("the blocked-region arrangement finds a half-degree channel the samples miss", "[plan]") {
   Device d = deviceFromJson(kChannel);
   Design g = originLayout(d, {1, 0});
