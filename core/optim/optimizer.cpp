@@ -76,7 +76,7 @@ Optimizer::Optimizer(const Device& device, const OptimizerOptions& opt)
   for (const auto& c : device.components) hasAccess_ |= c.hasAccess();
 }
 
-Optimizer::~Optimizer() = default;
+Optimizer::~Optimizer() { dropPlan(); }
 
 std::vector<double> Optimizer::betas() const {
   std::vector<double> b;
@@ -120,7 +120,7 @@ void Optimizer::stalled(TaskRunner& runner) {
   progress_.stage = h.stage;
   stageBase_ = h.base;
   active_ = h.active;
-  planChain_ = -1; // a plan move is for the final stage's layout
+  dropPlan(); // a plan move is for the final stage's layout
   ++progress_.backtracks;
   const uint64_t stream = uint64_t(progress_.restarts + progress_.backtracks);
   for (size_t k = 0; k < chains_.size(); ++k)
@@ -172,7 +172,7 @@ void Optimizer::startSearch(const DesignState& start, TaskRunner* runner, uint64
   active_.assign(size_t(n), 0);
   converged_ = false;
   bfgsStarted_ = false;
-  planChain_ = -1;
+  dropPlan();
   progress_ = OptimizerProgress();
   const bool incremental = opt_.incremental && opt_.method != SearchMethod::BfgsOnly;
   if (incremental) {
@@ -669,10 +669,6 @@ int Optimizer::blockLength() const {
 // state is then the one the stage change or the checker gets).
 void Optimizer::chainBlock(int k, int steps) {
   Chain& ch = *chains_[size_t(k)];
-  if (k == planChain_) {
-    planFound_ = planMove(ch);
-    if (ch.valid) return; // the planner found an order and paths: nothing left to search
-  }
   const auto t0 = std::chrono::steady_clock::now();
   for (int s = 0; s < steps; ++s) {
     chainStep(k);
@@ -725,23 +721,45 @@ int Optimizer::bestChain() const {
 }
 
 // The search often finds a collision-free layout long before it finds an order and paths that
-// assemble it; for a fixed layout the planner decides that directly.
-// It runs as the first part of the chain's next block, beside the other chains' blocks: it costs as
-// much as several blocks, and done between blocks it left the other threads idle.
-bool Optimizer::planMove(Chain& ch) {
+// assemble it; for a fixed layout the planner decides that directly. A plan costs as much as many
+// blocks: it runs beside them, on a thread of its own when the runner has a spare one (in one
+// block it left the other thread idle for most of the plan).
+void Optimizer::launchPlan(int chain, TaskRunner& runner) {
   PlanOptions po;
   po.mount = opt_.cost.mount;
   po.world.path = opt_.cost.path;
   po.world.tolerance = opt_.validTolerance;
   po.fineSearch = false;   // the grid costs thousands of sweeps: not worth it per move
   po.explainStuck = false; // a failed move is dropped unexplained
-  DesignState trial = ch.state;
-  if (!planState(device_, trial, po)) return false;
-  ch.state = std::move(trial);
-  ch.cache.reset(model_, ch.state, active_);
-  ch.valid = ch.cache.valid(opt_.validTolerance);
-  ch.bfgsVars.clear();
-  return true;
+  auto plan = std::make_shared<PendingPlan>();
+  plan->chain = chain;
+  plan->state = chains_[size_t(chain)]->state;
+  const Device& device = device_;
+  planTask_ = runner.runAside([plan, &device, po] { plan->found = planState(device, plan->state, po); });
+  pendingPlan_ = std::move(plan);
+}
+
+void Optimizer::applyPlan() {
+  if (!planTask_) return;
+  planTask_->wait();
+  planTask_.reset();
+  const PendingPlan& p = *pendingPlan_;
+  ++progress_.planMoves;
+  if (p.found) {
+    ++progress_.planMovesFound;
+    Chain& ch = *chains_[size_t(p.chain)];
+    ch.state = p.state;
+    ch.cache.reset(model_, ch.state, active_);
+    ch.valid = ch.cache.valid(opt_.validTolerance);
+    ch.bfgsVars.clear();
+  }
+  pendingPlan_.reset();
+}
+
+void Optimizer::dropPlan() {
+  if (planTask_) planTask_->drop();
+  planTask_.reset();
+  pendingPlan_.reset();
 }
 
 bool Optimizer::iterate(TaskRunner& runner) {
@@ -761,16 +779,7 @@ bool Optimizer::iterate(TaskRunner& runner) {
   std::stable_sort(schedule_.begin(), schedule_.end(), [this](int a, int b) {
     return chains_[size_t(a)]->blockSeconds > chains_[size_t(b)]->blockSeconds;
   });
-  if (planChain_ >= 0) { // the plan move is the longest task: first
-    auto it = std::find(schedule_.begin(), schedule_.end(), planChain_);
-    std::rotate(schedule_.begin(), it, it + 1);
-  }
   runner.parallelFor(int(chains_.size()), [this, steps](int i) { chainBlock(schedule_[size_t(i)], steps); });
-  if (planChain_ >= 0) {
-    ++progress_.planMoves;
-    if (planFound_) ++progress_.planMovesFound;
-    planChain_ = -1;
-  }
   const uint64_t before = progress_.iterations;
   progress_.iterations += uint64_t(steps);
   stageIterations_ += uint64_t(steps);
@@ -786,8 +795,9 @@ bool Optimizer::iterate(TaskRunner& runner) {
 
   const bool lastStage = stageIndex_ >= stageOrder_.size();
   if (lastStage && opt_.planInterval > 0 && due(opt_.planInterval)) {
+    applyPlan(); // the one launched at the previous plan point
     const int b = bestChain();
-    if (!chains_[size_t(b)]->valid) planChain_ = b; // planned at the start of the next block
+    if (!chains_[size_t(b)]->valid) launchPlan(b, runner);
   }
 
   uint64_t evals = 0;
@@ -813,6 +823,7 @@ bool Optimizer::iterate(TaskRunner& runner) {
     // The cost model's verdict is confirmed by the checker before we call the design valid.
     Design d = realizeDesign(device_, chains_[k]->state, opt_.cost.mount, opt_.cost.path);
     if (checkDesign(device_, d).valid()) {
+      dropPlan();
       converged_ = true;
       progress_.converged = true;
       std::swap(chains_[0], chains_[k]); // bestState() reads the valid chain
@@ -901,7 +912,7 @@ void Optimizer::restartFrom(const DesignState& edited, bool keepRestarts) {
   }
   converged_ = false;
   progress_.converged = false;
-  planChain_ = -1;
+  dropPlan();           // planned from the state before the edit
   stageIterations_ = 0; // short blocks again: the edited state may be valid already
   stageImproved_ = 0;
 }

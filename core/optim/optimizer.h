@@ -162,7 +162,9 @@ private:
   bool samplePosition(const ComponentState& cs, int c, Rng& rng, Vec3& out) const;
   Vec3 sampleApproach(Rng& rng) const;
   int bestChain() const;
-  bool planMove(Chain& ch);
+  void launchPlan(int chain, TaskRunner& runner);
+  void applyPlan(); // waits for the plan in flight; a found plan becomes its chain's state
+  void dropPlan();
   // begin()'s work; `stream` separates the random streams of each restart.
   void startSearch(const DesignState& start, TaskRunner* runner, uint64_t stream);
   void restartSearch(TaskRunner& runner);
@@ -184,8 +186,16 @@ private:
   uint64_t restartBudget_ = 0;     // iterations a stage gets before the next restart (0: none)
   uint64_t evaluationsBefore_ = 0; // cost evaluations of the chains replaced by restarts
   std::vector<int> schedule_;      // chains in the order threads pick them up: longest block first
-  int planChain_ = -1;             // the chain whose next block starts with a plan move (-1: none)
-  bool planFound_ = false;         // that plan move's outcome (written by the chain's task)
+  // The plan move in flight: planned beside the chains' blocks (TaskRunner::runAside) from the best
+  // chain's state at one plan point, applied at the next one, so that the design does not depend
+  // on when it ran.
+  struct PendingPlan {
+    int chain = -1;
+    DesignState state; // the snapshot, then the planned state when found
+    bool found = false;
+  };
+  std::shared_ptr<PendingPlan> pendingPlan_;
+  std::shared_ptr<AsideTask> planTask_;
   std::vector<uint8_t> active_;
   // The start of every stage reached since the last full restart (where a stall backs off to).
   struct StageRecord {

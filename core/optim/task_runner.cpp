@@ -39,6 +39,8 @@ ThreadPool::~ThreadPool() {
   {
     std::lock_guard<std::mutex> lock(m_);
     stop_.store(true);
+    aside_.reset(); // not taken: it runs, if at all, when its owner waits for it
+    asideQueued_.store(false);
   }
   start_.notify_all();
   for (auto& t : workers_) t.join();
@@ -50,16 +52,91 @@ void ThreadPool::runTasks() {
   for (int i = next_.fetch_add(1); i < count_; i = next_.fetch_add(1)) (*task_)(i);
 }
 
+void AsideTask::wait() {
+  if (claim()) {
+    run();
+    return;
+  }
+  std::unique_lock<std::mutex> lock(m_);
+  done_.wait(lock, [&] { return state_ == State::Done; });
+}
+
+void AsideTask::drop() {
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    if (state_ == State::Queued) {
+      state_ = State::Done;
+      return;
+    }
+  }
+  wait();
+}
+
+bool AsideTask::claim() {
+  std::lock_guard<std::mutex> lock(m_);
+  if (state_ != State::Queued) return false;
+  state_ = State::Running;
+  return true;
+}
+
+void AsideTask::run() {
+  work_();
+  std::lock_guard<std::mutex> lock(m_);
+  state_ = State::Done;
+  done_.notify_all();
+}
+
+std::shared_ptr<AsideTask> ThreadPool::runAside(std::function<void()> work) {
+  auto t = std::make_shared<AsideTask>(std::move(work));
+  if (workers_.empty()) return t; // runs when waited for
+  {
+    std::lock_guard<std::mutex> lock(m_);
+    aside_ = t;
+    asideQueued_.store(true);
+  }
+  start_.notify_all();
+  return t;
+}
+
+// A worker joins every batch it was counted in (pending_), and takes a queued aside task only
+// between batches; batches set up while it runs one do not count it.
 void ThreadPool::workerLoop() {
   uint64_t seen = 0;
-  auto started = [&] { return stop_.load() || generation_.load(std::memory_order_acquire) != seen; };
+  auto woken = [&] {
+    return stop_.load() || generation_.load(std::memory_order_acquire) != seen || asideQueued_.load();
+  };
   while (true) {
-    if (!spinUntil(started, spinMicros_)) {
+    if (!spinUntil(woken, spinMicros_)) {
       std::unique_lock<std::mutex> lock(m_);
-      start_.wait(lock, started);
+      start_.wait(lock, woken);
     }
-    if (stop_.load()) return;
-    seen = generation_.load(std::memory_order_acquire);
+    std::shared_ptr<AsideTask> aside;
+    {
+      std::lock_guard<std::mutex> lock(m_);
+      if (generation_.load(std::memory_order_acquire) != seen) {
+        seen = generation_.load(std::memory_order_acquire);
+      } else if (aside_) {
+        aside = std::move(aside_);
+        asideQueued_.store(false);
+        if (aside->claim()) {
+          ++asideWorkers_;
+        } else {
+          aside.reset(); // its owner ran or dropped it already
+        }
+        if (!aside) continue;
+      } else if (stop_.load()) {
+        return;
+      } else {
+        continue;
+      }
+    }
+    if (aside) {
+      aside->run();
+      std::lock_guard<std::mutex> lock(m_);
+      --asideWorkers_;
+      seen = generation_.load(std::memory_order_acquire); // batches set up meanwhile did not count it
+      continue;
+    }
     runTasks();
     if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
       std::lock_guard<std::mutex> lock(m_); // pairs with the predicate check in parallelFor's wait
@@ -78,7 +155,7 @@ void ThreadPool::parallelFor(int count, const std::function<void(int)>& task) {
     task_ = &task;
     count_ = count;
     next_.store(0);
-    pending_.store(int(workers_.size()));
+    pending_.store(int(workers_.size()) - asideWorkers_);
     generation_.fetch_add(1, std::memory_order_release);
   }
   start_.notify_all();

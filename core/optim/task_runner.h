@@ -6,11 +6,36 @@
 #include <atomic>
 #include <condition_variable>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
 
 namespace mw {
+
+// A long task run beside the batches of parallelFor (the optimizer's plan move, which lasts as
+// long as many blocks): a free thread takes it while the batches go on with the others. Its owner
+// reads what it wrote only after wait(), at a point fixed by its own schedule, so results never
+// depend on when, or on which thread, the task ran.
+class AsideTask {
+public:
+  explicit AsideTask(std::function<void()> work) : work_(std::move(work)) {}
+  // Returns once the task has run; runs it on the caller when no thread has taken it yet.
+  void wait();
+  // Drops the task if no thread has taken it yet, else waits for it (its result is not wanted).
+  void drop();
+  // Queued -> running for the caller; false when another thread took it first or it was dropped.
+  bool claim();
+  // Runs a claimed task and wakes its waiters.
+  void run();
+
+private:
+  enum class State { Queued, Running, Done };
+  std::function<void()> work_;
+  std::mutex m_;
+  std::condition_variable done_;
+  State state_ = State::Queued;
+};
 
 class TaskRunner {
 public:
@@ -18,9 +43,15 @@ public:
   // Runs task(0) ... task(count - 1), possibly concurrently, and returns when all are done.
   virtual void parallelFor(int count, const std::function<void(int)>& task) = 0;
   virtual int threads() const = 0;
+  // Hands `work` to a thread that is not needed by the batches, if the runner has one; otherwise
+  // it runs when its owner waits for it. One at a time: the previous one must have been waited
+  // for or dropped.
+  virtual std::shared_ptr<AsideTask> runAside(std::function<void()> work) {
+    return std::make_shared<AsideTask>(std::move(work));
+  }
 };
 
-// Runs everything on the calling thread.
+// Runs everything on the calling thread (an aside task when it is waited for).
 class InlineRunner final : public TaskRunner {
 public:
   void parallelFor(int count, const std::function<void(int)>& task) override {
@@ -42,6 +73,8 @@ public:
 
   void parallelFor(int count, const std::function<void(int)>& task) override;
   int threads() const override { return int(workers_.size()) + 1; }
+  // A worker takes it when it is free (it then sits out the batches until the task is done).
+  std::shared_ptr<AsideTask> runAside(std::function<void()> work) override;
 
 private:
   void workerLoop();
@@ -56,6 +89,9 @@ private:
   std::atomic<uint64_t> generation_{0}; // a new batch of tasks
   std::atomic<int> pending_{0};         // workers still busy with the batch
   std::atomic<bool> stop_{false};
+  std::shared_ptr<AsideTask> aside_;     // queued, not taken yet (guarded by m_)
+  std::atomic<bool> asideQueued_{false}; // aside_ is set: wakes a polling worker
+  int asideWorkers_ = 0;                 // workers running an aside task (guarded by m_)
   int spinMicros_;
 };
 

@@ -3,6 +3,8 @@
 #include <catch2/catch.hpp>
 
 #include <atomic>
+#include <chrono>
+#include <thread>
 #include <vector>
 
 using namespace mw;
@@ -39,4 +41,87 @@ TEST_CASE("the thread pool runs every task of every batch once", "[optim][thread
     runBatches(pool, 200, 2);
     runBatches(pool, 200, 1);
   }
+}
+
+TEST_CASE("an aside task runs on a spare thread while the batches go on without it", "[optim][threads]") {
+  ThreadPool pool(2, 200);
+  std::atomic<bool> started{false}, release{false};
+  std::atomic<int> ran{0};
+  auto aside = pool.runAside([&] {
+    started.store(true);
+    while (!release.load()) std::this_thread::yield();
+    ran.fetch_add(1);
+  });
+  // The worker takes it (the caller only waits here, so nobody else can).
+  for (int i = 0; i < 2000 && !started.load(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  REQUIRE(started.load());
+  // The worker is held by the aside task: the batches complete on the caller alone.
+  runBatches(pool, 200, 10);
+  pool.parallelFor(3, [&](int i) {
+    if (i == 2) release.store(true);
+  });
+  aside->wait();
+  CHECK(ran.load() == 1);
+  runBatches(pool, 200, 10); // the worker is back in the batches
+}
+
+TEST_CASE("aside tasks beside many batches each run once", "[optim][threads]") {
+  ThreadPool pool(3, 50);
+  std::atomic<int> ran{0};
+  for (int round = 0; round < 100; ++round) {
+    auto aside = pool.runAside([&] { ran.fetch_add(1); });
+    runBatches(pool, 5, 10);
+    if (round % 3 == 2) {
+      aside->drop(); // run by then or not at all
+    } else {
+      aside->wait();
+    }
+  }
+  CHECK(ran.load() >= 66);
+  CHECK(ran.load() <= 100);
+}
+
+TEST_CASE("an aside task no thread took runs when waited for, or not at all when dropped",
+          "[optim][threads]") {
+  InlineRunner inl;
+  ThreadPool single(1);
+  for (TaskRunner* r : {static_cast<TaskRunner*>(&inl), static_cast<TaskRunner*>(&single)}) {
+    int ran = 0;
+    auto a = r->runAside([&] { ++ran; });
+    CHECK(ran == 0);
+    a->wait();
+    CHECK(ran == 1);
+    a->wait(); // once only
+    CHECK(ran == 1);
+    auto b = r->runAside([&] { ++ran; });
+    b->drop();
+    b->wait();
+    CHECK(ran == 1);
+  }
+}
+
+TEST_CASE("a pool waits for the aside task it runs before it goes", "[optim][threads]") {
+  std::atomic<bool> started{false}, release{false};
+  std::atomic<int> ran{0};
+  std::shared_ptr<AsideTask> aside;
+  std::thread releaser;
+  {
+    ThreadPool pool(2, 0);
+    aside = pool.runAside([&] {
+      started.store(true);
+      while (!release.load()) std::this_thread::yield();
+      ran.fetch_add(1);
+    });
+    for (int i = 0; i < 2000 && !started.load(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    REQUIRE(started.load());
+    releaser = std::thread([&] {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      release.store(true);
+    });
+  } // joins the worker, which finishes the task first
+  CHECK(ran.load() == 1);
+  aside->wait();
+  CHECK(ran.load() == 1);
+  releaser.join();
 }
