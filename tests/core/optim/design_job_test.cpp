@@ -116,7 +116,7 @@ TEST_CASE("an edit while paused turns restarts off: the user's layout is kept", 
   CHECK(opt.restarts() == before);
 }
 
-TEST_CASE("the planner move gives a fixed layout its order and paths", "[optim][plan]") {
+TEST_CASE("the planner move gives a fixed layout its order and paths", "[optim][plan][threads]") {
   // A valid layout with every pose locked, but the order reversed and every part approaching
   // sideways: only the order and the paths are left to find.
   Device d = assetDevice("example-n8.device.json");
@@ -140,8 +140,8 @@ TEST_CASE("the planner move gives a fixed layout its order and paths", "[optim][
   with.planInterval = 1;
   Optimizer opt(d, with);
   opt.begin(start);
-  // The first iteration picks the chain to plan; the plan move opens that chain's next block (it
-  // runs beside the other chains' blocks) and assembles it.
+  // The first iteration launches the plan of the best chain (beside the blocks that follow); the
+  // next plan point applies it, and the chain it was made for is assembled.
   CHECK_FALSE(opt.iterate(inl));
   CHECK(opt.progress().planMoves == 0);
   CHECK(opt.iterate(inl));
@@ -151,6 +151,20 @@ TEST_CASE("the planner move gives a fixed layout its order and paths", "[optim][
   CHECK(checkDesign(d, realizeDesign(d, planned)).valid());
   for (size_t c = 0; c < d.components.size(); ++c)
     CHECK(planned.components[c].position.isApprox(start.components[c].position, 1e-12));
+
+  // On two threads a pool worker plans beside the blocks: the same plan, at the same iteration.
+  ThreadPool pool(2);
+  Optimizer beside(d, with);
+  beside.begin(start, &pool);
+  CHECK_FALSE(beside.iterate(pool));
+  CHECK(beside.iterate(pool));
+  CHECK(beside.progress().planMovesFound == 1);
+  const DesignState planned2 = beside.bestState();
+  CHECK(planned2.order == planned.order);
+  for (size_t c = 0; c < d.components.size(); ++c) {
+    CHECK(planned2.components[c].alpha == planned.components[c].alpha);
+    CHECK(planned2.components[c].beta == planned.components[c].beta);
+  }
 
   OptimizerOptions without = with;
   without.planInterval = 0;
