@@ -12,12 +12,10 @@
 #include "core/optim/design_job.h"
 
 #include <atomic>
-#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <memory>
-#include <thread>
 #include <unistd.h>
 
 namespace mw::app {
@@ -133,7 +131,7 @@ int cmdDesign(int argc, char** argv, int first) {
   const bool tty = ::isatty(2);
   double lastLine = -1;
   while (!runner.finished()) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    runner.waitFor(0.05);
     if (gInterrupted.load()) runner.cancel();
     for (const JobEvent& e : runner.drainEvents()) {
       if (quiet) continue;

@@ -67,6 +67,11 @@ void DesignJob::wait() {
   if (worker_.joinable()) worker_.join();
 }
 
+bool DesignJob::waitFor(double seconds) {
+  std::unique_lock<std::mutex> lock(m_);
+  return ended_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return finished(); });
+}
+
 bool DesignJob::finished() const {
   const JobState s = state_.load();
   return s == JobState::Converged || s == JobState::TimeLimit || s == JobState::Cancelled ||
@@ -331,7 +336,8 @@ void DesignJob::run() {
   e.jobState = end;
   e.progress = optimizer_->progress();
   e.elapsed = elapsed;
-  post(std::move(e));
+  post(std::move(e)); // takes m_ after state_ was stored: a waitFor() checking it cannot miss this
+  ended_.notify_all();
 }
 
 // The converged design's centre of mass toward the goal; `state` becomes the refined design.

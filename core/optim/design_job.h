@@ -16,6 +16,7 @@
 #include "core/optim/optimizer.h"
 
 #include <atomic>
+#include <condition_variable>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -104,6 +105,9 @@ public:
   void cancel();
   // Blocks until the worker ends (the CLI and tests; the UI never calls it).
   void wait();
+  // Blocks until the worker ends or `seconds` pass; true when it has ended (the CLI's event loop:
+  // a fixed sleep added up to its length to every short run).
+  bool waitFor(double seconds);
 
   JobState state() const { return state_.load(); }
   bool finished() const;
@@ -139,7 +143,8 @@ private:
   std::thread worker_;
   std::atomic<JobState> state_{JobState::Idle};
   std::shared_ptr<const JobSnapshot> snapshot_;
-  mutable std::mutex m_; // guards events_, edit_, result_
+  mutable std::mutex m_;          // guards events_, edit_, result_
+  std::condition_variable ended_; // notified after the final state_ is stored
   std::vector<JobEvent> events_;
   std::optional<DesignState> edit_;
   DesignState result_;
