@@ -228,7 +228,12 @@ TEST_CASE("a job converges and reports progress; a hopeless one stalls and names
   auto d = smallDevice();
   DesignJobOptions o;
   DesignJob job(d, initialState(*d), o);
+  CHECK_FALSE(job.waitFor(0.0)); // not started: not ended
   job.start();
+  int polls = 0;
+  while (!job.waitFor(0.05)) ++polls; // the CLI's loop: returns as soon as the worker ends
+  CHECK(job.finished());
+  CHECK(polls < 600);
   job.wait();
   REQUIRE(job.state() == JobState::Converged);
   CHECK(checkDesign(*d, realizeDesign(*d, job.result())).valid());
