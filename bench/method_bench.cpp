@@ -5,6 +5,7 @@
 //   method_bench design DEVICE -o DESIGN --seed N --time-limit S --threads K --method M
 //                [--quiet] [--cpu-clock] [--numeric-gradient] [--restart-iterations N] [--chains N]
 //                [--relocate-probability P] [--relocate-samples K] [--backtrack-stages B]
+//                [--no-promote] [--polish-steps N] [--log]
 //
 // It ends with one line on stderr: the stage reached, the best J, iterations and restarts.
 //
@@ -28,6 +29,7 @@ using namespace mw;
 int main(int argc, char** argv) {
   std::string device, out;
   DesignJobOptions job;
+  bool log = false; // --log: stage changes, back-offs and stall notices on stderr (CPU s)
   job.timeLimit = 120;
   job.balance = false;
   for (int i = 1; i < argc; ++i) {
@@ -64,6 +66,12 @@ int main(int argc, char** argv) {
       job.optimizer.relocateSamples = std::max(1, std::atoi(next().c_str()));
     else if (a == "--backtrack-stages")
       job.optimizer.backtrackStages = std::max(0, std::atoi(next().c_str()));
+    else if (a == "--no-promote")
+      job.optimizer.promoteStalled = false;
+    else if (a == "--polish-steps")
+      job.optimizer.polishSteps = std::max(0, std::atoi(next().c_str()));
+    else if (a == "--log")
+      log = true;
     else if (a == "--chains")
       job.optimizer.chains = std::max(1, std::atoi(next().c_str()));
     else if (a == "--reproducible" || a == "--no-balance")
@@ -92,7 +100,28 @@ int main(int argc, char** argv) {
   job.snapshotInterval = 1e300;
   DesignJob runner(d, initialState(*d), job);
   runner.start();
-  while (!runner.finished()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  int backtracks = 0;
+  while (!runner.finished()) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    for (const JobEvent& e : runner.drainEvents()) {
+      if (!log) continue;
+      const OptimizerProgress& p = e.progress;
+      if (e.kind == JobEventKind::StageDone ||
+          (e.kind == JobEventKind::Progress && p.backtracks + p.restarts != backtracks)) {
+        backtracks = p.backtracks + p.restarts;
+        std::fprintf(
+            stderr,
+            "%6.1f s  stage %d/%d  J %.4g  iter %llu  restarts %d  backtracks %d  promoted %d (part %d)\n",
+            e.elapsed, p.stage, p.stages, p.bestCost, (unsigned long long)p.iterations, p.restarts,
+            p.backtracks, p.promotions, p.lastPromoted);
+      } else if (e.kind == JobEventKind::Stalled) {
+        std::fprintf(stderr, "%6.1f s  stalled at stage %d  J %.4g  costliest parts:", e.elapsed, p.stage,
+                     p.bestCost);
+        for (int c : e.components) std::fprintf(stderr, " %s", d->components[size_t(c)].id.c_str());
+        std::fprintf(stderr, "\n");
+      }
+    }
+  }
   runner.wait();
   const auto snap = runner.snapshot();
   Design design = realizeDesign(*d, runner.result(), job.optimizer.cost.mount, job.optimizer.cost.path);
@@ -111,8 +140,10 @@ int main(int argc, char** argv) {
   }
   // The line bench/frontier_bench.py reads (the format of `mountwise design`'s progress lines).
   const OptimizerProgress& p = snap->progress;
-  std::fprintf(stderr, "stage %d/%d  best J %.4g  iterations %llu  restarts %d  backtracks %d  %.1f s\n",
-               p.stage, p.stages, p.bestCost, (unsigned long long)p.iterations, p.restarts, p.backtracks,
-               snap->elapsed);
+  std::fprintf(
+      stderr,
+      "stage %d/%d  best J %.4g  iterations %llu  restarts %d  backtracks %d  promotions %d  %.1f s\n",
+      p.stage, p.stages, p.bestCost, (unsigned long long)p.iterations, p.restarts, p.backtracks, p.promotions,
+      snap->elapsed);
   return report.valid() ? 0 : 3;
 }

@@ -102,6 +102,7 @@ void Optimizer::begin(const DesignState& start, TaskRunner* runner) {
   restartBudget_ = opt_.restartIterations;
   backtrack_ = size_t(std::max(0, opt_.backtrackStages));
   evaluationsBefore_ = 0;
+  learnedOrder_.clear();
   startSearch(start, runner, 0);
 }
 
@@ -113,9 +114,18 @@ void Optimizer::stalled(TaskRunner& runner) {
     restartSearch(runner);
     return;
   }
+  const size_t stalledIndex = stageIndex_;
   history_.resize(history_.size() - backtrack_);
   backtrack_ *= 2;
-  const StageRecord& h = history_.back();
+  StageRecord& h = history_.back();
+  // h restarts the stage that adds stageOrder_[h.index - 1]; the parts up to stalledIndex go out.
+  if (opt_.promoteStalled && h.index >= 1) {
+    promoteCostliest(h.index - 1, stalledIndex);
+    std::fill(h.active.begin(), h.active.end(), 0);
+    for (size_t i = 0; i < h.index; ++i) h.active[size_t(stageOrder_[i])] = 1;
+    for (size_t c = 0; c < device_.components.size(); ++c)
+      if (fullyLocked(device_.components[c])) h.active[c] = 1;
+  }
   stageIndex_ = h.index;
   progress_.stage = h.stage;
   stageBase_ = h.base;
@@ -126,6 +136,31 @@ void Optimizer::stalled(TaskRunner& runner) {
   for (size_t k = 0; k < chains_.size(); ++k)
     chains_[k]->rng.reseed(opt_.seed, (stream << 32) | uint64_t(k + 1));
   startStage(stageBase_, runner);
+}
+
+// Moves the part of stageOrder_[front, end) that carries the most cost in the best chain (among
+// those that penetrate; else the last, the part the stalled stage added) to position `front`.
+void Optimizer::promoteCostliest(size_t front, size_t end) {
+  end = std::min(end, stageOrder_.size());
+  if (front + 1 >= end) return;
+  const Chain& b = *chains_[size_t(bestChain())];
+  size_t pick = end - 1;
+  double most = 0.0;
+  for (size_t i = front; i < end; ++i) {
+    const int c = stageOrder_[i];
+    if (!b.cache.isActive(c) || !(b.cache.componentPenetration(c) > opt_.validTolerance)) continue;
+    const double cost = b.cache.componentCost(c);
+    if (cost > most) {
+      most = cost;
+      pick = i;
+    }
+  }
+  if (pick == front) return;
+  std::rotate(stageOrder_.begin() + std::ptrdiff_t(front), stageOrder_.begin() + std::ptrdiff_t(pick),
+              stageOrder_.begin() + std::ptrdiff_t(pick + 1));
+  ++progress_.promotions;
+  progress_.lastPromoted = stageOrder_[front];
+  learnedOrder_ = stageOrder_;
 }
 
 // Back to the first stage with fresh random streams; the counts in progress_ go on.
@@ -140,6 +175,8 @@ void Optimizer::restartSearch(TaskRunner& runner) {
   progress_.planMovesFound = before.planMovesFound;
   progress_.restarts = before.restarts + 1;
   progress_.backtracks = before.backtracks;
+  progress_.promotions = before.promotions;
+  progress_.lastPromoted = before.lastPromoted;
 }
 
 void Optimizer::startSearch(const DesignState& start, TaskRunner* runner, uint64_t stream) {
@@ -169,6 +206,8 @@ void Optimizer::startSearch(const DesignState& start, TaskRunner* runner, uint64
   std::stable_sort(stageOrder_.begin(), stageOrder_.end(), [&](int a, int b) {
     return device_.components[size_t(a)].bodyVolume() > device_.components[size_t(b)].bodyVolume();
   });
+  if (stream > 0 && opt_.promoteStalled && learnedOrder_.size() == stageOrder_.size())
+    stageOrder_ = learnedOrder_;
   active_.assign(size_t(n), 0);
   converged_ = false;
   bfgsStarted_ = false;
@@ -677,6 +716,14 @@ void Optimizer::chainBlock(int k, int steps) {
   for (int s = 0; s < steps; ++s) {
     chainStep(k);
     if (ch.valid) break;
+  }
+  if (k == 0 && opt_.polishSteps > 0 && usesTempering() && opt_.method != SearchMethod::Interleaved) {
+    for (int s = 0; s < opt_.polishSteps && !ch.valid; ++s) {
+      const double before = ch.cache.total();
+      gradientStep(ch);
+      ch.valid = ch.cache.valid(opt_.validTolerance);
+      if (!(ch.cache.total() < before)) break;
+    }
   }
   ch.blockSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }

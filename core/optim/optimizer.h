@@ -82,6 +82,16 @@ struct OptimizerOptions {
   // stages of large scenes are not redone from scratch. 0: every stall is a full restart, counted
   // from the stage's start.
   int backtrackStages = 2;
+  // Squeaky wheel (issue 13's frontier): a back-off also moves the part that carries the most cost
+  // in the best chain, among the parts it takes out, to the front of them, so that it is placed
+  // first into the emptier design; parts that stall come in earlier at every further stall. Counted
+  // in stalls, so the design still depends on neither the machine nor the thread count. A full
+  // restart keeps the order so learned. false: the largest-first order throughout.
+  bool promoteStalled = true;
+  // The coldest chain ends each block with up to this many gradient steps (descent only) when it
+  // is not valid: jammed layouts keep shallow overlaps that single-part Gaussian moves rarely clear
+  // together. 0: off (PT only, as measured before).
+  int polishSteps = 0;
   uint64_t seed = 1;
   CostOptions cost;
 };
@@ -95,8 +105,10 @@ struct OptimizerProgress {
   bool converged = false;   // the final stage reached a valid design
   int planMoves = 0;        // planner moves tried, and those that found a plan
   int planMovesFound = 0;
-  int restarts = 0;   // full restarts (OptimizerOptions::restartIterations)
-  int backtracks = 0; // stalls that backed off a few stages (OptimizerOptions::backtrackStages)
+  int restarts = 0;      // full restarts (OptimizerOptions::restartIterations)
+  int backtracks = 0;    // stalls that backed off a few stages (OptimizerOptions::backtrackStages)
+  int promotions = 0;    // back-offs that moved a part earlier (OptimizerOptions::promoteStalled)
+  int lastPromoted = -1; // the component the last promotion moved
 };
 
 class Optimizer {
@@ -167,6 +179,7 @@ private:
   void startSearch(const DesignState& start, TaskRunner* runner, uint64_t stream);
   void restartSearch(TaskRunner& runner);
   void stalled(TaskRunner& runner);
+  void promoteCostliest(size_t front, size_t end);
   bool usesTempering() const;
 
   const Device& device_;
@@ -177,7 +190,8 @@ private:
   std::vector<int> swapTried_, swapAccepted_;     // since begin()
   std::vector<int> windowTried_, windowAccepted_; // since the last temperature update
   Rng master_;
-  std::vector<int> stageOrder_; // free components, largest first
+  std::vector<int> stageOrder_;   // free components, largest first (then promoted, see promoteStalled)
+  std::vector<int> learnedOrder_; // stageOrder_ after the last promotion: what a full restart uses
   size_t stageIndex_ = 0;
   uint64_t stageIterations_ = 0;   // iterations since the current stage started
   DesignState start_;              // what begin() was given: a restart starts from it again

@@ -73,15 +73,18 @@ TEST_CASE("the same seed gives the same design, whatever the thread count", "[op
 
 TEST_CASE("a stuck stage restarts the search; the design stays deterministic and valid", "[optim]") {
   // A budget of 16 iterations (one block) forces stalls on crusher's later stages: full restarts
-  // only (backtrackStages 0), or back-offs of a few stages first (the default).
+  // only (backtrackStages 0), or back-offs of a few stages first, with the stalled part moved
+  // earlier (the default) or in the largest-first order.
   Device d = assetDevice("crusher.json");
-  for (int backtrack : {0, 2}) {
-    INFO("backtrackStages " << backtrack);
-    auto run = [&](TaskRunner& runner, uint64_t budget, OptimizerProgress& p) {
+  for (auto [backtrack, promote] : {std::pair{0, false}, std::pair{2, false}, std::pair{2, true}}) {
+    INFO("backtrackStages " << backtrack << ", promoteStalled " << promote);
+    auto run = [&, backtrack = backtrack, promote = promote](TaskRunner& runner, uint64_t budget,
+                                                             OptimizerProgress& p) {
       OptimizerOptions o;
       o.seed = 5;
       o.restartIterations = budget;
       o.backtrackStages = backtrack;
+      o.promoteStalled = promote;
       return runOptimizer(d, o, runner, 20000, &p);
     };
     InlineRunner inl;
@@ -92,6 +95,8 @@ TEST_CASE("a stuck stage restarts the search; the design stays deterministic and
     CHECK((backtrack == 0 ? p1.backtracks == 0 : p1.backtracks > 0));
     CHECK(p1.restarts == p2.restarts);
     CHECK(p1.backtracks == p2.backtracks);
+    CHECK(p1.promotions == p2.promotions);
+    CHECK((promote ? p1.promotions > 0 : p1.promotions == 0));
     CHECK(p0.restarts + p0.backtracks == 0);
     CHECK(sameState(a, b));
     CheckReport r = checkDesign(d, realizeDesign(d, a));
