@@ -6,9 +6,11 @@
 //
 // States: N random layouts per device (uniform positions in the inner box, approach within 0.3 rad
 // of straight down), and the same layouts pulled halfway to the device's design when one is given
-// as DEVICE with .design.json beside it. Prints the median CPU microseconds per gradient, the ratio
-// numeric / analytic measured in the same run, the share of placements the analytic gradient still
-// spends on own-mount differences, and the largest difference between the two gradients.
+// as DEVICE with .design.json beside it. Prints the median CPU microseconds per gradient: numeric;
+// session 12's analytic gradient (own-mount terms and exit distance by central differences,
+// GradientOptions::ownMountDifferences / exitDifferences); and today's fully analytic one; the
+// ratios numeric / analytic and session 12 / analytic measured in the same run, the mount builds
+// the analytic gradient spends (per state), and the largest difference between the gradients.
 #include "core/cost/cost_gradient.h"
 #include "core/io/device_io.h"
 
@@ -67,8 +69,8 @@ int main(int argc, char** argv) {
     for (const char* n :
          {"crusher.json", "example-n8.device.json", "random-n16-f35.json", "crusher-access.json"})
       devices.push_back(std::string(MW_ASSETS_DIR) + "/devices/" + n);
-  std::printf("%-28s %6s %6s %12s %12s %8s %10s %12s\n", "device", "states", "vars", "numeric us",
-              "analytic us", "ratio", "mount pl.", "max |diff|");
+  std::printf("%-24s %6s %6s %11s %11s %11s %8s %8s %8s %11s\n", "device", "states", "vars", "numeric us",
+              "s12 us", "analytic us", "num/an", "s12/an", "builds", "max |diff|");
   for (const auto& path : devices) {
     auto dev = readDeviceFile(path);
     if (!dev) {
@@ -78,8 +80,11 @@ int main(int argc, char** argv) {
     const Device& d = *dev;
     CostModel model(d);
     std::mt19937 rng(7);
-    std::vector<double> tn, ta, ratios;
-    double maxDiff = 0.0, placements = 0.0, varsTotal = 0.0;
+    std::vector<double> tn, to, ta, ratios, ratiosOld;
+    double maxDiff = 0.0, builds = 0.0, varsTotal = 0.0;
+    GradientOptions old;
+    old.ownMountDifferences = true;
+    old.exitDifferences = true;
     for (int k = 0; k < states; ++k) {
       DesignState s = randomState(d, rng);
       CostCache cache;
@@ -98,24 +103,29 @@ int main(int argc, char** argv) {
       Eigen::VectorXd gn;
       for (int r = 0; r < reps; ++r) gn = numericCostGradient(cache, s, vars);
       double t1 = cpuSeconds();
+      Eigen::VectorXd go;
+      for (int r = 0; r < reps; ++r) go = costGradient(cache, s, vars, old);
+      double t2 = cpuSeconds();
       Eigen::VectorXd ga;
       GradientReport report;
       for (int r = 0; r < reps; ++r) ga = costGradient(cache, s, vars, {}, &report);
-      double t2 = cpuSeconds();
+      double t3 = cpuSeconds();
       tn.push_back(1e6 * (t1 - t0) / reps);
-      ta.push_back(1e6 * (t2 - t1) / reps);
-      ratios.push_back((t1 - t0) / std::max(1e-12, t2 - t1));
-      placements += double(report.mountPlacements) / (2.0 * double(vars.size())); // per numeric placement
-      maxDiff = std::max(maxDiff, (ga - gn).cwiseAbs().maxCoeff());
+      to.push_back(1e6 * (t2 - t1) / reps);
+      ta.push_back(1e6 * (t3 - t2) / reps);
+      ratios.push_back((t1 - t0) / std::max(1e-12, t3 - t2));
+      ratiosOld.push_back((t2 - t1) / std::max(1e-12, t3 - t2));
+      builds += double(report.mountBuilds);
+      maxDiff = std::max({maxDiff, (ga - gn).cwiseAbs().maxCoeff(), (ga - go).cwiseAbs().maxCoeff()});
     }
     const size_t m = tn.size();
     std::string name = path.substr(path.find_last_of('/') + 1);
-    std::printf("%-28s %6zu %6.1f %12.0f %12.0f %8.2f %9.0f%% %12.3g\n", name.c_str(), m,
-                m ? varsTotal / double(m) : 0.0, median(tn), median(ta), median(ratios),
-                m ? 100.0 * placements / double(m) : 0.0, maxDiff);
+    std::printf("%-24s %6zu %6.1f %11.0f %11.0f %11.0f %8.2f %8.2f %8.1f %11.3g\n", name.c_str(), m,
+                m ? varsTotal / double(m) : 0.0, median(tn), median(to), median(ta), median(ratios),
+                median(ratiosOld), m ? builds / double(m) : 0.0, maxDiff);
   }
-  std::printf("(CPU time of this process; ratio = median over states of numeric / analytic; mount pl. = "
-              "placements for own-mount differences as a share of the numeric gradient's placements; "
-              "max |diff| includes states at kinks, where the two may differ)\n");
+  std::printf("(CPU time of this process; num/an, s12/an = medians over states of numeric / analytic and "
+              "session-12 analytic / analytic; builds = mount builds per state for the pieces' motion; "
+              "max |diff| includes states at kinks, where the gradients may differ)\n");
   return 0;
 }

@@ -3,7 +3,8 @@
 // that bench/gradient_methods.py can run on a tree where only mw_core is built:
 //
 //   method_bench design DEVICE -o DESIGN --seed N --time-limit S --threads K --method M
-//                [--quiet] [--cpu-clock] [--numeric-gradient] [--restart-iterations N] [--chains N]
+//                [--quiet] [--cpu-clock] [--numeric-gradient] [--s12-gradient] [--restart-iterations N]
+//                [--chains N]
 //                [--relocate-probability P] [--relocate-samples K] [--backtrack-stages B]
 //
 // It ends with one line on stderr: the stage reached, the best J, iterations and restarts.
@@ -70,6 +71,8 @@ int main(int argc, char** argv) {
       continue;
     else if (a == "--numeric-gradient")
       job.optimizer.analyticGradient = false;
+    else if (a == "--s12-gradient") // session 12's: own-mount terms and exit distance by differences
+      job.optimizer.gradientMountDifferences = true;
     else if (a == "--quiet")
       continue;
     else if (device.empty() && a[0] != '-')

@@ -3,6 +3,7 @@
 #include "core/cost/cost_terms.h"
 #include "core/geometry/distance_witness.h"
 #include "core/geometry/signed_distance.h"
+#include "core/model/mount_motion.h"
 
 #include <Eigen/QR>
 #include <algorithm>
@@ -87,6 +88,66 @@ std::vector<Jac> pathJacobian(const Device& device, int component, const Compone
   return path;
 }
 
+// d exit distance / d c of Enclosure::exitDistance(c, u) (keep the two in step): the ray leaves
+// through the nearest face g, t = (offset_g - n_g . c) / (n_g . u), or enters a keep-out K first
+// through its plane j, t = (offset_j - n_j . c) / (n_j . u); zero when c is outside the hull or
+// inside K. Piecewise linear in c; `kink` reports a tie of the nearest face or plane, or a ray that
+// grazes K.
+Vec3 exitGradient(const Enclosure& enc, const Vec3& c, const Vec3& u, double expected, bool& kink) {
+  double t = kInf, second = kInf;
+  Vec3 g = Vec3::Zero();
+  for (const auto& f : enc.faces()) {
+    const double inside = f.normal.dot(c) - f.offset;
+    if (inside > 0) return Vec3::Zero();
+    if (inside > -kTie) kink = true;
+    const double along = f.normal.dot(u);
+    if (along > 1e-12) {
+      const double tf = -inside / along;
+      if (tf < t) {
+        second = t;
+        t = tf;
+        g = -f.normal / along;
+      } else {
+        second = std::min(second, tf);
+      }
+    }
+  }
+  for (const auto& k : enc.keepouts()) {
+    double lo = 0.0, hi = t, loSecond = -kInf;
+    Vec3 loGrad = Vec3::Zero();
+    bool empty = false;
+    for (size_t j = 0; j < k.hull.planeNormals.size() && !empty; ++j) {
+      const Vec3& nj = k.hull.planeNormals[j];
+      const double a = nj.dot(u), b = k.hull.planeOffsets[j] - nj.dot(c);
+      if (std::abs(a) < 1e-12) {
+        empty = b < 0;
+      } else if (a > 0) {
+        hi = std::min(hi, b / a);
+      } else if (b / a > lo) {
+        loSecond = lo;
+        lo = b / a;
+        loGrad = -nj / a;
+      } else {
+        loSecond = std::max(loSecond, b / a);
+      }
+    }
+    if (empty || !(lo <= hi)) continue;
+    if (std::abs(hi - lo) < kTie * (1.0 + std::abs(lo))) kink = true; // grazes K
+    if (lo - loSecond < kTie * (1.0 + std::abs(lo))) kink = true;
+    if (lo < t) {
+      second = t;
+      t = lo;
+      g = loGrad;
+    } else {
+      second = std::min(second, lo);
+    }
+  }
+  if (second - t < kTie * (1.0 + std::abs(t))) kink = true;
+  MW_ASSERT(t == expected || std::abs(t - expected) <= 1e-9 * (1.0 + std::abs(t)),
+            "exitGradient out of step with Enclosure::exitDistance");
+  return g;
+}
+
 // Directions that span the support set of s along d (radius aside): none when it is a vertex.
 void supportSpan(const Shape& s, const Vec3& d, std::vector<Vec3>& out) {
   auto boxAxes = [&](const Aabb& b) {
@@ -163,14 +224,34 @@ struct Motion {
   bool kink = false; // the path's Jacobian is one-sided (see pathJacobian)
   bool nonSmooth = false;
   bool mountNear = false; // some term with its own mount is within the margin + mountNear
+  int comp = -1;
+  bool wantPosition = false;
+  bool piecesBuilt = false;
+  std::vector<PieceMotion> pieces; // how each own mount piece moves with the position (built lazily)
 };
 
 struct GradientVisitor {
+  const CostModel& model;
+  const DesignState& state;
   const OverlapCost& cost;
   const GradientOptions& opt;
   std::vector<int>& slotOf; // component -> index into motions, -1 when not asked for
   std::vector<Motion>& motions;
   uint64_t witnesses = 0;
+  uint64_t mountBuilds = 0;
+  ComponentMount scratch;
+
+  const PieceMotion& pieceMotion(Motion& m, int piece) {
+    if (!m.piecesBuilt) {
+      const ComponentState& cs = state.components[size_t(m.comp)];
+      buildMountWithMotion(model.device(), m.comp, cs.position, cs.rotation, cs.mountChoice,
+                           model.options().mount, scratch, m.pieces);
+      ++mountBuilds;
+      m.piecesBuilt = true;
+    }
+    MW_ASSERT(piece >= 0 && size_t(piece) < m.pieces.size(), "mount piece out of step with its motion");
+    return m.pieces[size_t(piece)];
+  }
 
   Motion* motionOf(const ShapeRef& r) const {
     if (!r.owner) return nullptr;
@@ -188,7 +269,8 @@ struct GradientVisitor {
   void shapes(const Shape& a, const Aabb& aBounds, const ShapeRef& ra, const Shape& b, const Aabb& bBounds,
               const ShapeRef& rb) {
     const double eps = cost.margin();
-    const bool mount = ra.role == ShapeRole::Mount || rb.role == ShapeRole::Mount;
+    const bool mount =
+        opt.ownMountDifferences && (ra.role == ShapeRole::Mount || rb.role == ShapeRole::Mount);
     const double cap = mount ? eps + opt.mountNear : eps;
     if (aBounds.gap(bBounds) >= cap) return;
     if (!motionOf(ra) && !motionOf(rb)) return;
@@ -200,7 +282,7 @@ struct GradientVisitor {
   }
 
   void contact(const Shape& a, const ShapeRef& ra, const Shape& b, const ShapeRef& rb) {
-    const double cap = opt.mountNear;
+    const double cap = opt.ownMountDifferences ? opt.mountNear : 0.0;
     if (a.bounds().gap(b.bounds()) >= cap) return;
     if (!motionOf(ra) && !motionOf(rb)) return;
     const double d = signedDistanceBelow(a, b, cap);
@@ -227,13 +309,23 @@ struct GradientVisitor {
     ++witnesses;
     const double slope = cost.derivative(w.delta + shift);
     if (slope == 0.0) return;
-    // The position part of a pair with an own mount piece is left to the mount differences.
-    const PlacedComponent* mountOwnerA = ra.role == ShapeRole::Mount ? ra.owner : nullptr;
-    const PlacedComponent* mountOwnerB = rb.role == ShapeRole::Mount ? rb.owner : nullptr;
+    // With ownMountDifferences, the position part of a pair with an own mount piece is left to the
+    // mount differences.
+    const bool differences = opt.ownMountDifferences;
+    const PlacedComponent* mountOwnerA = differences && ra.role == ShapeRole::Mount ? ra.owner : nullptr;
+    const PlacedComponent* mountOwnerB = differences && rb.role == ShapeRole::Mount ? rb.owner : nullptr;
     auto side = [&](const ShapeRef& r, const Vec3& n, double end, const Shape& self, const Shape& other,
                     const Vec3& otherPoint) {
       Motion* m = motionOf(r);
-      if (!m || r.role == ShapeRole::Fixed || r.role == ShapeRole::Mount) return;
+      if (!m || r.role == ShapeRole::Fixed) return;
+      if (r.role == ShapeRole::Mount) {
+        // delta falls as the piece's support along -n grows: d delta / dx = -d h(-n) / dx.
+        if (differences || !m->wantPosition) return;
+        const PieceMotion& pm = pieceMotion(*m, r.index);
+        if (pm.kink || !w.smooth) m->nonSmooth = true;
+        m->grad.leftCols<3>() -= slope * pm.supportGradient(Vec3(-n)).transpose();
+        return;
+      }
       bool tied = false;
       end = sweepShare(self, Vec3(-n), end, other, otherPoint, n, tied);
       if (tied) m->nonSmooth = true;
@@ -334,19 +426,27 @@ Eigen::VectorXd costGradient(const CostCache& cache, const DesignState& state,
   for (size_t s = 0; s < comps.size(); ++s) {
     const int c = comps[s];
     Motion& m = motions[s];
+    m.comp = c;
+    m.wantPosition = wantPosition[size_t(c)] != 0;
     m.path = pathJacobian(device, c, state.components[size_t(c)], model.options().path, m.kink);
     for (const auto& a : cache.placed(c).access) {
       Vec3 g;
-      for (int k = 0; k < 3; ++k) {
-        Vec3 e = Vec3::Zero();
-        e[k] = opt.exitStep;
-        g[k] =
-            (enc.exitDistance(a.face + e, a.dir) - enc.exitDistance(a.face - e, a.dir)) / (2 * opt.exitStep);
+      if (opt.exitDifferences) {
+        for (int k = 0; k < 3; ++k) {
+          Vec3 e = Vec3::Zero();
+          e[k] = opt.exitStep;
+          g[k] = (enc.exitDistance(a.face + e, a.dir) - enc.exitDistance(a.face - e, a.dir)) /
+                 (2 * opt.exitStep);
+        }
+      } else {
+        bool kink = false;
+        g = exitGradient(enc, a.face, a.dir, a.exit, kink);
+        if (kink) m.nonSmooth = true;
       }
       m.exitGrad.push_back(g);
     }
   }
-  GradientVisitor v{model.overlap(), opt, slotOf, motions};
+  GradientVisitor v{model, state, model.overlap(), opt, slotOf, motions};
   for (int c : comps) {
     model.visitSelf(cache.placed(c), v);
     for (int k = 0; k < n; ++k) {
@@ -360,9 +460,10 @@ Eigen::VectorXd costGradient(const CostCache& cache, const DesignState& state,
   }
   GradientReport local;
   local.witnesses = v.witnesses;
-  // The own-mount terms in the position, by central differences.
+  local.mountBuilds = v.mountBuilds;
+  // With ownMountDifferences: the own-mount terms in the position, by central differences.
   PlacedComponent scratch;
-  for (size_t s = 0; s < comps.size(); ++s) {
+  for (size_t s = 0; s < comps.size() && opt.ownMountDifferences; ++s) {
     const int c = comps[s];
     Motion& m = motions[s];
     if (!wantPosition[size_t(c)] || !device.components[size_t(c)].mount || !m.mountNear) continue;

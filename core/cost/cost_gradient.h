@@ -10,18 +10,20 @@
 //   - the sweeps of path segment g are box (+) [P_g, P_g+1]; the path points' Jacobians are those of
 //     buildPath (the start point backs off along u(alpha, beta) until it clears the hull);
 //   - an access corridor's near end translates with the position, its far end also moves with the
-//     exit distance along its direction; the rule-6 reach slack moves with the exit distance.
-// Not derivable here, by central differences instead (with the step below):
-//   - terms that involve the component's own mount pieces, with respect to its position: the
-//     mount builder re-solves the pillars for every position (their lengths follow the walls), so a
-//     piece does not move rigidly. Only components whose mount is near something (within the
-//     margin + 0.1 mm) pay for it: 2 mount builds per position axis;
-//   - the gradient of Enclosure::exitDistance (a min over faces and keep-out clips; cheap, no
-//     shape pairs): 2 calls per axis and access port.
+//     exit distance along its direction; the rule-6 reach slack moves with the exit distance, whose
+//     gradient is that of the face or keep-out plane the ray leaves or enters by (piecewise linear);
+//   - a component's own mount pieces deform with its position (mount_motion.h): each is a box in its
+//     screw's or cradle's frame whose coordinates translate with the position except the far end on
+//     the wall, which slides along the wall; d delta = -d h(-n) of the piece's support function
+//     (Danskin again). One extra mount build per component whose mount is in some term.
+// ownMountDifferences / exitDifferences restore the central differences these replaced (session 12).
 // Where J is not C^1 the result is one subgradient: at a tie of separating axes or of the path's
 // supporting box / hull vertex, where a core passes through another (witness.smooth false), where
-// the start point's back-off changes between zero and positive, at a mount that changes its pieces'
-// topology, and where an overlap ends exactly at the margin of the contact terms (C^1 there, fine).
+// the start point's back-off changes between zero and positive, where the mount builder switches a
+// discrete choice (a pillar's direction or wall, its bite into the wall, its far end between the
+// wall and the part's own extent; only ties are seen, PieceMotion::kink), at a tie of the exit
+// distance's nearest face or plane, and where an overlap ends exactly at the margin of the contact
+// terms (C^1 there, fine).
 // GradientReport::nonSmooth names the components where the code saw such a tie.
 #pragma once
 
@@ -39,15 +41,20 @@ struct StateVar {
 };
 
 struct GradientOptions {
-  double mountStep = 1e-4; // mm: central-difference step of the own-mount terms in the position
-  double exitStep = 1e-6;  // mm: central-difference step of the exit distance (piecewise linear)
+  bool ownMountDifferences = false; // own-mount terms by central differences in the position (the
+                                    // session-12 baseline) instead of the pieces' motion
+  bool exitDifferences = false;     // exit distance by central differences instead of its face
+  double mountStep = 1e-4; // mm: central-difference step of the own-mount terms (ownMountDifferences)
+  double exitStep = 1e-6;  // mm: central-difference step of the exit distance (exitDifferences)
   double mountNear = 0.1;  // mm beyond the margin within which a mount pair is differentiated
+                           // (ownMountDifferences)
 };
 
 struct GradientReport {
   std::vector<int> nonSmooth;   // components where a tie made the gradient a subgradient
   uint64_t witnesses = 0;       // shape pairs differentiated analytically
   uint64_t mountPlacements = 0; // component placements spent on own-mount differences
+  uint64_t mountBuilds = 0;     // mount builds for the pieces' motion (one per component at most)
 };
 
 // dJ/dv for each of `vars` (per mm and per radian), J the cached total of `cache` at `state`

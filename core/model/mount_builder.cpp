@@ -1,5 +1,7 @@
 #include "core/model/mount_builder.h"
 
+#include "core/model/mount_motion.h"
+
 #include "core/geometry/signed_distance.h"
 #include "core/model/placed_geometry.h"
 
@@ -159,6 +161,26 @@ struct Candidate {
   Aabb box;         // the piece while lazyBox
   bool lazyBox = false;
   const char* problem = "";
+  // How the piece moves with the position (mount_motion.h): every frame coordinate translates but
+  // the far end on the wall (reachAxis, its hi end when reachHi), which moves by reachGrad.
+  Frame frame;
+  int reachAxis = -1;
+  bool reachHi = true;
+  Vec3 reachGrad = Vec3::Zero();
+  int attempt = 0;
+  bool kink = false;
+  PieceMotion motion() const {
+    PieceMotion m;
+    m.axis[0] = frame.u;
+    m.axis[1] = frame.e1;
+    m.axis[2] = frame.e2;
+    for (int j = 0; j < 3; ++j) m.dlo[j] = m.dhi[j] = m.axis[j];
+    if (reachAxis >= 0) (reachHi ? m.dhi : m.dlo)[reachAxis] = reachGrad;
+    m.attempt = attempt;
+    m.reachAxis = reachAxis;
+    m.kink = kink;
+    return m;
+  }
   const Aabb& bounds() const { return lazyBox ? box : piece.solid.bounds; }
   void takeInto(MountPiece& out) {
     if (lazyBox)
@@ -191,7 +213,9 @@ bool nearKeepout(const Enclosure& enc, const Aabb& box) {
 Candidate extendToWall(const Enclosure& enc, const Frame& f, FrameBox box, int axis, double sgn,
                        const Vec3& from, const MountOptions& opt) {
   Candidate c;
-  Vec3 w = (axis == 0 ? f.u : axis == 1 ? f.e1 : f.e2) * sgn;
+  c.frame = f;
+  const Vec3 a = axis == 0 ? f.u : axis == 1 ? f.e1 : f.e2;
+  Vec3 w = a * sgn;
   WallHit hit;
   if (!firstWall(enc, from, w, hit)) {
     c.problem = "no wall in that direction";
@@ -207,11 +231,16 @@ Candidate extendToWall(const Enclosure& enc, const Frame& f, FrameBox box, int a
     double target = hit.inner + (attempt == 3 ? 0.0 : bite);
     double t = (target - hit.normal.dot(from)) / nw; // distance along w from `from` to the target
     FrameBox b = box;
-    double reach = (axis == 0 ? f.u : axis == 1 ? f.e1 : f.e2).dot(from) + sgn * t;
-    if (sgn > 0)
-      b.hi[axis] = std::max(b.hi[axis], reach);
-    else
-      b.lo[axis] = std::min(b.lo[axis], reach);
+    double reach = a.dot(from) + sgn * t;
+    // The far end: the wall reach (d reach / d from = a - n / (n . a)), or the box's own end.
+    double& end = sgn > 0 ? b.hi[axis] : b.lo[axis];
+    const bool reached = sgn > 0 ? reach >= end : reach <= end;
+    c.kink = std::abs(reach - end) < 1e-9;
+    c.reachAxis = reached ? axis : -1;
+    c.reachHi = sgn > 0;
+    c.reachGrad = a - hit.normal / hit.normal.dot(a);
+    c.attempt = attempt;
+    if (reached) end = reach;
     std::array<Vec3, 8> pts;
     corners(f, b, pts);
     if (!insideHull(enc, pts)) continue;
@@ -385,8 +414,8 @@ Candidate cradleCandidate(const Enclosure& enc, const std::vector<Aabb>& own, co
 // cradle's frame, each from `grip` above the cradle's face down to the cradle's wall (so each
 // reaches the wall itself). The first side axis whose two cheeks are both sound; empty if none.
 std::vector<MountPiece> clipCheeks(const Enclosure& enc, const std::vector<Aabb>& own, const Aabb& bounds,
-                                   const std::vector<Aabb>& corridors, int direction,
-                                   const MountOptions& opt) {
+                                   const std::vector<Aabb>& corridors, int direction, const MountOptions& opt,
+                                   std::vector<PieceMotion>& motion) {
   const int axis = direction / 2;
   const double sgn = direction % 2 ? -1.0 : 1.0;
   Frame f = screwFrame(Vec3::Unit(axis) * sgn);
@@ -402,6 +431,7 @@ std::vector<MountPiece> clipCheeks(const Enclosure& enc, const std::vector<Aabb>
     const double olo = side == 1 ? l2 : l1, ohi = side == 1 ? h2 : h1;
     const double oc = 0.5 * (olo + ohi), os = 0.5 * (ohi - olo) * opt.cradleFraction;
     std::vector<MountPiece> out;
+    motion.clear();
     for (double at : {hi, lo - t}) {
       FrameBox box;
       box.lo = Vec3(hu - grip, 0, 0);
@@ -416,6 +446,7 @@ std::vector<MountPiece> clipCheeks(const Enclosure& enc, const std::vector<Aabb>
       // Like every piece: out of its own part and of its own access corridors.
       if (!c.valid || hitsOwnBoxes(c.bounds(), own) || blocksOwnCorridor(c.bounds(), corridors)) break;
       c.piece.direction = direction;
+      motion.push_back(c.motion());
       c.takeInto(out.emplace_back());
     }
     if (out.size() == 2) return out;
@@ -432,8 +463,17 @@ ComponentMount buildMount(const Device& device, int component, const Vec3& posit
   return m;
 }
 
-void buildMount(const Device& device, int component, const Vec3& position, int rotation,
-                const std::vector<uint8_t>& choices, const MountOptions& opt, ComponentMount& m) {
+namespace {
+
+// A tie between the two shortest sound candidates: the choice (and so the piece) may switch.
+bool lengthTie(double best, double second) {
+  return std::abs(second - best) <= 1e-9 * (1.0 + std::abs(best));
+}
+
+void build(const Device& device, int component, const Vec3& position, int rotation,
+           const std::vector<uint8_t>& choices, const MountOptions& opt, ComponentMount& m,
+           std::vector<PieceMotion>* motion) {
+  if (motion) motion->clear();
   size_t used = 0;
   m.problem.clear();
   struct Trim { // every return leaves exactly the pieces of this build
@@ -456,18 +496,29 @@ void buildMount(const Device& device, int component, const Vec3& position, int r
 
   if (comp.fasteners.empty()) {
     Candidate best;
+    double second = kInf;
     for (int d = 0; d < 6; ++d) {
       Candidate c = cradleCandidate(enc, own, bounds, corridors, d, opt);
-      if (c.valid && c.length < best.length) best = std::move(c);
+      if (c.valid && c.length < best.length) {
+        second = best.length;
+        best = std::move(c);
+      } else if (c.valid) {
+        second = std::min(second, c.length);
+      }
     }
     if (best.valid) {
       best.piece.fastener = -1;
       const int d = best.piece.direction;
+      if (lengthTie(best.length, second)) best.kink = true;
+      if (motion) motion->push_back(best.motion());
       best.takeInto(nextPiece(m, used));
       if (comp.effectiveHolding() == Holding::Clip) {
         // No room for the cheeks leaves the cradle alone: still a sound mount (spec rule 4), and
         // immobilization then reports the part loose, so that the maker-ready test names it.
-        for (auto& p : clipCheeks(enc, own, bounds, corridors, d, opt)) nextPiece(m, used) = std::move(p);
+        std::vector<PieceMotion> cheekMotion;
+        for (auto& p : clipCheeks(enc, own, bounds, corridors, d, opt, cheekMotion))
+          nextPiece(m, used) = std::move(p);
+        if (motion) motion->insert(motion->end(), cheekMotion.begin(), cheekMotion.end());
       }
     } else {
       m.problem = "no solid wall can carry a cradle for it";
@@ -481,6 +532,7 @@ void buildMount(const Device& device, int component, const Vec3& position, int r
     Vec3 u = R.apply(fs.dir);
     int wanted = k < choices.size() && choices[k] < kMountDirections ? choices[k] : -1;
     Candidate best;
+    double second = kInf;
     std::string why;
     for (int d = 0; d < kMountDirections; ++d) {
       if (wanted >= 0 && d != wanted) continue;
@@ -488,8 +540,11 @@ void buildMount(const Device& device, int component, const Vec3& position, int r
       // A coaxial boss is preferred on near ties: the screw then bites along the pillar's axis.
       double len = c.length * (d == 0 ? 0.9 : 1.0);
       if (c.valid && len < best.length) {
+        second = best.length;
         best = std::move(c);
         best.length = len;
+      } else if (c.valid) {
+        second = std::min(second, len);
       } else if (!c.valid && why.empty()) {
         why = c.problem;
       }
@@ -499,8 +554,11 @@ void buildMount(const Device& device, int component, const Vec3& position, int r
         Candidate c = screwCandidate(enc, tip, u, fs.radius, own, corridors, d, opt);
         double len = c.length * (d == 0 ? 0.9 : 1.0);
         if (c.valid && len < best.length) {
+          second = best.length;
           best = std::move(c);
           best.length = len;
+        } else if (c.valid) {
+          second = std::min(second, len);
         }
       }
     }
@@ -511,8 +569,24 @@ void buildMount(const Device& device, int component, const Vec3& position, int r
       continue;
     }
     best.piece.fastener = int(k);
+    if (lengthTie(best.length, second)) best.kink = true;
+    if (motion) motion->push_back(best.motion());
     best.takeInto(nextPiece(m, used));
   }
+}
+
+} // namespace
+
+void buildMount(const Device& device, int component, const Vec3& position, int rotation,
+                const std::vector<uint8_t>& choices, const MountOptions& opt, ComponentMount& m) {
+  build(device, component, position, rotation, choices, opt, m, nullptr);
+}
+
+void buildMountWithMotion(const Device& device, int component, const Vec3& position, int rotation,
+                          const std::vector<uint8_t>& choices, const MountOptions& opt, ComponentMount& out,
+                          std::vector<PieceMotion>& motion) {
+  build(device, component, position, rotation, choices, opt, out, &motion);
+  MW_ASSERT(motion.size() == out.pieces.size(), "one motion per mount piece");
 }
 
 namespace {

@@ -354,8 +354,10 @@ std::vector<Var> costlyVars(const Device& device, const CostCache& cache, bool a
 // dJ in the scaled variables: analytic (cost_gradient.h) or, as the baseline, central differences
 // (2 evaluations of the component's terms per variable).
 Eigen::VectorXd scaledGradient(const CostCache& cache, const DesignState& s, const std::vector<Var>& vars,
-                               bool analytic) {
-  Eigen::VectorXd g = analytic ? costGradient(cache, s, vars) : numericCostGradient(cache, s, vars);
+                               bool analytic, bool mountDifferences) {
+  GradientOptions go;
+  go.ownMountDifferences = go.exitDifferences = mountDifferences;
+  Eigen::VectorXd g = analytic ? costGradient(cache, s, vars, go) : numericCostGradient(cache, s, vars);
   for (size_t i = 0; i < vars.size(); ++i) g[Eigen::Index(i)] /= varScale(vars[i]);
   return g;
 }
@@ -379,7 +381,8 @@ void Optimizer::gradientStep(Chain& ch) {
   if (ch.cache.total() <= 0.0 || ch.valid) return;
   std::vector<Var> vars = costlyVars(device_, ch.cache, false);
   if (vars.empty()) return;
-  Eigen::VectorXd g = scaledGradient(ch.cache, ch.state, vars, opt_.analyticGradient);
+  Eigen::VectorXd g =
+      scaledGradient(ch.cache, ch.state, vars, opt_.analyticGradient, opt_.gradientMountDifferences);
   double g2 = g.squaredNorm();
   if (!(g2 > 1e-18)) return;
   const double J0 = ch.cache.total();
@@ -575,7 +578,8 @@ void Optimizer::bfgsStep(Chain& ch) {
     ch.bfgsVars = costlyVars(device_, ch.cache, true);
     if (ch.bfgsVars.empty()) return;
     ch.bfgsH = Eigen::MatrixXd::Identity(Eigen::Index(ch.bfgsVars.size()), Eigen::Index(ch.bfgsVars.size()));
-    ch.bfgsGrad = scaledGradient(ch.cache, ch.state, ch.bfgsVars, opt_.analyticGradient);
+    ch.bfgsGrad =
+        scaledGradient(ch.cache, ch.state, ch.bfgsVars, opt_.analyticGradient, opt_.gradientMountDifferences);
     ch.bfgsStall = 0;
   }
   const auto& vars = ch.bfgsVars;
@@ -605,7 +609,8 @@ void Optimizer::bfgsStep(Chain& ch) {
       ch.state = saved;
     }
     if (moved) {
-      Eigen::VectorXd gNew = scaledGradient(ch.cache, ch.state, vars, opt_.analyticGradient);
+      Eigen::VectorXd gNew =
+          scaledGradient(ch.cache, ch.state, vars, opt_.analyticGradient, opt_.gradientMountDifferences);
       Eigen::VectorXd sv = t * d, y = gNew - g;
       double sy = sv.dot(y);
       if (sy > 1e-12) {

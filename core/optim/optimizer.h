@@ -54,6 +54,9 @@ struct OptimizerOptions {
   // central differences it replaced (2 evaluations of a component's terms per variable), kept as
   // the baseline of docs/benchmarks.md (`design --numeric-gradient`).
   bool analyticGradient = true;
+  // With analyticGradient: the own-mount terms and the exit distance by central differences, as in
+  // session 12 (GradientOptions::ownMountDifferences, exitDifferences): the benchmarks' baseline.
+  bool gradientMountDifferences = false;
   // Penetration (mm) up to which a chain counts as collision-free. The spec tolerates 0.05 mm;
   // staying well below it leaves room for the checker's exact confirmation, and not demanding ~0
   // matters: gradient steps approach contact asymptotically from inside.
