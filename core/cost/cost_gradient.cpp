@@ -239,7 +239,7 @@ struct GradientVisitor {
   std::vector<Motion>& motions;
   uint64_t witnesses = 0;
   uint64_t mountBuilds = 0;
-  ComponentMount scratch;
+  ComponentMount scratch{};
 
   const PieceMotion& pieceMotion(Motion& m, int piece) {
     if (!m.piecesBuilt) {

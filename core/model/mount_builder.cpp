@@ -163,7 +163,7 @@ struct Candidate {
   const char* problem = "";
   // How the piece moves with the position (mount_motion.h): every frame coordinate translates but
   // the far end on the wall (reachAxis, its hi end when reachHi), which moves by reachGrad.
-  Frame frame;
+  Frame frame{Vec3::UnitX(), Vec3::UnitY(), Vec3::UnitZ(), true};
   int reachAxis = -1;
   bool reachHi = true;
   Vec3 reachGrad = Vec3::Zero();
@@ -451,6 +451,7 @@ std::vector<MountPiece> clipCheeks(const Enclosure& enc, const std::vector<Aabb>
     }
     if (out.size() == 2) return out;
   }
+  motion.clear();
   return {};
 }
 
