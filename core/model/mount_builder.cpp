@@ -415,7 +415,7 @@ Candidate cradleCandidate(const Enclosure& enc, const std::vector<Aabb>& own, co
 // reaches the wall itself). The first side axis whose two cheeks are both sound; empty if none.
 std::vector<MountPiece> clipCheeks(const Enclosure& enc, const std::vector<Aabb>& own, const Aabb& bounds,
                                    const std::vector<Aabb>& corridors, int direction, const MountOptions& opt,
-                                   std::vector<PieceMotion>& motion) {
+                                   std::vector<PieceMotion>* motion) {
   const int axis = direction / 2;
   const double sgn = direction % 2 ? -1.0 : 1.0;
   Frame f = screwFrame(Vec3::Unit(axis) * sgn);
@@ -431,7 +431,7 @@ std::vector<MountPiece> clipCheeks(const Enclosure& enc, const std::vector<Aabb>
     const double olo = side == 1 ? l2 : l1, ohi = side == 1 ? h2 : h1;
     const double oc = 0.5 * (olo + ohi), os = 0.5 * (ohi - olo) * opt.cradleFraction;
     std::vector<MountPiece> out;
-    motion.clear();
+    if (motion) motion->clear();
     for (double at : {hi, lo - t}) {
       FrameBox box;
       box.lo = Vec3(hu - grip, 0, 0);
@@ -446,12 +446,12 @@ std::vector<MountPiece> clipCheeks(const Enclosure& enc, const std::vector<Aabb>
       // Like every piece: out of its own part and of its own access corridors.
       if (!c.valid || hitsOwnBoxes(c.bounds(), own) || blocksOwnCorridor(c.bounds(), corridors)) break;
       c.piece.direction = direction;
-      motion.push_back(c.motion());
+      if (motion) motion->push_back(c.motion());
       c.takeInto(out.emplace_back());
     }
     if (out.size() == 2) return out;
   }
-  motion.clear();
+  if (motion) motion->clear();
   return {};
 }
 
@@ -516,8 +516,8 @@ void build(const Device& device, int component, const Vec3& position, int rotati
       if (comp.effectiveHolding() == Holding::Clip) {
         // No room for the cheeks leaves the cradle alone: still a sound mount (spec rule 4), and
         // immobilization then reports the part loose, so that the maker-ready test names it.
-        std::vector<PieceMotion> cheekMotion;
-        for (auto& p : clipCheeks(enc, own, bounds, corridors, d, opt, cheekMotion))
+        std::vector<PieceMotion> cheekMotion; // filled only for the gradient: placements allocate none
+        for (auto& p : clipCheeks(enc, own, bounds, corridors, d, opt, motion ? &cheekMotion : nullptr))
           nextPiece(m, used) = std::move(p);
         if (motion) motion->insert(motion->end(), cheekMotion.begin(), cheekMotion.end());
       }
