@@ -7,8 +7,12 @@
 //                [--chains N]
 //                [--relocate-probability P] [--relocate-samples K] [--backtrack-stages B]
 //                [--no-promote] [--polish-steps N] [--log]
+//                [--gradient-chains all|coldest|hot] [--gradient-interval K]
+//                [--gradient-fixed-step MM] [--gradient-below J] [--stats]
 //
-// It ends with one line on stderr: the stage reached, the best J, iterations and restarts.
+// It ends with one line on stderr: the stage reached, the best J, iterations and restarts. With
+// --stats (OptimizerOptions::collectStats) a line "search-stats {JSON}" comes before it: the
+// SearchReport, per temperature slot, and the process's CPU seconds (bench/interleaved_why.py).
 //
 // Exit 0 when the design is valid by our checker, 3 otherwise, 2 on bad input. No balance
 // refiner, no maker-ready stage: the plain search of `mountwise design --no-balance`.
@@ -21,6 +25,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <ctime>
 #include <memory>
 #include <string>
 #include <thread>
@@ -71,6 +76,26 @@ int main(int argc, char** argv) {
       job.optimizer.promoteStalled = false;
     else if (a == "--polish-steps")
       job.optimizer.polishSteps = std::max(0, std::atoi(next().c_str()));
+    else if (a == "--gradient-chains") {
+      const std::string m = next();
+      if (m == "all")
+        job.optimizer.gradientChains = GradientChains::All;
+      else if (m == "coldest")
+        job.optimizer.gradientChains = GradientChains::Coldest;
+      else if (m == "hot")
+        job.optimizer.gradientChains = GradientChains::Hot;
+      else {
+        std::fprintf(stderr, "--gradient-chains: unknown '%s' (all, coldest, hot)\n", m.c_str());
+        return 2;
+      }
+    } else if (a == "--gradient-interval")
+      job.optimizer.gradientInterval = std::max(1, std::atoi(next().c_str()));
+    else if (a == "--gradient-fixed-step")
+      job.optimizer.gradientFixedStep = std::max(0.0, std::atof(next().c_str()));
+    else if (a == "--gradient-below")
+      job.optimizer.gradientBelowCost = std::atof(next().c_str());
+    else if (a == "--stats")
+      job.optimizer.collectStats = true;
     else if (a == "--log")
       log = true;
     else if (a == "--chains")
@@ -140,6 +165,42 @@ int main(int argc, char** argv) {
   if (!w) {
     std::fprintf(stderr, "%s\n", w.message().c_str());
     return 2;
+  }
+  if (job.optimizer.collectStats) {
+    const SearchReport& r = snap->search;
+    auto statsJson = [](const SearchStats& s) {
+      char buf[1024];
+      std::snprintf(buf, sizeof buf,
+                    "{\"block_s\":%.6f,\"gradient_step_s\":%.6f,\"gradient_s\":%.6f,\"iterations\":%llu,"
+                    "\"proposals\":%llu,\"proposals_accepted\":%llu,\"proposal_decrease\":%.6g,"
+                    "\"proposal_increase\":%.6g,\"gradient_steps\":%llu,\"gradient_accepted\":%llu,"
+                    "\"line_search_tries\":%llu,\"gradient_decrease\":%.6g,\"accepted_move\":%.6g,"
+                    "\"gradient_flat\":%llu,\"jam_steps\":%llu,\"jam_episodes\":%llu,\"longest_jam\":%llu,"
+                    "\"jam_cost\":%.6g,\"bfgs_steps\":%llu,\"bfgs_decrease\":%.6g}",
+                    s.blockSeconds, s.gradientStepSeconds, s.gradientSeconds,
+                    (unsigned long long)s.iterations, (unsigned long long)s.proposals,
+                    (unsigned long long)s.proposalsAccepted, s.proposalDecrease, s.proposalIncrease,
+                    (unsigned long long)s.gradientSteps, (unsigned long long)s.gradientAccepted,
+                    (unsigned long long)s.lineSearchTries, s.gradientDecrease, s.acceptedMove,
+                    (unsigned long long)s.gradientFlat, (unsigned long long)s.jamSteps,
+                    (unsigned long long)s.jamEpisodes, (unsigned long long)s.longestJam, s.jamCost,
+                    (unsigned long long)s.bfgsSteps, s.bfgsDecrease);
+      return std::string(buf);
+    };
+    auto list = [](const std::vector<double>& v) {
+      std::string o = "[";
+      for (size_t i = 0; i < v.size(); ++i) o += (i ? "," : "") + std::to_string(v[i]);
+      return o + "]";
+    };
+    std::string slots = "[";
+    for (size_t i = 0; i < r.slots.size(); ++i) slots += (i ? "," : "") + statsJson(r.slots[i]);
+    slots += "]";
+    const double cpu = double(std::clock()) / CLOCKS_PER_SEC;
+    std::fprintf(stderr,
+                 "search-stats {\"cpu_s\":%.6f,\"total\":%s,\"slots\":%s,\"betas\":%s,\"swap_rates\":%s,"
+                 "\"chain_distance\":%.6g,\"distinct_orders\":%.6g,\"bfgs_start_cost\":%.6g}\n",
+                 cpu, statsJson(r.total).c_str(), slots.c_str(), list(r.betas).c_str(),
+                 list(r.swapRates).c_str(), r.chainDistance, r.distinctOrders, r.bfgsStartCost);
   }
   // The line bench/frontier_bench.py reads (the format of `mountwise design`'s progress lines).
   const OptimizerProgress& p = snap->progress;

@@ -204,6 +204,7 @@ void DesignJob::publish(JobState s, double elapsed, const DesignState* state, bo
   snap->progress = optimizer_->progress();
   snap->elapsed = elapsed;
   snap->jobState = s;
+  if (opt_.optimizer.collectStats) snap->search = optimizer_->searchReport();
   std::atomic_store(&snapshot_, std::shared_ptr<const JobSnapshot>(std::move(snap)));
 }
 

@@ -74,6 +74,7 @@ struct JobSnapshot {
   double elapsed = 0.0; // seconds of work (paused time excluded)
   JobState jobState = JobState::Running;
   bool balancing = false; // the balance refiner is running on a converged design
+  SearchReport search;    // OptimizerOptions::collectStats only (else empty)
 };
 
 enum class JobEventKind {

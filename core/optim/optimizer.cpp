@@ -9,6 +9,8 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <set>
+#include <time.h>
 
 namespace mw {
 
@@ -52,6 +54,13 @@ double& varRef(DesignState& s, const Var& v) {
 
 double varScale(const Var& v) { return v.which < 3 ? 1.0 : kAngleScale; }
 
+// The calling thread's CPU seconds (SearchStats).
+double threadSeconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
 } // namespace
 
 struct Optimizer::Chain {
@@ -68,6 +77,8 @@ struct Optimizer::Chain {
   Eigen::MatrixXd bfgsH;
   Eigen::VectorXd bfgsGrad;
   int bfgsStall = 0;
+  uint64_t iterations = 0; // chainStep calls in this slot (OptimizerOptions::gradientInterval)
+  uint64_t jam = 0;        // SearchStats: the state's current run of gradient steps without progress
 };
 
 Optimizer::Optimizer(const Device& device, const OptimizerOptions& opt)
@@ -97,8 +108,71 @@ std::vector<double> Optimizer::swapRates() const {
   return r;
 }
 
+SearchStats Optimizer::searchStats() const {
+  SearchStats t;
+  for (const SearchStats& s : slotStats_) {
+    t.blockSeconds += s.blockSeconds;
+    t.gradientStepSeconds += s.gradientStepSeconds;
+    t.gradientSeconds += s.gradientSeconds;
+    t.iterations += s.iterations;
+    t.proposals += s.proposals;
+    t.proposalsAccepted += s.proposalsAccepted;
+    t.proposalDecrease += s.proposalDecrease;
+    t.proposalIncrease += s.proposalIncrease;
+    t.gradientSteps += s.gradientSteps;
+    t.gradientAccepted += s.gradientAccepted;
+    t.lineSearchTries += s.lineSearchTries;
+    t.gradientDecrease += s.gradientDecrease;
+    t.acceptedMove += s.acceptedMove;
+    t.gradientFlat += s.gradientFlat;
+    t.jamSteps += s.jamSteps;
+    t.jamEpisodes += s.jamEpisodes;
+    t.longestJam = std::max(t.longestJam, s.longestJam);
+    t.jamCost += s.jamCost;
+    t.bfgsSteps += s.bfgsSteps;
+    t.bfgsDecrease += s.bfgsDecrease;
+  }
+  return t;
+}
+
+SearchReport Optimizer::searchReport() const {
+  SearchReport r;
+  r.total = searchStats();
+  r.slots = slotStats_;
+  r.betas = betas();
+  r.swapRates = swapRates();
+  r.chainDistance = meanChainDistance();
+  r.distinctOrders = meanDistinctOrders();
+  r.bfgsStartCost = bfgsStartCost_;
+  return r;
+}
+
+// Diversity of the chains' states (SearchStats): the mean over chain pairs and active parts of the
+// distance between a part's positions, and the number of distinct orders.
+void Optimizer::sampleDiversity() {
+  double sum = 0.0;
+  uint64_t count = 0;
+  std::set<std::vector<int>> orders;
+  for (size_t a = 0; a < chains_.size(); ++a) {
+    orders.insert(chains_[a]->state.order);
+    for (size_t b = a + 1; b < chains_.size(); ++b)
+      for (size_t c = 0; c < device_.components.size(); ++c) {
+        if (!active_[c] || fullyLocked(device_.components[c])) continue;
+        sum += (chains_[a]->state.components[c].position - chains_[b]->state.components[c].position).norm();
+        ++count;
+      }
+  }
+  distanceSum_ += count ? sum / double(count) : 0.0;
+  ordersSum_ += double(orders.size());
+  ++diversitySamples_;
+}
+
 void Optimizer::begin(const DesignState& start, TaskRunner* runner) {
   start_ = start;
+  slotStats_.assign(opt_.collectStats ? size_t(std::max(1, opt_.chains)) : 0, SearchStats());
+  distanceSum_ = ordersSum_ = 0.0;
+  diversitySamples_ = 0;
+  bfgsStartCost_ = -1.0;
   restartBudget_ = opt_.restartIterations;
   backtrack_ = size_t(std::max(0, opt_.backtrackStages));
   evaluationsBefore_ = 0;
@@ -415,30 +489,73 @@ void applyStep(DesignState& s, const std::vector<Var>& vars, const Eigen::Vector
 
 } // namespace
 
-// One gradient step with a backtracking line search (seed paper eq. 16).
-void Optimizer::gradientStep(Chain& ch) {
+// One gradient step with a backtracking line search (seed paper eq. 16); `st` (collectStats)
+// gets its counts and clocks.
+void Optimizer::gradientStep(Chain& ch, SearchStats* st) {
   if (ch.cache.total() <= 0.0 || ch.valid) return;
+  const double J0 = ch.cache.total();
+  const double c0 = st ? threadSeconds() : 0.0;
+  // Counts a step that made no progress (a jam) or that moved; ends the clock.
+  auto account = [&](bool moved, double J, double move) {
+    if (!st) return;
+    if (moved) {
+      ++st->gradientAccepted;
+      st->gradientDecrease += J0 - J;
+      st->acceptedMove += move;
+      ch.jam = 0;
+    } else {
+      if (ch.jam == 0) ++st->jamEpisodes;
+      ++ch.jam;
+      ++st->jamSteps;
+      st->jamCost += J0;
+      st->longestJam = std::max(st->longestJam, ch.jam);
+    }
+    st->gradientStepSeconds += threadSeconds() - c0;
+  };
   std::vector<Var> vars = costlyVars(device_, ch.cache, false);
-  if (vars.empty()) return;
+  if (vars.empty()) {
+    if (st) ++st->gradientFlat;
+    account(false, J0, 0.0);
+    return;
+  }
   Eigen::VectorXd g =
       scaledGradient(ch.cache, ch.state, vars, opt_.analyticGradient, opt_.gradientMountDifferences);
+  if (st) {
+    ++st->gradientSteps;
+    st->gradientSeconds += threadSeconds() - c0;
+  }
   double g2 = g.squaredNorm();
-  if (!(g2 > 1e-18)) return;
-  const double J0 = ch.cache.total();
+  if (!(g2 > 1e-18)) {
+    if (st) ++st->gradientFlat;
+    account(false, J0, 0.0);
+    return;
+  }
   std::vector<int> comps = varComponents(vars);
+  const double gMax = g.cwiseAbs().maxCoeff();
+  if (opt_.gradientFixedStep > 0.0) { // the ablation: one step of a fixed length, kept
+    applyStep(ch.state, vars, -(opt_.gradientFixedStep / gMax) * g);
+    const double J = ch.cache.update(ch.state, comps, false);
+    ch.cache.commit();
+    if (st) ++st->lineSearchTries;
+    account(true, J, opt_.gradientFixedStep);
+    return;
+  }
   // Newton's step for a single quadratic overlap is 1/a1; never move more than 3 mm at once.
-  double t = std::min(1.5 / opt_.cost.stiffness, 3.0 / g.cwiseAbs().maxCoeff());
+  double t = std::min(1.5 / opt_.cost.stiffness, 3.0 / gMax);
   DesignState saved = ch.state;
   for (int tries = 0; tries < 6; ++tries, t *= 0.5) {
     applyStep(ch.state, vars, -t * g);
     double J = ch.cache.update(ch.state, comps, false);
+    if (st) ++st->lineSearchTries;
     if (J <= J0 - 1e-4 * t * g2) {
       ch.cache.commit();
+      account(true, J, t * gMax);
       return;
     }
     ch.cache.rollback();
     ch.state = saved;
   }
+  account(false, J0, 0.0);
 }
 
 // Moves component c (in conflict) to the cheapest of opt_.relocateSamples random poses, as
@@ -675,27 +792,57 @@ void Optimizer::bfgsStep(Chain& ch) {
   }
 }
 
+// Whether chain slot k takes the interleaved method's gradient step in this iteration (the
+// ablations of OptimizerOptions::gradientChains, gradientInterval, gradientBelowCost).
+bool Optimizer::takesGradient(int k, const Chain& ch) const {
+  const int N = int(chains_.size());
+  if (opt_.gradientChains == GradientChains::Coldest && k != 0) return false;
+  if (opt_.gradientChains == GradientChains::Hot && k < N / 2) return false;
+  if (opt_.gradientInterval > 1 && ch.iterations % uint64_t(opt_.gradientInterval) != 0) return false;
+  return ch.cache.total() < opt_.gradientBelowCost;
+}
+
 void Optimizer::chainStep(int k) {
   Chain& ch = *chains_[size_t(k)];
+  SearchStats* st = slotStats_.empty() ? nullptr : &slotStats_[size_t(k)];
   const double beta = std::exp(logBeta_[size_t(k)]);
+  auto propose = [&] {
+    const double J0 = ch.cache.total();
+    const bool accepted = proposeAndAccept(ch, beta);
+    if (!st) return;
+    ++st->proposals;
+    if (!accepted) return;
+    ++st->proposalsAccepted;
+    const double dJ = ch.cache.total() - J0;
+    (dJ < 0 ? st->proposalDecrease : st->proposalIncrease) += std::abs(dJ);
+  };
+  auto bfgs = [&] {
+    const double J0 = ch.cache.total();
+    bfgsStep(ch);
+    if (!st) return;
+    ++st->bfgsSteps;
+    st->bfgsDecrease += J0 - ch.cache.total();
+  };
   switch (opt_.method) {
   case SearchMethod::Interleaved:
-    gradientStep(ch); // every chain, every iteration (seed paper, Algorithm 1)
-    proposeAndAccept(ch, beta);
+    if (takesGradient(k, ch)) gradientStep(ch, st); // by default every chain, every iteration (Algorithm 1)
+    propose();
     break;
   case SearchMethod::PtOnly:
-    proposeAndAccept(ch, beta);
+    propose();
     break;
   case SearchMethod::PtThenBfgs:
     if (bfgsStarted_)
-      bfgsStep(ch);
+      bfgs();
     else
-      proposeAndAccept(ch, beta);
+      propose();
     break;
   case SearchMethod::BfgsOnly:
-    bfgsStep(ch);
+    bfgs();
     break;
   }
+  ++ch.iterations;
+  if (st) ++st->iterations;
   ch.valid = ch.cache.valid(opt_.validTolerance);
 }
 
@@ -713,6 +860,8 @@ int Optimizer::blockLength() const {
 // state is then the one the stage change or the checker gets).
 void Optimizer::chainBlock(int k, int steps) {
   Chain& ch = *chains_[size_t(k)];
+  SearchStats* st = slotStats_.empty() ? nullptr : &slotStats_[size_t(k)];
+  const double c0 = st ? threadSeconds() : 0.0;
   const auto t0 = std::chrono::steady_clock::now();
   for (int s = 0; s < steps; ++s) {
     chainStep(k);
@@ -721,12 +870,13 @@ void Optimizer::chainBlock(int k, int steps) {
   if (k == 0 && opt_.polishSteps > 0 && usesTempering() && opt_.method != SearchMethod::Interleaved) {
     for (int s = 0; s < opt_.polishSteps && !ch.valid; ++s) {
       const double before = ch.cache.total();
-      gradientStep(ch);
+      gradientStep(ch, st);
       ch.valid = ch.cache.valid(opt_.validTolerance);
       if (!(ch.cache.total() < before)) break;
     }
   }
   ch.blockSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (st) st->blockSeconds += threadSeconds() - c0;
 }
 
 void Optimizer::swapChains() {
@@ -745,6 +895,7 @@ void Optimizer::swapChains() {
   std::swap(a.state, b.state);
   std::swap(a.cache, b.cache);
   std::swap(a.valid, b.valid);
+  std::swap(a.jam, b.jam);
 }
 
 // Appendix E: widen the temperature gap of pairs that swap too often, narrow it where they
@@ -820,6 +971,8 @@ bool Optimizer::iterate(TaskRunner& runner) {
   if (opt_.method == SearchMethod::PtThenBfgs && !bfgsStarted_ && elapsed_ >= opt_.ptShare * timeBudget_) {
     bfgsStarted_ = true;
     for (auto& ch : chains_) ch->bfgsVars.clear();
+    bfgsStartCost_ = kInf;
+    for (const auto& ch : chains_) bfgsStartCost_ = std::min(bfgsStartCost_, ch->cache.total());
   }
   if (windowTried_.size() != swapTried_.size()) {
     windowTried_.assign(swapTried_.size(), 0);
@@ -832,6 +985,7 @@ bool Optimizer::iterate(TaskRunner& runner) {
     return chains_[size_t(a)]->blockSeconds > chains_[size_t(b)]->blockSeconds;
   });
   runner.parallelFor(int(chains_.size()), [this, steps](int i) { chainBlock(schedule_[size_t(i)], steps); });
+  if (opt_.collectStats) sampleDiversity();
   const uint64_t before = progress_.iterations;
   progress_.iterations += uint64_t(steps);
   stageIterations_ += uint64_t(steps);

@@ -27,6 +27,13 @@ enum class SearchMethod {
 const char* searchMethodName(SearchMethod m);
 bool parseSearchMethod(const std::string& s, SearchMethod& out);
 
+// Which temperature slots take the interleaved method's gradient step (an ablation).
+enum class GradientChains {
+  All,     // every chain (seed paper, Algorithm 1)
+  Coldest, // slot 0 (beta = 1) only
+  Hot,     // the hotter half (slots N/2 .. N-1) only
+};
+
 struct OptimizerOptions {
   // PT only by default: measured faster on every benchmark device and on the tight generated
   // scenes than interleaved, with the numeric gradient and again with the analytic one
@@ -95,6 +102,17 @@ struct OptimizerOptions {
   // is not valid: jammed layouts keep shallow overlaps that single-part Gaussian moves rarely clear
   // together. 0: off (PT only, as measured before).
   int polishSteps = 0;
+  // Interleaved only: ablations of its gradient step (docs/benchmarks.md, session 16); the defaults
+  // are Algorithm 1 as published.
+  GradientChains gradientChains = GradientChains::All; // which chains take the step
+  int gradientInterval = 1;                            // a chain's step every this many of its own iterations
+  double gradientFixedStep = 0.0;  // > 0: one step along -dJ that moves the largest variable this
+                                   // far (mm; angles scaled at 100 mm per radian), kept whatever J
+                                   // does; 0: the backtracking line search (descent only)
+  double gradientBelowCost = kInf; // the step only while the chain's J is below this; inf: always
+  // Fills searchStats(): counters and thread-CPU clocks of where the chains' work goes. It reads
+  // no random numbers and no decision reads it, so the design is the same with it on or off.
+  bool collectStats = false;
   uint64_t seed = 1;
   CostOptions cost;
 };
@@ -112,6 +130,44 @@ struct OptimizerProgress {
   int backtracks = 0;    // stalls that backed off a few stages (OptimizerOptions::backtrackStages)
   int promotions = 0;    // back-offs that moved a part earlier (OptimizerOptions::promoteStalled)
   int lastPromoted = -1; // the component the last promotion moved
+};
+
+// What the chains' work goes into and what it buys, per temperature slot (OptimizerOptions::
+// collectStats; docs/benchmarks.md, session 16). Summed over restarts. CPU seconds are the
+// chains' thread clocks; a block's time less its gradient steps' is its MH proposals'.
+struct SearchStats {
+  double blockSeconds = 0.0;        // the chains' blocks (proposals, gradient and polish steps)
+  double gradientStepSeconds = 0.0; // gradient steps: the gradient and the line search
+  double gradientSeconds = 0.0;     // the gradients alone
+  uint64_t iterations = 0;          // chain iterations (chainStep calls)
+  uint64_t proposals = 0;           // MH proposals (some return before an evaluation)
+  uint64_t proposalsAccepted = 0;
+  double proposalDecrease = 0.0; // sum of J falls of accepted proposals
+  double proposalIncrease = 0.0; // sum of J rises of accepted (uphill) proposals
+  uint64_t gradientSteps = 0;    // gradient steps that computed a gradient
+  uint64_t gradientAccepted = 0; // ... that moved the chain (line search found descent)
+  uint64_t lineSearchTries = 0;  // cache updates of the line searches
+  double gradientDecrease = 0.0; // sum of J falls of the moved steps (a fixed step may rise)
+  double acceptedMove = 0.0;     // sum over moved steps of the largest variable's move (mm)
+  uint64_t gradientFlat = 0;     // not valid, J > 0, but no part in conflict or a zero gradient
+  // Jams: consecutive gradient steps of one chain's state (it follows swaps) that make no
+  // progress (rejected or flat) while it is not valid.
+  uint64_t jamSteps = 0;
+  uint64_t jamEpisodes = 0; // runs of such steps (ended or still running)
+  uint64_t longestJam = 0;
+  double jamCost = 0.0;   // sum of J over the jammed steps (mean J in a jam = jamCost / jamSteps)
+  uint64_t bfgsSteps = 0; // PtThenBfgs / BfgsOnly
+  double bfgsDecrease = 0.0;
+};
+
+// SearchStats with the chains' temperatures and swap rates and their diversity, for benchmarks.
+struct SearchReport {
+  SearchStats total;
+  std::vector<SearchStats> slots; // per temperature slot, coldest first
+  std::vector<double> betas, swapRates;
+  double chainDistance = 0.0;  // Optimizer::meanChainDistance
+  double distinctOrders = 0.0; // Optimizer::meanDistinctOrders
+  double bfgsStartCost = -1.0; // Optimizer::bfgsStartCost
 };
 
 class Optimizer {
@@ -156,6 +212,16 @@ public:
   std::vector<double> betas() const;
   std::vector<double> acceptanceRates() const;
   std::vector<double> swapRates() const;
+  // OptimizerOptions::collectStats: per temperature slot, coldest first; their sum.
+  const std::vector<SearchStats>& slotStats() const { return slotStats_; }
+  SearchStats searchStats() const;
+  // Chain diversity, sampled at every block end with collectStats: the mean over samples of the
+  // mean distance (mm) of a part's position between two chains, and of the number of distinct
+  // assembly orders among the chains; and the best J when the BFGS phase began (-1: never).
+  double meanChainDistance() const { return diversitySamples_ ? distanceSum_ / diversitySamples_ : 0.0; }
+  double meanDistinctOrders() const { return diversitySamples_ ? ordersSum_ / diversitySamples_ : 0.0; }
+  double bfgsStartCost() const { return bfgsStartCost_; }
+  SearchReport searchReport() const;
 
 private:
   struct Chain;
@@ -164,7 +230,9 @@ private:
   int blockLength() const;
   void chainBlock(int k, int steps);
   void chainStep(int k);
-  void gradientStep(Chain& ch);
+  void gradientStep(Chain& ch, SearchStats* st);
+  bool takesGradient(int k, const Chain& ch) const;
+  void sampleDiversity();
   bool proposeAndAccept(Chain& ch, double beta);
   void relocate(Chain& ch, int c, std::vector<std::pair<int, ComponentState>>& old,
                 std::vector<int>& changed);
@@ -231,7 +299,11 @@ private:
   bool bfgsStarted_ = false;
   double timeBudget_ = 1e9, elapsed_ = 0.0;
   Aabb innerBox_;
-  bool hasAccess_ = false; // some component has an access port
+  bool hasAccess_ = false;             // some component has an access port
+  std::vector<SearchStats> slotStats_; // collectStats
+  double distanceSum_ = 0.0, ordersSum_ = 0.0;
+  uint64_t diversitySamples_ = 0;
+  double bfgsStartCost_ = -1.0;
 };
 
 } // namespace mw
