@@ -10,13 +10,13 @@ chains' CPU goes and what it buys.
 An arm is a method and method_bench options. A scene n:fill:seed is `gen_device.py random --n n
 --fill fill --seed seed`. One thread, CPU-second caps (--cpu-clock). Columns (sums over the seeds'
 runs; slot 0 is the coldest chain, beta = 1):
-  valid, median CPU s (a failure counts as the limit), grad% (gradient steps' share of the chains'
+  valid, median CPU s (a failure counts as the limit), iters (median iterations per chain), grad% (gradient steps' share of the chains'
   CPU), rest% (process CPU outside the chains' blocks: stage set-up, swaps, plans, the checker),
   LS ok (share of gradient steps that moved), tries/step (cache updates per line search), move mm
   (mean largest move of a moved step), dJ/s grad and dJ/s MH (J falls of moved gradient steps per
   CPU s of gradient steps, and J falls of accepted proposals per CPU s of proposals; all chains,
   then slot 0 only: grad0, MH0), MH acc0 (proposal acceptance of slot 0), jam%
-  (gradient steps without progress while not valid), jam len (mean run), jam max, J jam (mean J
+  (gradient steps without progress while not valid; jam%0: slot 0's), jam len (mean run), jam max, J jam (mean J
   in a jam), swap0 and swap mean (swap acceptance of the coldest pair and over all pairs), dist mm
   (mean distance of a part between two chains), orders (distinct orders among the 10 chains).
 Writes build/bench/interleaved_why.csv (one row per run) and .json (the raw stats).
@@ -98,17 +98,33 @@ def summarize(rs, limit):
         "dist": statistics.mean(r["stats"]["chain_distance"] for r in rs),
         "orders": statistics.mean(r["stats"]["distinct_orders"] for r in rs),
         "iters_per_s": ratio(t["iterations"], t["block_s"]),
+        "iters": statistics.median(r["stats"]["total"]["iterations"] / len(r["stats"]["slots"]) for r in rs),
         "bfgs_steps": t["bfgs_steps"], "bfgs_decrease": t["bfgs_decrease"],
     }
 
 
-COLS = [("valid", "{valid}/{runs}"), ("CPU s", "{median_cpu:.2f}"), ("grad%", "{grad_pct:.0f}"),
+COLS = [("valid", "{valid}/{runs}"), ("CPU s", "{median_cpu:.2f}"), ("iters", "{iters:.0f}"), ("grad%", "{grad_pct:.0f}"),
         ("rest%", "{rest_pct:.0f}"), ("it/s", "{iters_per_s:.0f}"), ("LS ok%", "{ls_ok:.0f}"),
         ("tries", "{tries:.2f}"), ("move mm", "{move:.3f}"), ("dJ/s grad", "{dj_grad:.3g}"),
-        ("dJ/s MH", "{dj_mh_down:.3g}"), ("dJ/s grad0", "{dj_grad0:.3g}"), ("dJ/s MH0", "{dj_mh0:.3g}"), ("MH acc0%", "{mh_acc0:.1f}"), ("jam%", "{jam_pct:.0f}"),
+        ("dJ/s MH", "{dj_mh_down:.3g}"), ("dJ/s grad0", "{dj_grad0:.3g}"), ("dJ/s MH0", "{dj_mh0:.3g}"), ("MH acc0%", "{mh_acc0:.1f}"), ("jam%", "{jam_pct:.0f}"), ("jam%0", "{jam_pct0:.0f}"),
         ("jam len", "{jam_len:.1f}"), ("jam max", "{jam_max}"), ("J jam", "{jam_J:.3g}"),
         ("swap0%", "{swap0:.0f}"), ("swap%", "{swap:.0f}"), ("dist mm", "{dist:.1f}"),
         ("orders", "{orders:.1f}")]
+
+
+def print_tables(rows, arms, limit):
+    print()
+    print("| scene | arm | " + " | ".join(c for c, _ in COLS) + " |")
+    print("|" + "---|" * (len(COLS) + 2))
+    for label in dict.fromkeys(r["scene"] for r in rows):
+        for arm in arms:
+            rs = [r for r in rows if r["scene"] == label and r["arm"] == arm]
+            if not rs:
+                continue
+            s = summarize(rs, limit)
+            print(f"| {label} | {arm} | " + " | ".join(f.format(**s) for _, f in COLS) + " |")
+    bad = [r for r in rows if r["claimed_valid"] and not r["verified"]]
+    print(f"\nclaimed valid but rejected by the verifier: {len(bad)}")
 
 
 def main():
@@ -121,7 +137,14 @@ def main():
     ap.add_argument("--time-limit", type=float, default=30)
     ap.add_argument("--arms", default="pt;interleaved")
     ap.add_argument("--out", default=os.path.join(ROOT, "build", "bench", "interleaved_why"))
+    ap.add_argument("--from-json", default="", help="only print the tables of an earlier run's .json")
     args = ap.parse_args()
+    if args.from_json:
+        with open(args.from_json) as f:
+            rows = json.load(f)
+        arms = list(dict.fromkeys(r["arm"] for r in rows))
+        print_tables(rows, arms, args.time_limit)
+        return
     seeds = [int(s) for s in args.seeds.split(",")]
     arms = [" ".join(a.split()) for a in args.arms.split(";") if a.strip()]
     gen = os.path.join(SHARED, "tools", "gen_device.py")
@@ -143,18 +166,7 @@ def main():
                     rows.append(r)
                     print(f"  {label:<14} {arm:<44} seed {seed}: exit {r['exit']} verified {r['verified']} "
                           f"{r['cpu']:.2f} CPU s  | {r['final']}", flush=True)
-    print()
-    print("| scene | arm | " + " | ".join(c for c, _ in COLS) + " |")
-    print("|" + "---|" * (len(COLS) + 2))
-    for label in dict.fromkeys(r["scene"] for r in rows):
-        for arm in arms:
-            rs = [r for r in rows if r["scene"] == label and r["arm"] == arm]
-            if not rs:
-                continue
-            s = summarize(rs, args.time_limit)
-            print(f"| {label} | {arm} | " + " | ".join(f.format(**s) for _, f in COLS) + " |")
-    bad = [r for r in rows if r["claimed_valid"] and not r["verified"]]
-    print(f"\nclaimed valid but rejected by the verifier: {len(bad)}")
+    print_tables(rows, arms, args.time_limit)
     os.makedirs(os.path.dirname(args.out), exist_ok=True)
     with open(args.out + ".json", "w") as f:
         json.dump([{k: v for k, v in r.items()} for r in rows], f)

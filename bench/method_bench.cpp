@@ -8,7 +8,7 @@
 //                [--relocate-probability P] [--relocate-samples K] [--backtrack-stages B]
 //                [--no-promote] [--polish-steps N] [--log]
 //                [--gradient-chains all|coldest|hot] [--gradient-interval K]
-//                [--gradient-fixed-step MM] [--gradient-below J] [--stats]
+//                [--gradient-fixed-step MM] [--gradient-below-penetration MM] [--stats]
 //
 // It ends with one line on stderr: the stage reached, the best J, iterations and restarts. With
 // --stats (OptimizerOptions::collectStats) a line "search-stats {JSON}" comes before it: the
@@ -92,8 +92,8 @@ int main(int argc, char** argv) {
       job.optimizer.gradientInterval = std::max(1, std::atoi(next().c_str()));
     else if (a == "--gradient-fixed-step")
       job.optimizer.gradientFixedStep = std::max(0.0, std::atof(next().c_str()));
-    else if (a == "--gradient-below")
-      job.optimizer.gradientBelowCost = std::atof(next().c_str());
+    else if (a == "--gradient-below-penetration")
+      job.optimizer.gradientBelowPenetration = std::atof(next().c_str());
     else if (a == "--stats")
       job.optimizer.collectStats = true;
     else if (a == "--log")

@@ -793,13 +793,21 @@ void Optimizer::bfgsStep(Chain& ch) {
 }
 
 // Whether chain slot k takes the interleaved method's gradient step in this iteration (the
-// ablations of OptimizerOptions::gradientChains, gradientInterval, gradientBelowCost).
+// ablations of OptimizerOptions::gradientChains, gradientInterval, gradientBelowPenetration).
 bool Optimizer::takesGradient(int k, const Chain& ch) const {
   const int N = int(chains_.size());
   if (opt_.gradientChains == GradientChains::Coldest && k != 0) return false;
   if (opt_.gradientChains == GradientChains::Hot && k < N / 2) return false;
   if (opt_.gradientInterval > 1 && ch.iterations % uint64_t(opt_.gradientInterval) != 0) return false;
-  return ch.cache.total() < opt_.gradientBelowCost;
+  return opt_.gradientBelowPenetration == kInf || deepestPenetration(ch) < opt_.gradientBelowPenetration;
+}
+
+// The deepest penetration (mm) among the chain's active parts (infinite with an unsound mount).
+double Optimizer::deepestPenetration(const Chain& ch) const {
+  double d = 0.0;
+  for (size_t c = 0; c < device_.components.size(); ++c)
+    if (ch.cache.isActive(int(c))) d = std::max(d, ch.cache.componentPenetration(int(c)));
+  return d;
 }
 
 void Optimizer::chainStep(int k) {

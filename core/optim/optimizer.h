@@ -106,10 +106,11 @@ struct OptimizerOptions {
   // are Algorithm 1 as published.
   GradientChains gradientChains = GradientChains::All; // which chains take the step
   int gradientInterval = 1;                            // a chain's step every this many of its own iterations
-  double gradientFixedStep = 0.0;  // > 0: one step along -dJ that moves the largest variable this
-                                   // far (mm; angles scaled at 100 mm per radian), kept whatever J
-                                   // does; 0: the backtracking line search (descent only)
-  double gradientBelowCost = kInf; // the step only while the chain's J is below this; inf: always
+  double gradientFixedStep = 0.0;         // > 0: one step along -dJ that moves the largest variable this
+                                          // far (mm; angles scaled at 100 mm per radian), kept whatever J
+                                          // does; 0: the backtracking line search (descent only)
+  double gradientBelowPenetration = kInf; // the step only while the chain's deepest penetration (mm)
+                                          // is below this (a polish of near-misses); inf: always
   // Fills searchStats(): counters and thread-CPU clocks of where the chains' work goes. It reads
   // no random numbers and no decision reads it, so the design is the same with it on or off.
   bool collectStats = false;
@@ -232,6 +233,7 @@ private:
   void chainStep(int k);
   void gradientStep(Chain& ch, SearchStats* st);
   bool takesGradient(int k, const Chain& ch) const;
+  double deepestPenetration(const Chain& ch) const;
   void sampleDiversity();
   bool proposeAndAccept(Chain& ch, double beta);
   void relocate(Chain& ch, int c, std::vector<std::pair<int, ComponentState>>& old,

@@ -91,7 +91,7 @@ TEST_CASE("the gradient-step ablations touch only the chains they name", "[optim
   CHECK(fixed.report.total.gradientAccepted ==
         fixed.report.total.gradientSteps - fixed.report.total.gradientFlat);
   o.gradientFixedStep = 0.0;
-  o.gradientBelowCost = 0.0; // never: the search is PT's, with a gradient nowhere
+  o.gradientBelowPenetration = 0.0; // never: the search is PT's, with a gradient nowhere
   Run never = runToConvergence(d, o);
   CHECK(never.report.total.gradientSteps == 0);
 }
