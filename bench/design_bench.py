@@ -6,7 +6,7 @@ Prints a table, writes a CSV and (with matplotlib) a PNG into --out.
 
   design_bench.py --mountwise build/app/mountwise suite  [--seeds 10] [--time-limit 120] [--variant ARGS]...
   design_bench.py ... table2  [--seeds 5]        # Table 2 ablations on crusher + incremental on clumsy
-  design_bench.py ... sweep   [--time-limit 60]  # Fig. 12: largest fill ratio per part count
+  design_bench.py ... sweep   [--time-limit 60] [--seeds 3 --need 2]  # Fig. 12: largest fill ratio per part count
   design_bench.py ... threads [--ns 16,24,32,40] [--fill 0.4] [--scene-seeds 1,2,3]
                                                  # wall time to a valid design, 1 vs 2 threads
   design_bench.py ... shapes  [--n 8 --fill 0.2 --scenes 1]  # L and U scenes (keep-outs) beside convex twins
@@ -175,15 +175,21 @@ def cmd_table2(args):
 def cmd_sweep(args):
     ns = [int(x) for x in args.ns.split(",")]
     fills = [float(x) for x in args.fills.split(",")]
+    need = args.seeds if args.need is None else args.need
+    if not 1 <= need <= args.seeds:
+        sys.exit(f"--need must be between 1 and --seeds ({args.seeds})")
     gen = os.path.join(SHARED, "tools", "gen_device.py")
     rows = []
     best = {}
+    cells = {}  # (n, fill) -> (valid, run)
     with tempfile.TemporaryDirectory() as tmp:
         for n in ns:
             best[n] = 0.0
             for fill in fills:
-                ok_all = True
+                valid = run = 0
                 for seed in range(1, args.seeds + 1):
+                    if valid + (args.seeds - seed + 1) < need:
+                        break  # the cell can no longer reach --need: its last scenes are not run
                     dev = os.path.join(tmp, f"random-n{n}-f{int(round(fill * 100))}-s{seed}.json")
                     with open(dev, "w") as f:
                         subprocess.run([sys.executable, gen, "random", "--n", str(n), "--fill", str(fill),
@@ -193,16 +199,19 @@ def cmd_sweep(args):
                     rows.append(r)
                     print(f"  n={n} fill={fill:.2f} scene {seed}: verified {r['verified']} {r['seconds']:.2f} s",
                           flush=True)
-                    ok_all &= r["verified"]
-                if ok_all:
+                    run += 1
+                    valid += bool(r["verified"])
+                cells[(n, fill)] = (valid, run)
+                if valid >= need:
                     best[n] = fill
                 elif not args.keep_going:
                     break
     print(f"Fig. 12 sweep: largest fill ratio with a verified valid design within {args.time_limit:g} s "
-          f"(all {args.seeds} scene seeds)")
-    print(f"{'n':>4} {'largest fill':>13}")
+          f"on at least {need} of {args.seeds} scene seeds")
+    print(f"{'n':>4} {'largest fill':>13}   " + " ".join(f"{x:>6.2f}" for x in fills))
     for n in ns:
-        print(f"{n:>4} {best[n]:>13.2f}")
+        per = " ".join(f"{'%d/%d' % cells[(n, x)] if (n, x) in cells else '-':>6}" for x in fills)
+        print(f"{n:>4} {best[n]:>13.2f}   {per}")
     write_csv(os.path.join(args.out, "sweep_runs.csv"), rows)
     try:
         import matplotlib
@@ -372,6 +381,8 @@ def main():
     w.add_argument("--fills", default="0.2,0.3,0.4,0.5,0.6")
     w.add_argument("--seeds", type=int, default=1, help="scenes per (n, fill)")
     w.add_argument("--time-limit", type=float, default=60)
+    w.add_argument("--need", type=int, default=None,
+                   help="valid scenes a fill needs to count (default: all --seeds); a cell stops once it cannot")
     w.add_argument("--keep-going", action="store_true", help="try higher fills after a failure")
     w.add_argument("--method", default="pt")
     h = sub.add_parser("threads")

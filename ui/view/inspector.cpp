@@ -162,7 +162,7 @@ void keepoutList(PanelContext& ctx) {
       }
     }
     // The number selects it: the gizmo's arrows move it, its face handles resize it.
-    char id[16];
+    char id[24]; // fits any size_t
     std::snprintf(id, sizeof id, "%zu", k);
     if (ImGui::Selectable(id, st.selection.keepout == int(k), 0, ImGui::CalcTextSize("00")))
       selectKeepout(st, int(k));
