@@ -85,9 +85,14 @@ int main(int argc, char** argv) {
       {"capsule vs box", Kind::Capsule, Kind::Box},
       {"mount-piece vs box", Kind::Polytope, Kind::Box},      // 8-16 vertex hull
       {"tilted pillar vs box", Kind::OrientedBox, Kind::Box}, // mount_builder's non-axis piece
-      // Not in the goal, for the checker's other polytope pairs: sweeps and screws vs mount pieces.
+      // Sweeps and screws vs mount-piece-like hulls (issue 13's goal names these two).
       {"swept-box vs mount-piece", Kind::SweptBox, Kind::Polytope},
       {"capsule vs mount-piece", Kind::Capsule, Kind::Polytope},
+      // The same partners against the mount pieces the builder makes for screws that are not
+      // axis-aligned (oriented boxes; the others are axis-aligned boxes: the rows above): the
+      // oriented-box kernels of signed_distance.cpp (docs/benchmarks.md, session 16).
+      {"swept-box vs tilted pillar", Kind::SweptBox, Kind::OrientedBox},
+      {"capsule vs tilted pillar", Kind::Capsule, Kind::OrientedBox},
   };
   CcdOptions loose; // libccd's own defaults (CCD_INIT)
   loose.epaTolerance = 1e-4;
@@ -162,19 +167,19 @@ int main(int argc, char** argv) {
   }
 
   std::printf("Speed (ns/query; ratio = libccd / fast, goal >= 10)\n");
-  std::printf("%-24s %5s | %8s %8s | %8s %8s | %7s %7s %7s\n", "pair type", "ovl%", "fast", "fast<0", "ccd",
+  std::printf("%-27s %5s | %8s %8s | %8s %8s | %7s %7s %7s\n", "pair type", "ovl%", "fast", "fast<0", "ccd",
               "ccd-def", "ccd/f", "ccd/f<0", "def/f");
   for (const Row& r : rows)
-    std::printf("%-24s %5.1f | %8.1f %8.1f | %8.1f %8.1f | %7.1f %7.1f %7.1f\n", r.name, r.overlapPct,
+    std::printf("%-27s %5.1f | %8.1f %8.1f | %8.1f %8.1f | %7.1f %7.1f %7.1f\n", r.name, r.overlapPct,
                 r.fastNs, r.belowNs, r.ccdNs, r.ccdDefNs, r.ccdNs / r.fastNs, r.ccdNs / r.belowNs,
                 r.ccdDefNs / r.fastNs);
   std::printf(
       "\nAccuracy vs the exact reference (mm; wrong = overlap/apart verdict differs, |exact| > 1e-6)\n");
-  std::printf("%-24s | %9s %9s %5s | %9s %9s %5s %6s | %9s %9s %5s %6s\n", "pair type", "fast max",
+  std::printf("%-27s | %9s %9s %5s | %9s %9s %5s %6s | %9s %9s %5s %6s\n", "pair type", "fast max",
               "fast mean", "wrong", "ccd max", "ccd mean", "wrong", ">1e-6", "def max", "def mean", "wrong",
               ">1e-6");
   for (const Row& r : rows)
-    std::printf("%-24s | %9.2e %9.2e %5d | %9.2e %9.2e %5d %6d | %9.2e %9.2e %5d %6d\n", r.name,
+    std::printf("%-27s | %9.2e %9.2e %5d | %9.2e %9.2e %5d %6d | %9.2e %9.2e %5d %6d\n", r.name,
                 r.fast.maxErr, r.fast.mean(), r.fast.wrongSide, r.ccd.maxErr, r.ccd.mean(), r.ccd.wrongSide,
                 r.ccd.over6, r.ccdDef.maxErr, r.ccdDef.mean(), r.ccdDef.wrongSide, r.ccdDef.over6);
   std::printf(

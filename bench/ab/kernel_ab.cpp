@@ -39,7 +39,9 @@ static const PT types[] = {{"box-box", Kind::Box, Kind::Box},
                            {"mount-piece vs box", Kind::Polytope, Kind::Box},
                            {"tilted pillar vs box", Kind::OrientedBox, Kind::Box},
                            {"swept-box vs mount-piece", Kind::SweptBox, Kind::Polytope},
-                           {"capsule vs mount-piece", Kind::Capsule, Kind::Polytope}};
+                           {"capsule vs mount-piece", Kind::Capsule, Kind::Polytope},
+                           {"swept-box vs tilted pillar", Kind::SweptBox, Kind::OrientedBox},
+                           {"capsule vs tilted pillar", Kind::Capsule, Kind::OrientedBox}};
 int main(int argc, char** argv) {
   const std::string mode = argc > 1 ? argv[1] : "time";
   if (mode == "time") { // time N passes filter

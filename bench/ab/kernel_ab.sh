@@ -11,7 +11,7 @@ mkdir -p "$out/base"
 git -C "$root" archive "$base" core tests/core/geometry | tar -x -C "$out/base"
 build() { # tree binary
   nice -n 19 g++ -O3 -DNDEBUG -D_GNU_SOURCE -std=c++17 -I "$1" -isystem /usr/include/eigen3 \
-    -isystem /usr/include/coin "$root/bench/ab/kernel_ab.cpp" "$1"/core/geometry/{signed_distance,gjk,polytope,convex_hull}.cpp \
+    -isystem /usr/include/coin "$root/bench/ab/kernel_ab.cpp" "$1"/core/geometry/{signed_distance,gjk,polytope,convex_hull,shape}.cpp \
     "$1"/core/base/{assert,lp_solver}.cpp -o "$2" -lClpSolver -lClp -lCoinUtils -llapack -lblas -lbz2 -lz -lm
 }
 build "$out/base" "$out/ab_base"

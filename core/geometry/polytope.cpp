@@ -49,6 +49,52 @@ std::vector<Vec3> distinctDirections(const std::vector<Vec3>& dirs, std::vector<
   return out;
 }
 
+// Sets p.isOrientedBox and its box: 8 vertices, 6 faces, 3 edge lines, two orthogonal face normals
+// (the third axis their cross product), the centre the vertices' mean, and every vertex within
+// kOrientedBoxFit of the diagonal from a distinct corner of the fitted box. The Hausdorff distance
+// between the hull and the fitted box is at most that largest vertex offset, which bounds what the
+// kernels' closed forms for the box can differ by from the hull's exact values.
+void fitOrientedBox(Polytope& p) {
+  p.isOrientedBox = false;
+  if (p.isAabb || p.vertices.size() != 8 || p.faceNormals.size() != 6 || p.edgeDirs.size() != 3) return;
+  const Vec3 u0 = p.faceNormals[0];
+  int j = -1;
+  for (int k = 1; k < 6 && j < 0; ++k)
+    if (std::abs(u0.dot(p.faceNormals[size_t(k)])) < 1e-9) j = k;
+  if (j < 0) return;
+  const Vec3 n1 = p.faceNormals[size_t(j)];
+  const Vec3 u1 = (n1 - n1.dot(u0) * u0).normalized();
+  Mat3 r;
+  r.row(0) = u0.transpose();
+  r.row(1) = u1.transpose();
+  r.row(2) = u0.cross(u1).normalized().transpose();
+  Vec3 c = Vec3::Zero();
+  for (const Vec3& v : p.vertices) c += v - p.vertices[0];
+  c /= 8.0;
+  Vec3 h = Vec3::Zero();
+  for (const Vec3& v : p.vertices) h += (r * (v - p.vertices[0] - c)).cwiseAbs();
+  h /= 8.0;
+  const double tol = kOrientedBoxFit * 2.0 * h.norm();
+  if (!(h.minCoeff() > tol)) return;
+  unsigned seen = 0;
+  for (const Vec3& v : p.vertices) {
+    const Vec3 q = r * (v - p.vertices[0] - c);
+    int code = 0;
+    Vec3 corner;
+    for (int k = 0; k < 3; ++k) {
+      code |= (q[k] > 0) << k;
+      corner[k] = q[k] > 0 ? h[k] : -h[k];
+    }
+    if ((q - corner).norm() > tol) return;
+    seen |= 1u << code;
+  }
+  if (seen != 0xffu) return;
+  p.isOrientedBox = true;
+  p.obCentreRel = c;
+  p.obHalf = h;
+  p.obAxes = r;
+}
+
 bool equalsItsBounds(const std::vector<Vec3>& verts, const Aabb& b) {
   const double tol = 1e-9 * std::max(b.size().norm(), 1e-300);
   if ((b.size().array() <= tol).any()) return false;
@@ -124,6 +170,7 @@ void Polytope::assignAabb(const Aabb& box) {
   p.satTable.clear();
   p.faceEdgeMask.clear();
   p.boxAxesReady = false;
+  p.isOrientedBox = false;
   p.vertices.reserve(8);
   p.faceNormals.reserve(6);
   p.faceOffsets.reserve(6);
@@ -154,6 +201,7 @@ void Polytope::cacheBoxAxes() {
   satTable.clear();
   faceEdgeMask.clear();
   boxAxesReady = false;
+  fitOrientedBox(*this);
   if (vertices.empty() || edges.empty()) return;
   if (edges.size() <= 64 &&
       std::none_of(edges.begin(), edges.end(), [](const Edge& e) { return e.face0 == e.face1; })) {

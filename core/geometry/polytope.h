@@ -12,6 +12,9 @@ namespace mw {
 // Cross-product separating axes with |e x f|^2 below this (relative to |e|^2 |f|^2) are skipped; see
 // signed_distance.cpp. Here because Polytope precomputes some of those axes.
 constexpr double kParallelAxis2 = 1e-16;
+// Largest distance of a vertex from the fitted box's corner, relative to the box's diagonal, for
+// Polytope::isOrientedBox.
+constexpr double kOrientedBoxFit = 1e-13;
 
 struct Polytope {
   std::vector<Vec3> vertices;
@@ -49,6 +52,14 @@ struct Polytope {
   // tables; empty when there are more than 64 edges). Lets the kernels find the edges whose faces
   // lie on both sides of a plane from one pass over the faces.
   std::vector<uint64_t> faceEdgeMask;
+  // When the polytope is a box in an orthonormal frame (the mount builder's pillars for screws that
+  // are not axis-aligned: core/model/mount_motion.h), that box: its centre relative to vertices[0]
+  // (translating keeps it valid, as above), unit axes (rows of obAxes) and half sizes. Set by
+  // cacheBoxAxes when every vertex lies within kOrientedBoxFit (relative to the size) of the fitted
+  // box's corner, so the kernels' closed forms for it differ from the hull by less than that.
+  bool isOrientedBox = false;
+  Vec3 obCentreRel = Vec3::Zero(), obHalf = Vec3::Zero();
+  Mat3 obAxes = Mat3::Identity();
 
   // Convex hull of the points with its features. Fails on degenerate (flat) sets.
   static Result<Polytope> fromPoints(const std::vector<Vec3>& points);

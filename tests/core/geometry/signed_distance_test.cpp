@@ -380,3 +380,89 @@ TEST_CASE("polytope caches: translated, hand-assembled and chamfered polytopes",
   CHECK(sd(c, Shape::makeCapsule(Vec3(2, 2, 2), Vec3(3, 3, 3), 0.25)) ==
         Approx((6 - 2.5) / std::sqrt(3.0) - 0.25).epsilon(kTol));
 }
+
+// ------------------------------------------------------------------------------ oriented boxes
+
+namespace {
+
+// A pillar whose frame has one world axis exactly (screws in a coordinate plane, like the builder's
+// screwFrame), or a random frame.
+Polytope pillar(Rng& rng, const Vec3& centre, bool planarScrew) {
+  if (!planarScrew) return test::randomOrientedBox(rng, centre);
+  const double a = rng.uniform(0.1, kPi - 0.1);
+  Mat3 r = Mat3::Identity();
+  const int k = rng.below(3), i = (k + 1) % 3, j = (k + 2) % 3;
+  r(i, i) = std::cos(a), r(i, j) = -std::sin(a), r(j, i) = std::sin(a), r(j, j) = std::cos(a);
+  const Vec3 h(0.5 * rng.uniform(3.5, 6.0), 0.5 * rng.uniform(3.5, 6.0), 0.5 * rng.uniform(5, 30));
+  std::vector<Vec3> pts;
+  for (int c = 0; c < 8; ++c)
+    pts.push_back(centre + r * Vec3(c & 1 ? h.x() : -h.x(), c & 2 ? h.y() : -h.y(), c & 4 ? h.z() : -h.z()));
+  return Polytope::fromPoints(pts).value();
+}
+
+} // namespace
+
+TEST_CASE("oriented boxes: detected when built, not for other hulls", "[geometry][sd][obox]") {
+  Rng rng(1616);
+  for (int i = 0; i < 50; ++i) {
+    const Polytope p = pillar(rng, Vec3(rng.uniform(-100, 100), 0, 50), i % 2);
+    CHECK(p.isOrientedBox);
+    CHECK_FALSE(test::randomPolytope(rng, Vec3::Zero()).isOrientedBox);
+  }
+  CHECK_FALSE(Polytope::fromAabb(box(0, 0, 0, 1, 2, 3)).isOrientedBox);
+  CHECK_FALSE(
+      Polytope::fromPoints(Polytope::fromAabb(box(0, 0, 0, 1, 2, 3)).vertices)->isOrientedBox); // an AABB
+  // A parallelepiped sheared by 1e-6: a box to the eye, not to the kernels.
+  const Polytope b = pillar(rng, Vec3::Zero(), false);
+  std::vector<Vec3> sheared = b.vertices;
+  for (Vec3& v : sheared) v += 1e-6 * v.z() * Vec3(1, 0, 0);
+  CHECK_FALSE(Polytope::fromPoints(sheared)->isOrientedBox);
+}
+
+// The closed forms for a capsule or swept box against an oriented box against the general polytope
+// path (the same polytope with isOrientedBox cleared), δ and the capped query, both orders.
+TEST_CASE("oriented-box kernels agree with the general path", "[geometry][sd][obox][random]") {
+  Rng rng(1617);
+  test::ShapePool pool;
+  double worst = 0, worstRef = 0;
+  int overlaps = 0, n = 0;
+  for (int i = 0; i < 1200; ++i) {
+    const Kind ka = i % 2 ? Kind::Capsule : Kind::SweptBox;
+    Shape a = test::randomShape(rng, ka, Vec3(rng.uniform(-50, 50), rng.uniform(-50, 50), 0), pool);
+    if (i % 7 == 3 && ka == Kind::Capsule) a.b = a.a;               // a point
+    if (i % 7 == 5 && ka == Kind::SweptBox) a.sweep = Vec3::Zero(); // no sweep
+    const Polytope& p = pool.polys.emplace_back(pillar(rng, Vec3::Zero(), i % 3 == 0));
+    REQUIRE(p.isOrientedBox);
+    // Place the pillar where the bounding boxes meet (overlaps and near misses).
+    const Aabb ba = a.bounds();
+    const Vec3 reach = 0.5 * (ba.size() + p.bounds.size()) + Vec3::Constant(3.0);
+    Vec3 t = ba.center() - p.bounds.center();
+    for (int k = 0; k < 3; ++k) t[k] += rng.uniform(-1, 1) * reach[k];
+    Polytope& moved = pool.polys.back();
+    for (Vec3& v : moved.vertices) v += t;
+    for (size_t k = 0; k < moved.faceNormals.size(); ++k) moved.faceOffsets[k] += moved.faceNormals[k].dot(t);
+    moved.bounds = moved.bounds.translated(t);
+    Polytope general = moved;
+    general.isOrientedBox = false;
+    Shape b, g;
+    b.kind = g.kind = ShapeKind::Polytope;
+    b.poly = &moved, g.poly = &general;
+    const double v = signedDistance(a, b), vg = signedDistance(g, a);
+    INFO(describe(a) << " vs " << describe(b) << ": " << v << " general " << vg);
+    CHECK(signedDistance(b, a) == v);
+    worst = std::max(worst, std::abs(v - vg));
+    if (i < 300) worstRef = std::max(worstRef, std::abs(v - ref::signedDistance(a, b)));
+    for (double cap : {-1.0, -1e-6, 0.0, 0.5, 2.0}) {
+      const double c = signedDistanceBelow(a, b, cap);
+      if (vg < cap - 1e-9) CHECK(c == Approx(vg).margin(1e-9));
+      if (vg > cap + 1e-9) CHECK(c >= cap);
+      if (cap <= 0 && std::abs(vg + -cap) > 1e-9) CHECK(overlapsBeyond(b, a, -cap) == (vg < cap));
+    }
+    overlaps += v < 0;
+    ++n;
+  }
+  CHECK(worst <= 1e-9);
+  CHECK(worstRef <= kRefTol);
+  CHECK(overlaps > n / 4);
+  CHECK(overlaps < n * 9 / 10);
+}
