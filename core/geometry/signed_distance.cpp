@@ -281,8 +281,9 @@ double zonoSd(const Zono& z, double cap) {
 // ---------------------------------------------------------------- oriented boxes
 
 // Against a polytope that is an oriented box O (Polytope::isOrientedBox: every mount piece the
-// builder makes for a screw that is not axis-aligned), the pair is a zonotope pair with a fixed set
-// of generators, so fixed-length closed forms replace the polytope tables and most GJK runs.
+// builder makes for a screw that is not axis-aligned), a capsule is a zonotope pair in O's frame.
+// (A swept box against O, the 21 facet axes of A - O in one fixed loop with a facet witness and GJK
+// otherwise, was no faster than the general path and slower capped: docs/benchmarks.md, session 16.)
 
 // A capsule core a + t g (t in [0, 1]) against O: in O's frame O is [-h, h], and the pair is the
 // zonotope pair of a capsule and a box (zonoSd: exact, no GJK).
@@ -291,62 +292,6 @@ double segmentOBoxSd(const Vec3& a, const Vec3& g, bool hasG, const Polytope& p,
   const Vec3 ar = p.obAxes * (a - c), gr = p.obAxes * g;
   const Zono z{ar - p.obHalf, ar + p.obHalf, gr, Vec3::Zero(), hasG, false};
   return zonoSd(z, cap);
-}
-
-// A box [lo, hi] (+) segment(g) against O. A - O is the zonotope C + sum of [-1, 1] w_m over seven
-// half-generators (the box's three half sizes along e_k, g / 2, O's three half axes); its facet
-// normals are the cross products of generator pairs, 21 axes, all tested in one fixed-length loop
-// (pairs closer to parallel than kParallel2 are left out: their facet normals come from the other
-// pairs), so the largest gap is minus the exact depth when it is <= 0 and a lower bound of the
-// distance otherwise. Apart, that gap is the distance when the origin projects into the facet's
-// parallelogram (its other generators at the side facing the origin: a point of A - O at that
-// distance); else GJK from that axis.
-double boxSegOBoxSd(const Shape& zs, const Shape& ps, double cap) {
-  const Polytope& p = *ps.poly;
-  static constexpr int kI[21] = {0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 4, 4, 5};
-  static constexpr int kJ[21] = {1, 2, 3, 4, 5, 6, 2, 3, 4, 5, 6, 3, 4, 5, 6, 4, 5, 6, 5, 6, 6};
-  const Vec3 oc = p.vertices[0] + p.obCentreRel;
-  const Vec3 ha = 0.5 * (zs.box.hi - zs.box.lo);
-  Vec3 w[7] = {Vec3(ha.x(), 0, 0),
-               Vec3(0, ha.y(), 0),
-               Vec3(0, 0, ha.z()),
-               0.5 * zs.sweep,
-               p.obHalf[0] * p.obAxes.row(0).transpose(),
-               p.obHalf[1] * p.obAxes.row(1).transpose(),
-               p.obHalf[2] * p.obAxes.row(2).transpose()};
-  const Vec3 cz = 0.5 * (zs.box.lo + zs.box.hi) + 0.5 * zs.sweep - oc;
-  double ww[7];
-  for (int m = 0; m < 7; ++m) ww[m] = w[m].squaredNorm();
-  double gap[21], nx[21], ny[21], nz[21];
-  for (int t = 0; t < 21; ++t) {
-    const Vec3 n = w[kI[t]].cross(w[kJ[t]]);
-    nx[t] = n.x(), ny[t] = n.y(), nz[t] = n.z();
-  }
-  for (int t = 0; t < 21; ++t) {
-    const double l2 = nx[t] * nx[t] + ny[t] * ny[t] + nz[t] * nz[t];
-    double r = 0;
-    for (int m = 0; m < 7; ++m) r += std::abs(nx[t] * w[m].x() + ny[t] * w[m].y() + nz[t] * w[m].z());
-    const double v = (std::abs(nx[t] * cz.x() + ny[t] * cz.y() + nz[t] * cz.z()) - r) / std::sqrt(l2);
-    gap[t] = l2 > kParallel2 * ww[kI[t]] * ww[kJ[t]] ? v : -kInf;
-  }
-  const double best = maxOf(gap, 21);
-  if (best <= 0 || best >= cap) return best;
-  const size_t t = indexOf(gap, best);
-  const int i = kI[t], j = kJ[t];
-  const Vec3 u = Vec3(nx[t], ny[t], nz[t]).normalized();
-  const double side = u.dot(cz) > 0 ? 1.0 : -1.0; // A - O lies on this side of the origin along u
-  Vec3 f = cz;
-  for (int m = 0; m < 7; ++m) {
-    const double s = u.dot(w[m]);
-    if (m != i && m != j) f -= (s > 0 ? side : s < 0 ? -side : 0.0) * w[m];
-  }
-  const Vec3 d = u.dot(f) * u - f; // from f to the origin's projection onto the facet's plane
-  const double g11 = ww[i], g12 = w[i].dot(w[j]), g22 = ww[j];
-  const double det = g11 * g22 - g12 * g12, r1 = w[i].dot(d), r2 = w[j].dot(d);
-  const double al = (r1 * g22 - g12 * r2) / det, be = (g11 * r2 - g12 * r1) / det;
-  if (det > 0 && std::abs(al) <= 1 && std::abs(be) <= 1) return best;
-  const Vec3 towardO = -side * u;
-  return std::max(gjkCoreDistance(GjkCore::of(zs), GjkCore::of(ps), cap, &towardO), best);
 }
 
 // ---------------------------------------------------------------- general SAT (polytopes)
@@ -896,11 +841,8 @@ double signedDistanceBelow(const Shape& a, const Shape& b, double cap) {
   if (isPolytope(a) != isPolytope(b)) {
     const Shape& ps = isPolytope(a) ? a : b;
     const Shape& zs = isPolytope(a) ? b : a;
-    if (ps.poly->isOrientedBox) {
-      if (zs.kind == ShapeKind::Capsule)
-        return segmentOBoxSd(zs.a, zs.b - zs.a, zs.b != zs.a, *ps.poly, cap + zs.radius) - zs.radius;
-      if (zs.kind == ShapeKind::SweptBox) return boxSegOBoxSd(zs, ps, cap);
-    }
+    if (ps.poly->isOrientedBox && zs.kind == ShapeKind::Capsule)
+      return segmentOBoxSd(zs.a, zs.b - zs.a, zs.b != zs.a, *ps.poly, cap + zs.radius) - zs.radius;
   }
   return generalSd(GjkCore::of(a), GjkCore::of(b), cap);
 }
