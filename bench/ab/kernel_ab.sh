@@ -18,7 +18,7 @@ build "$out/base" "$out/ab_base"
 build "$root" "$out/ab_new"
 nice -n 19 "$out/ab_base" dump "$out/base.bin" 4000 0
 nice -n 19 "$out/ab_new" dump "$out/new.bin" 4000 0
-cmp "$out/base.bin" "$out/new.bin" && echo "every value bit-identical (4000 pairs x 7 types, both orders, 5 caps)"
+cmp "$out/base.bin" "$out/new.bin" && echo "every value bit-identical (4000 pairs x 9 types, both orders, 5 caps)"
 uptime
 for r in 1 2 3; do
   for b in ab_base ab_new; do echo "== $b"; nice -n 19 "$out/$b" time 1000 31 "vs mount"; done
