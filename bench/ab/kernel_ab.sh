@@ -11,14 +11,14 @@ mkdir -p "$out/base"
 git -C "$root" archive "$base" core tests/core/geometry | tar -x -C "$out/base"
 build() { # tree binary
   nice -n 19 g++ -O3 -DNDEBUG -D_GNU_SOURCE -std=c++17 -I "$1" -isystem /usr/include/eigen3 \
-    -isystem /usr/include/coin "$root/bench/ab/kernel_ab.cpp" "$1"/core/geometry/{signed_distance,gjk,polytope,convex_hull}.cpp \
+    -isystem /usr/include/coin "$root/bench/ab/kernel_ab.cpp" "$1"/core/geometry/{signed_distance,gjk,polytope,convex_hull,shape}.cpp \
     "$1"/core/base/{assert,lp_solver}.cpp -o "$2" -lClpSolver -lClp -lCoinUtils -llapack -lblas -lbz2 -lz -lm
 }
 build "$out/base" "$out/ab_base"
 build "$root" "$out/ab_new"
 nice -n 19 "$out/ab_base" dump "$out/base.bin" 4000 0
 nice -n 19 "$out/ab_new" dump "$out/new.bin" 4000 0
-cmp "$out/base.bin" "$out/new.bin" && echo "every value bit-identical (4000 pairs x 7 types, both orders, 5 caps)"
+cmp "$out/base.bin" "$out/new.bin" && echo "every value bit-identical (4000 pairs x 9 types, both orders, 5 caps)"
 uptime
 for r in 1 2 3; do
   for b in ab_base ab_new; do echo "== $b"; nice -n 19 "$out/$b" time 1000 31 "vs mount"; done

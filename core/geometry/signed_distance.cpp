@@ -278,6 +278,22 @@ double zonoSd(const Zono& z, double cap) {
   return std::max(std::sqrt(d2), gap);
 }
 
+// ---------------------------------------------------------------- oriented boxes
+
+// Against a polytope that is an oriented box O (Polytope::isOrientedBox: every mount piece the
+// builder makes for a screw that is not axis-aligned), a capsule is a zonotope pair in O's frame.
+// (A swept box against O, the 21 facet axes of A - O in one fixed loop with a facet witness and GJK
+// otherwise, was no faster than the general path and slower capped: docs/benchmarks.md, session 16.)
+
+// A capsule core a + t g (t in [0, 1]) against O: in O's frame O is [-h, h], and the pair is the
+// zonotope pair of a capsule and a box (zonoSd: exact, no GJK).
+double segmentOBoxSd(const Vec3& a, const Vec3& g, bool hasG, const Polytope& p, double cap) {
+  const Vec3 c = p.vertices[0] + p.obCentreRel;
+  const Vec3 ar = p.obAxes * (a - c), gr = p.obAxes * g;
+  const Zono z{ar - p.obHalf, ar + p.obHalf, gr, Vec3::Zero(), hasG, false};
+  return zonoSd(z, cap);
+}
+
 // ---------------------------------------------------------------- general SAT (polytopes)
 
 // The candidate axes of A - B are the face normals of A and B and the cross products of their edge
@@ -821,6 +837,12 @@ double signedDistanceBelow(const Shape& a, const Shape& b, double cap) {
     const double rr = radiusOf(a) + radiusOf(b);
     const Zono z{pa.lo - pb.hi, pa.hi - pb.lo, pa.g, -pb.g, pa.hasG, pb.hasG};
     return zonoSd(z, cap + rr) - rr;
+  }
+  if (isPolytope(a) != isPolytope(b)) {
+    const Shape& ps = isPolytope(a) ? a : b;
+    const Shape& zs = isPolytope(a) ? b : a;
+    if (ps.poly->isOrientedBox && zs.kind == ShapeKind::Capsule)
+      return segmentOBoxSd(zs.a, zs.b - zs.a, zs.b != zs.a, *ps.poly, cap + zs.radius) - zs.radius;
   }
   return generalSd(GjkCore::of(a), GjkCore::of(b), cap);
 }
