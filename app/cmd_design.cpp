@@ -12,10 +12,12 @@
 #include "core/optim/design_job.h"
 
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <memory>
+#include <time.h>
 #include <unistd.h>
 
 namespace mw::app {
@@ -31,6 +33,12 @@ bool parseCount(const std::string& s, long lo, long hi, long& out) {
   return true;
 }
 
+double processCpuSeconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
 } // namespace
 
 int cmdDesign(int argc, char** argv, int first) {
@@ -39,7 +47,7 @@ int cmdDesign(int argc, char** argv, int first) {
           "--plan-interval", "--block-iterations", "--restart-iterations", "--balance-moves",
           "--balance-time"},
          {"--no-incremental", "--quiet", "--reproducible", "--cpu-clock", "--no-balance", "--strict",
-          "--numeric-gradient"});
+          "--numeric-gradient", "--timings", "--no-affinity"});
   if (!a.error.empty()) return badInput(a.error);
   if (a.positional.size() != 1) return badInput("design needs one DEVICE\n" + std::string(kUsage));
   const std::string* out = a.get("-o");
@@ -103,6 +111,7 @@ int cmdDesign(int argc, char** argv, int first) {
   if (a.has("--no-balance") || job.balanceOptions.maxProposals == 0) job.balance = false;
   if (a.has("--no-incremental")) job.optimizer.incremental = false;
   if (a.has("--numeric-gradient")) job.optimizer.analyticGradient = false; // the benchmarks' baseline
+  if (a.has("--no-affinity")) job.optimizer.threadAffinity = false;        // the benchmarks' baseline
   // --strict: maker-ready (nothing rattles or falls, every screw drivable) is the final stage's
   // acceptance test; the exit code still follows the spec's validity (0: a valid design).
   const bool strict = a.has("--strict");
@@ -111,6 +120,11 @@ int cmdDesign(int argc, char** argv, int first) {
   const bool quiet = a.has("--quiet");
   const bool reproducible = a.has("--reproducible");
 
+  // --timings (benchmarks): where the process's time went, on stderr (docs/benchmarks.md).
+  const bool timings = a.has("--timings");
+  job.optimizer.timings = timings;
+  const double cpuStart = processCpuSeconds();
+  const auto wallStart = std::chrono::steady_clock::now();
   auto dev = loadDeviceForCommand(a.positional[0]);
   if (!dev) return badInput(dev.message());
   auto device = std::make_shared<const Device>(std::move(dev).value());
@@ -127,6 +141,8 @@ int cmdDesign(int argc, char** argv, int first) {
   // Only the final snapshot is read here: live ones would cost the worker time for nothing.
   job.snapshotInterval = kInf;
   DesignJob runner(device, start, job);
+  const double cpuJob = processCpuSeconds();
+  const auto wallJob = std::chrono::steady_clock::now();
   runner.start();
   const bool tty = ::isatty(2);
   double lastLine = -1;
@@ -160,6 +176,8 @@ int cmdDesign(int argc, char** argv, int first) {
   std::signal(SIGINT, SIG_DFL);
   std::signal(SIGTERM, SIG_DFL);
 
+  const double cpuJobEnd = processCpuSeconds();
+  const auto wallJobEnd = std::chrono::steady_clock::now();
   const auto snap = runner.snapshot();
   Design design = realizeDesign(*device, runner.result(), job.optimizer.cost.mount, job.optimizer.cost.path);
   CheckReport report = checkDesign(*device, design);
@@ -188,6 +206,25 @@ int cmdDesign(int argc, char** argv, int first) {
   design.stats.balanceDistance = mass.balanceDistance;
   Status w = writeDesignFile(*out, design, *device);
   if (!w) return badInput(w.message());
+  if (timings) {
+    auto secs = [](std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+      return std::chrono::duration<double>(b - a).count();
+    };
+    const OptimizerTimings t = runner.timings();
+    const double cpuEnd = processCpuSeconds();
+    const double jobCpu = cpuJobEnd - cpuJob;
+    std::fprintf(
+        stderr,
+        "timings (CPU s, wall s in brackets): before the job %.4f [%.4f], job %.4f [%.4f], after %.4f "
+        "[%.4f]\n  job: chain blocks %.4f, chain set-up %.4f, plans %.4f, serial %.4f (check %.4f), "
+        "rest %.4f (waits, spin, threads)\n  batches %llu [%.4f], caller CPU in batches %.4f "
+        "(its tasks %.4f, its wait %.4f); blocks %llu, tasks %llu, %llu away from home\n",
+        cpuJob - cpuStart, secs(wallStart, wallJob), jobCpu, secs(wallJob, wallJobEnd), cpuEnd - cpuJobEnd,
+        secs(wallJobEnd, std::chrono::steady_clock::now()), t.blockCpu, t.setupCpu, t.planCpu, t.serialCpu,
+        t.checkCpu, jobCpu - t.blockCpu - t.setupCpu - t.planCpu - t.serialCpu, (unsigned long long)t.batches,
+        t.batchWall, t.callerBatchCpu, t.callerTaskCpu, t.callerBatchCpu - t.callerTaskCpu,
+        (unsigned long long)t.blocks, (unsigned long long)t.tasks, (unsigned long long)t.awayTasks);
+  }
   if (!quiet) {
     std::fprintf(stderr, "%s%s after %.1f s, %llu evaluations, %d of %d planner moves found a plan: %s\n",
                  tty ? "\n" : "", report.valid() ? "valid design" : "no valid design", snap->elapsed,

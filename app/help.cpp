@@ -61,6 +61,8 @@ Places the device's parts, orders them and finds straight insertion paths.
   --numeric-gradient      central differences instead of the analytic gradient (benchmarks)
   --reproducible          write "seconds": 0 so that reruns are byte-identical
   --cpu-clock             time limit in CPU seconds (benchmarks)
+  --timings               where the time went (CPU seconds per phase) on stderr (benchmarks)
+  --no-affinity           chains go to any free thread, not their replica's home thread (benchmarks)
   --quiet                 no progress lines
 exit: 0 valid design written, 2 bad input (nothing written), 3 time limit reached.
 )"},

@@ -185,6 +185,11 @@ uint64_t DesignJob::evaluations() const {
   return evaluations_;
 }
 
+OptimizerTimings DesignJob::timings() const {
+  MW_ASSERT(finished(), "DesignJob::timings before the end");
+  return optimizer_->timings();
+}
+
 void DesignJob::post(JobEvent e) {
   std::lock_guard<std::mutex> lock(m_);
   // A UI that stops draining must not make the worker grow memory without bound.

@@ -123,6 +123,9 @@ public:
   // After the end: the final state (valid when state() == Converged).
   DesignState result() const;
   uint64_t evaluations() const;
+  // After the end (wait() returned): where the optimizer's time went, when
+  // OptimizerOptions::timings was set.
+  OptimizerTimings timings() const;
   // After the end: what the balance refiner did, when it ran.
   std::optional<BalanceResult> balanceResult() const;
   MakerOutcome makerOutcome() const;

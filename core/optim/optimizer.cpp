@@ -1,5 +1,6 @@
 #include "core/optim/optimizer.h"
 
+#include "core/base/assert.h"
 #include "core/check/checker.h"
 #include "core/cost/cost_gradient.h"
 #include "core/optim/access_moves.h"
@@ -9,6 +10,8 @@
 #include <chrono>
 #include <cmath>
 #include <numeric>
+#include <thread>
+#include <time.h>
 
 namespace mw {
 
@@ -52,6 +55,33 @@ double& varRef(DesignState& s, const Var& v) {
 
 double varScale(const Var& v) { return v.which < 3 ? 1.0 : kAngleScale; }
 
+double threadCpuSeconds() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
+
+// Adds the caller's CPU time between construction and destruction, minus what it spent inside
+// batches meanwhile (counted there), to `serial` (OptimizerOptions::timings).
+class SerialTimer {
+public:
+  SerialTimer(bool on, OptimizerTimings& t) : on_(on), t_(t) {
+    if (!on_) return;
+    cpu0_ = threadCpuSeconds();
+    batch0_ = t_.callerBatchCpu;
+  }
+  ~SerialTimer() {
+    if (on_) t_.serialCpu += threadCpuSeconds() - cpu0_ - (t_.callerBatchCpu - batch0_);
+  }
+  SerialTimer(const SerialTimer&) = delete;
+  SerialTimer& operator=(const SerialTimer&) = delete;
+
+private:
+  bool on_;
+  OptimizerTimings& t_;
+  double cpu0_ = 0.0, batch0_ = 0.0;
+};
+
 } // namespace
 
 struct Optimizer::Chain {
@@ -63,6 +93,10 @@ struct Optimizer::Chain {
   bool valid = false;
   PlacedComponent scratch;
   double blockSeconds = 0.0; // wall time of its last block: only for the thread schedule
+  // Which replica (state, cost cache, scratch) the chain holds: a swap exchanges them between two
+  // temperatures, and the replica keeps its home thread (replica mod threads), so that its data
+  // stays in one core's cache. Only the timing depends on it.
+  int replica = 0;
   // BFGS state (PtThenBfgs, BfgsOnly)
   std::vector<Var> bfgsVars;
   Eigen::MatrixXd bfgsH;
@@ -98,6 +132,8 @@ std::vector<double> Optimizer::swapRates() const {
 }
 
 void Optimizer::begin(const DesignState& start, TaskRunner* runner) {
+  timings_ = OptimizerTimings();
+  SerialTimer serial(opt_.timings, timings_);
   start_ = start;
   restartBudget_ = opt_.restartIterations;
   backtrack_ = size_t(std::max(0, opt_.backtrackStages));
@@ -187,6 +223,7 @@ void Optimizer::startSearch(const DesignState& start, TaskRunner* runner, uint64
     auto ch = std::make_unique<Chain>();
     ch->rng.reseed(opt_.seed, (stream << 32) | uint64_t(k + 1)); // stream 0: the streams before restarts
     ch->sigma = 0.05 * innerBox_.size().maxCoeff();
+    ch->replica = k;
     chains_.push_back(std::move(ch));
   }
   logBeta_.assign(size_t(N), 0.0);
@@ -248,7 +285,11 @@ void Optimizer::startStage(const DesignState& base, TaskRunner& runner) {
   stageIterations_ = 0;
   stageImproved_ = 0;
   stageBest_ = kInf;
-  runner.parallelFor(N, [&](int k) { setUpChain(k, base, added); });
+  settleHomes(runner.threads(), false);
+  home_.resize(size_t(N));
+  for (int k = 0; k < N; ++k) home_[size_t(k)] = replicaHome_[size_t(chains_[size_t(k)]->replica)];
+  runBatch(
+      runner, N, [&](int k) { setUpChain(k, base, added); }, timings_.setupCpu);
 }
 
 void Optimizer::setUpChain(int k, const DesignState& base, int added) {
@@ -745,6 +786,8 @@ void Optimizer::swapChains() {
   std::swap(a.state, b.state);
   std::swap(a.cache, b.cache);
   std::swap(a.valid, b.valid);
+  std::swap(a.scratch, b.scratch); // a work buffer: goes with the replica's data
+  std::swap(a.replica, b.replica);
 }
 
 // Appendix E: widen the temperature gap of pairs that swap too often, narrow it where they
@@ -787,7 +830,15 @@ void Optimizer::launchPlan(int chain, TaskRunner& runner) {
   plan->chain = chain;
   plan->state = chains_[size_t(chain)]->state;
   const Device& device = device_;
-  planTask_ = runner.runAside([plan, &device, po] { plan->found = planState(device, plan->state, po); });
+  const bool timed = opt_.timings;
+  planTask_ = runner.runAside([plan, &device, po, timed] {
+    const double t0 = timed ? threadCpuSeconds() : 0.0;
+    plan->found = planState(device, plan->state, po);
+    if (timed) {
+      plan->cpu = threadCpuSeconds() - t0;
+      plan->thread = std::this_thread::get_id();
+    }
+  });
   pendingPlan_ = std::move(plan);
 }
 
@@ -796,6 +847,8 @@ void Optimizer::applyPlan() {
   planTask_->wait();
   planTask_.reset();
   const PendingPlan& p = *pendingPlan_;
+  timings_.planCpu += p.cpu;
+  if (p.thread == std::this_thread::get_id()) timings_.serialCpu -= p.cpu; // ran inline: not serial work
   ++progress_.planMoves;
   if (p.found) {
     ++progress_.planMovesFound;
@@ -810,13 +863,98 @@ void Optimizer::applyPlan() {
 
 void Optimizer::dropPlan() {
   if (planTask_) planTask_->drop();
+  if (planTask_ && pendingPlan_) {
+    timings_.planCpu += pendingPlan_->cpu;
+    if (pendingPlan_->thread == std::this_thread::get_id()) timings_.serialCpu -= pendingPlan_->cpu;
+  }
   planTask_.reset();
   pendingPlan_.reset();
+}
+
+// Home threads of the replicas (OptimizerOptions::threadAffinity): replica r starts on thread
+// r mod threads; when the chains' last blocks say one thread would carry clearly more than another,
+// the replica that evens them best moves for good. A replica's data (its state, cost cache and the
+// memory they allocate) then stays in one core's cache from block to block, also across replica
+// swaps, which hand the replicas to other temperatures. Timing only.
+void Optimizer::settleHomes(int threads, bool rebalance) {
+  threads = std::max(1, threads);
+  const size_t N = chains_.size();
+  bool fresh = replicaHome_.size() != N;
+  for (int h : replicaHome_) fresh |= h >= threads;
+  if (fresh) {
+    replicaHome_.resize(N);
+    for (size_t r = 0; r < N; ++r) replicaHome_[r] = int(r) % threads;
+  }
+  if (!rebalance || threads < 2) return;
+  std::vector<double> load(size_t(threads), 0.0);
+  double total = 0.0;
+  for (const auto& ch : chains_) {
+    load[size_t(replicaHome_[size_t(ch->replica)])] += ch->blockSeconds;
+    total += ch->blockSeconds;
+  }
+  const double slack = 0.05 * total / threads; // smaller gains are not worth a move
+  for (size_t moves = 0; moves < N; ++moves) {
+    const int heavy = int(std::max_element(load.begin(), load.end()) - load.begin());
+    const int light = int(std::min_element(load.begin(), load.end()) - load.begin());
+    const double gap = load[size_t(heavy)] - load[size_t(light)];
+    const Chain* pick = nullptr;
+    double bestMax = load[size_t(heavy)] - slack;
+    for (const auto& ch : chains_) {
+      if (replicaHome_[size_t(ch->replica)] != heavy || !(ch->blockSeconds < gap)) continue;
+      const double m =
+          std::max(load[size_t(heavy)] - ch->blockSeconds, load[size_t(light)] + ch->blockSeconds);
+      if (m < bestMax) {
+        bestMax = m;
+        pick = ch.get();
+      }
+    }
+    if (!pick) break;
+    replicaHome_[size_t(pick->replica)] = light;
+    load[size_t(heavy)] -= pick->blockSeconds;
+    load[size_t(light)] += pick->blockSeconds;
+  }
+}
+
+void Optimizer::runBatch(TaskRunner& runner, int count, const std::function<void(int)>& task, double& cpu) {
+  MW_ASSERT(home_.size() >= size_t(count), "runBatch: a home thread for every task");
+  if (!opt_.timings) {
+    if (opt_.threadAffinity)
+      runner.parallelFor(count, task, home_);
+    else
+      runner.parallelFor(count, task);
+    return;
+  }
+  const auto caller = std::this_thread::get_id();
+  std::vector<double> taskCpu(size_t(std::max(0, count)), 0.0);
+  std::vector<uint8_t> byCaller(taskCpu.size(), 0);
+  const auto w0 = std::chrono::steady_clock::now();
+  const double c0 = threadCpuSeconds();
+  const auto timed = [&](int i) {
+    const double t0 = threadCpuSeconds();
+    task(i);
+    taskCpu[size_t(i)] = threadCpuSeconds() - t0;
+    byCaller[size_t(i)] = std::this_thread::get_id() == caller;
+  };
+  if (opt_.threadAffinity)
+    runner.parallelFor(count, timed, home_);
+  else
+    runner.parallelFor(count, timed);
+  timings_.callerBatchCpu += threadCpuSeconds() - c0;
+  timings_.batchWall += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
+  ++timings_.batches;
+  for (size_t i = 0; i < taskCpu.size(); ++i) {
+    cpu += taskCpu[i];
+    if (byCaller[i]) timings_.callerTaskCpu += taskCpu[i];
+    timings_.tasks++;
+    if (runner.threads() == 2 && bool(byCaller[i]) != (home_[i] == 0)) timings_.awayTasks++;
+  }
 }
 
 bool Optimizer::iterate(TaskRunner& runner) {
   if (converged_) return true;
   if (chains_.empty()) return false;
+  SerialTimer serial(opt_.timings, timings_);
+  ++timings_.blocks;
   if (opt_.method == SearchMethod::PtThenBfgs && !bfgsStarted_ && elapsed_ >= opt_.ptShare * timeBudget_) {
     bfgsStarted_ = true;
     for (auto& ch : chains_) ch->bfgsVars.clear();
@@ -831,7 +969,12 @@ bool Optimizer::iterate(TaskRunner& runner) {
   std::stable_sort(schedule_.begin(), schedule_.end(), [this](int a, int b) {
     return chains_[size_t(a)]->blockSeconds > chains_[size_t(b)]->blockSeconds;
   });
-  runner.parallelFor(int(chains_.size()), [this, steps](int i) { chainBlock(schedule_[size_t(i)], steps); });
+  settleHomes(runner.threads(), true);
+  for (size_t i = 0; i < schedule_.size(); ++i)
+    home_[i] = replicaHome_[size_t(chains_[size_t(schedule_[i])]->replica)];
+  runBatch(
+      runner, int(chains_.size()), [this, steps](int i) { chainBlock(schedule_[size_t(i)], steps); },
+      timings_.blockCpu);
   const uint64_t before = progress_.iterations;
   progress_.iterations += uint64_t(steps);
   stageIterations_ += uint64_t(steps);
@@ -873,8 +1016,11 @@ bool Optimizer::iterate(TaskRunner& runner) {
       break;
     }
     // The cost model's verdict is confirmed by the checker before we call the design valid.
+    const double check0 = opt_.timings ? threadCpuSeconds() : 0.0;
     Design d = realizeDesign(device_, chains_[k]->state, opt_.cost.mount, opt_.cost.path);
-    if (checkDesign(device_, d).valid()) {
+    const bool checked = checkDesign(device_, d).valid();
+    if (opt_.timings) timings_.checkCpu += threadCpuSeconds() - check0;
+    if (checked) {
       dropPlan();
       converged_ = true;
       progress_.converged = true;

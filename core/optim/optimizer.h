@@ -13,6 +13,7 @@
 
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace mw {
@@ -73,6 +74,11 @@ struct OptimizerOptions {
   // valid. The schedule depends on the iteration count only, never on the thread count, so the
   // design does not depend on the threads. 1 gives the lock-step iteration of Algorithm 1.
   int blockIterations = 16;
+  // Each replica (a chain's state and cost cache, which a replica swap hands to the neighbouring
+  // temperature) has a home thread and runs there unless the other thread is idle, so that its
+  // data stays in one core's cache. false: any free thread takes the next chain (session 15; the
+  // benchmarks' baseline). Timing only: the design is the same either way.
+  bool threadAffinity = true;
   // Restarts against heavy-tailed run times: a stage still not valid after this many iterations
   // sends the search back to its first stage, with fresh random streams, from the same start; each
   // restart doubles the budget, so the search stays complete. Counted in iterations, never seconds,
@@ -95,6 +101,9 @@ struct OptimizerOptions {
   // is not valid: jammed layouts keep shallow overlaps that single-part Gaussian moves rarely clear
   // together. 0: off (PT only, as measured before).
   int polishSteps = 0;
+  // Benchmarks only: measure where the time goes (OptimizerTimings; a few clock reads per block).
+  // Never changes the search.
+  bool timings = false;
   uint64_t seed = 1;
   CostOptions cost;
 };
@@ -112,6 +121,24 @@ struct OptimizerProgress {
   int backtracks = 0;    // stalls that backed off a few stages (OptimizerOptions::backtrackStages)
   int promotions = 0;    // back-offs that moved a part earlier (OptimizerOptions::promoteStalled)
   int lastPromoted = -1; // the component the last promotion moved
+};
+
+// Where a search's time went, in seconds (OptimizerOptions::timings; `design --timings`). "CPU" is
+// the thread CPU time of the thread that did the work, so it does not grow with other processes'
+// load the way wall time does.
+struct OptimizerTimings {
+  double blockCpu = 0.0;  // the chains' blocks (chainBlock), summed over the chains
+  double setupCpu = 0.0;  // chain set-up at stage starts (setUpChain), summed over the chains
+  double serialCpu = 0.0; // the caller's work outside the batches: swaps, adaptation, stage changes, checks
+  double checkCpu = 0.0;  // of which realize + checkDesign of chains the cost model calls valid
+  double batchWall = 0.0; // wall time inside the batches (parallelFor of blocks and set-ups)
+  double callerBatchCpu = 0.0; // the caller's CPU inside the batches (its tasks and its wait at the end)
+  double callerTaskCpu = 0.0;  // of which the tasks it ran itself
+  double planCpu = 0.0;        // the plan moves (on whichever thread ran them)
+  uint64_t blocks = 0;         // iterate() calls
+  uint64_t batches = 0;        // parallelFor calls
+  uint64_t tasks = 0;          // tasks in them
+  uint64_t awayTasks = 0;      // of which run by a thread not their home (2 threads only)
 };
 
 class Optimizer {
@@ -153,6 +180,7 @@ public:
   int restarts() const { return progress_.restarts; }
 
   // Statistics for tests and benchmarks.
+  const OptimizerTimings& timings() const { return timings_; }
   std::vector<double> betas() const;
   std::vector<double> acceptanceRates() const;
   std::vector<double> swapRates() const;
@@ -186,6 +214,10 @@ private:
   void stalled(TaskRunner& runner);
   void promoteCostliest(size_t front, size_t end);
   bool usesTempering() const;
+  // runner.parallelFor(count, task), timed into timings_ when OptimizerOptions::timings is set.
+  // Their tasks' CPU time is added to `cpu`.
+  void settleHomes(int threads, bool rebalance);
+  void runBatch(TaskRunner& runner, int count, const std::function<void(int)>& task, double& cpu);
 
   const Device& device_;
   OptimizerOptions opt_;
@@ -203,6 +235,8 @@ private:
   uint64_t restartBudget_ = 0;     // iterations a stage gets before the next restart (0: none)
   uint64_t evaluationsBefore_ = 0; // cost evaluations of the chains replaced by restarts
   std::vector<int> schedule_;      // chains in the order threads pick them up: longest block first
+  std::vector<int> home_;          // per task of a batch: its home thread (Chain::replica)
+  std::vector<int> replicaHome_;   // per replica: its home thread (settleHomes)
   // The plan move in flight: planned beside the chains' blocks (TaskRunner::runAside) from the best
   // chain's state at one plan point, applied at the next one, so that the design does not depend
   // on when it ran.
@@ -210,6 +244,8 @@ private:
     int chain = -1;
     DesignState state; // the snapshot, then the planned state when found
     bool found = false;
+    double cpu = 0.0;       // thread CPU seconds of the plan (OptimizerOptions::timings)
+    std::thread::id thread; // the thread that ran it (OptimizerOptions::timings)
   };
   std::shared_ptr<PendingPlan> pendingPlan_;
   std::shared_ptr<AsideTask> planTask_;
@@ -232,6 +268,7 @@ private:
   double timeBudget_ = 1e9, elapsed_ = 0.0;
   Aabb innerBox_;
   bool hasAccess_ = false; // some component has an access port
+  OptimizerTimings timings_;
 };
 
 } // namespace mw

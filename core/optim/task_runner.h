@@ -42,6 +42,14 @@ public:
   virtual ~TaskRunner() = default;
   // Runs task(0) ... task(count - 1), possibly concurrently, and returns when all are done.
   virtual void parallelFor(int count, const std::function<void(int)>& task) = 0;
+  // The same, with a home thread for each task (home[i] in [0, threads()), 0 the caller): each
+  // thread runs its own tasks first, in index order, then helps with the others' last ones. A task
+  // that touches the same data at every batch (a chain's state and cost cache) then finds it in its
+  // thread's cache. Which thread ran a task never changes the result.
+  virtual void parallelFor(int count, const std::function<void(int)>& task, const std::vector<int>& home) {
+    (void)home;
+    parallelFor(count, task);
+  }
   virtual int threads() const = 0;
   // Hands `work` to a thread that is not needed by the batches, if the runner has one; otherwise
   // it runs when its owner waits for it. One at a time: the previous one must have been waited
@@ -54,6 +62,7 @@ public:
 // Runs everything on the calling thread (an aside task when it is waited for).
 class InlineRunner final : public TaskRunner {
 public:
+  using TaskRunner::parallelFor; // the homed form runs in index order here
   void parallelFor(int count, const std::function<void(int)>& task) override {
     for (int i = 0; i < count; ++i) task(i);
   }
@@ -72,13 +81,23 @@ public:
   ThreadPool& operator=(const ThreadPool&) = delete;
 
   void parallelFor(int count, const std::function<void(int)>& task) override;
+  void parallelFor(int count, const std::function<void(int)>& task, const std::vector<int>& home) override;
   int threads() const override { return int(workers_.size()) + 1; }
   // A worker takes it when it is free (it then sits out the batches until the task is done).
   std::shared_ptr<AsideTask> runAside(std::function<void()> work) override;
 
 private:
-  void workerLoop();
-  void runTasks();
+  void workerLoop(int self);
+  void runTasks(int self);
+  void runBatch(int count, const std::function<void(int)>& task, const std::vector<int>* home);
+
+  // A thread's own tasks of a homed batch: queue_[begin, end) in order; the owner takes them from
+  // the front, the others from the back, both ends packed in one word (front << 32 | back).
+  struct alignas(64) Range {
+    std::atomic<uint64_t> ends{0};
+  };
+  bool takeFront(Range& r, int& at);
+  bool takeBack(Range& r, int& at);
 
   std::vector<std::thread> workers_;
   std::mutex m_;
@@ -93,6 +112,9 @@ private:
   std::atomic<bool> asideQueued_{false}; // aside_ is set: wakes a polling worker
   int asideWorkers_ = 0;                 // workers running an aside task (guarded by m_)
   int spinMicros_;
+  bool homed_ = false;        // the batch has home threads: queue_ and ranges_ hold them
+  std::vector<int> queue_;    // task indices grouped by home thread
+  std::vector<Range> ranges_; // per thread: its group of queue_
 };
 
 } // namespace mw

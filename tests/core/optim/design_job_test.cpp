@@ -71,6 +71,28 @@ TEST_CASE("the same seed gives the same design, whatever the thread count", "[op
   CHECK_FALSE(sameState(a, other));
 }
 
+TEST_CASE("replicas keep their home thread: the design is the same with and without affinity",
+          "[optim][threads]") {
+  // Each replica (state and cost cache) runs on its home thread unless the other is idle
+  // (OptimizerOptions::threadAffinity); any free thread takes the next chain without it. Neither
+  // which thread ran a chain nor the number of threads changes the design.
+  Device d = assetDevice("example-n8.device.json");
+  OptimizerOptions o;
+  o.seed = 11;
+  InlineRunner inl;
+  const DesignState one = runOptimizer(d, o, inl);
+  for (int threads : {2, 3}) {
+    for (bool affinity : {true, false}) {
+      INFO(threads << " threads, affinity " << affinity);
+      ThreadPool pool(threads);
+      OptimizerOptions oa = o;
+      oa.threadAffinity = affinity;
+      oa.timings = threads == 2; // the timed batches take the same paths
+      CHECK(sameState(one, runOptimizer(d, oa, pool)));
+    }
+  }
+}
+
 TEST_CASE("a stuck stage restarts the search; the design stays deterministic and valid", "[optim]") {
   // A budget of 16 iterations (one block) forces stalls on crusher's later stages: full restarts
   // only (backtrackStages 0), or back-offs of a few stages first, with the stalled part moved

@@ -43,6 +43,58 @@ TEST_CASE("the thread pool runs every task of every batch once", "[optim][thread
   }
 }
 
+TEST_CASE("a batch with home threads runs every task once, whoever is busy", "[optim][threads]") {
+  SECTION("uneven homes and uneven tasks") {
+    for (int threads : {2, 3}) {
+      ThreadPool pool(threads, 100);
+      std::vector<std::atomic<int>> runs(10);
+      std::vector<int> home(10);
+      for (int b = 0; b < 500; ++b) {
+        // Uneven homes, all on one thread now and then, and uneven tasks: the others help.
+        for (size_t i = 0; i < home.size(); ++i)
+          home[i] = b % 7 == 0 ? threads - 1 : int((i * 7 + size_t(b)) % 3) % threads;
+        for (auto& r : runs) r.store(0);
+        pool.parallelFor(
+            int(runs.size()),
+            [&](int i) {
+              if (i == b % 10 && b % 5 == 0) std::this_thread::sleep_for(std::chrono::microseconds(50));
+              runs[size_t(i)].fetch_add(1);
+            },
+            home);
+        int wrong = 0;
+        for (auto& r : runs) wrong += r.load() != 1;
+        REQUIRE(wrong == 0);
+        runBatches(pool, 1, 5); // undirected batches in between
+      }
+    }
+  }
+  SECTION("while the only worker runs an aside task, the caller runs its tasks too") {
+    ThreadPool pool(2, 100);
+    std::atomic<bool> started{false}, release{false};
+    auto aside = pool.runAside([&] {
+      started.store(true);
+      while (!release.load()) std::this_thread::yield();
+    });
+    for (int i = 0; i < 2000 && !started.load(); ++i)
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    REQUIRE(started.load());
+    std::vector<int> home = {1, 1, 1, 0, 1};
+    std::atomic<int> ran{0};
+    pool.parallelFor(
+        5, [&](int) { ran.fetch_add(1); }, home);
+    CHECK(ran.load() == 5);
+    release.store(true);
+    aside->wait();
+  }
+  SECTION("the inline runner ignores homes") {
+    InlineRunner inl;
+    std::vector<int> order;
+    inl.parallelFor(
+        3, [&](int i) { order.push_back(i); }, std::vector<int>{0, 0, 0});
+    CHECK(order == std::vector<int>{0, 1, 2});
+  }
+}
+
 TEST_CASE("an aside task runs on a spare thread while the batches go on without it", "[optim][threads]") {
   ThreadPool pool(2, 200);
   std::atomic<bool> started{false}, release{false};
