@@ -94,8 +94,8 @@ struct Optimizer::Chain {
   PlacedComponent scratch;
   double blockSeconds = 0.0; // wall time of its last block: only for the thread schedule
   // Which replica (state, cost cache, scratch) the chain holds: a swap exchanges them between two
-  // temperatures, and the replica keeps its home thread (replica mod threads), so that its data
-  // stays in one core's cache. Only the timing depends on it.
+  // temperatures, and the replica keeps its home thread (settleHomes), so that its data stays in
+  // one core's cache. Only the timing depends on it.
   int replica = 0;
   // BFGS state (PtThenBfgs, BfgsOnly)
   std::vector<Var> bfgsVars;
