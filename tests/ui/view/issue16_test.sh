@@ -163,6 +163,11 @@ poke
 read -r FX FY <<<"$(field filterpos)"
 xdotool mousemove "$FX" "$FY"; sleep 0.3; xdotool click 1; sleep 0.3
 xdotool type --delay 40 "battery holder"
+# The rows move while the filter is still being typed (the holders show from "bat" on): read the
+# row only from a frame drawn after the whole filter took effect (a slow frame rate, e.g. under
+# ASan, otherwise drags from where the row was a few letters earlier).
+waitfor "the whole filter" 20 has filter "battery holder"
+poke
 waitfor "the holder in the palette" 20 bash -c "grep -q '^row holder_2xaa ' '$TRACE'"
 read -r AX2 AY2 <<<"$(row holder_2xaa)"
 read -r DX DY <<<"$(floor_px 0 25)"
