@@ -4,6 +4,7 @@
 #include "core/io/device_io.h"
 #include "core/io/file_io.h"
 #include "core/io/json.h"
+#include "core/model/design.h"
 #include "test_common.h"
 
 #include <catch2/catch.hpp>
@@ -17,6 +18,19 @@
 #include <unistd.h>
 
 namespace mw::test {
+
+// Whether two search states are the same design: order, poses, approach angles and mount choices
+// (determinism tests compare runs with this).
+inline bool sameState(const DesignState& a, const DesignState& b) {
+  if (a.order != b.order || a.components.size() != b.components.size()) return false;
+  for (size_t c = 0; c < a.components.size(); ++c) {
+    const auto &x = a.components[c], &y = b.components[c];
+    if (x.position != y.position || x.rotation != y.rotation || x.alpha != y.alpha || x.beta != y.beta ||
+        x.mountChoice != y.mountChoice)
+      return false;
+  }
+  return true;
+}
 
 inline Device deviceFromJson(const std::string& text) {
   auto v = json::parse(text);

@@ -22,17 +22,6 @@ DesignState converged(const Device& d, uint64_t seed) {
   return opt.bestState();
 }
 
-bool sameState(const DesignState& a, const DesignState& b) {
-  if (a.order != b.order || a.components.size() != b.components.size()) return false;
-  for (size_t c = 0; c < a.components.size(); ++c) {
-    const auto &x = a.components[c], &y = b.components[c];
-    if (x.position != y.position || x.rotation != y.rotation || x.alpha != y.alpha || x.beta != y.beta ||
-        x.mountChoice != y.mountChoice)
-      return false;
-  }
-  return true;
-}
-
 double distanceOf(const Device& d, const DesignState& s) {
   return *centerOfMass(d, realizeDesign(d, s)).balanceDistance;
 }

@@ -36,17 +36,6 @@ DesignState runOptimizer(const Device& d, uint64_t seed, TaskRunner& runner, int
   return runOptimizer(d, o, runner, maxIterations);
 }
 
-bool sameState(const DesignState& a, const DesignState& b) {
-  if (a.order != b.order || a.components.size() != b.components.size()) return false;
-  for (size_t c = 0; c < a.components.size(); ++c) {
-    const auto &x = a.components[c], &y = b.components[c];
-    if (x.position != y.position || x.rotation != y.rotation || x.alpha != y.alpha || x.beta != y.beta ||
-        x.mountChoice != y.mountChoice)
-      return false;
-  }
-  return true;
-}
-
 } // namespace
 
 TEST_CASE("the optimizer converges to a design the checker accepts", "[optim]") {

@@ -26,17 +26,6 @@ Run runToConvergence(const Device& d, const OptimizerOptions& o, int maxBlocks =
   return {opt.bestState(), opt.searchReport()};
 }
 
-bool sameState(const DesignState& a, const DesignState& b) {
-  if (a.order != b.order || a.components.size() != b.components.size()) return false;
-  for (size_t c = 0; c < a.components.size(); ++c) {
-    const auto &x = a.components[c], &y = b.components[c];
-    if (x.position != y.position || x.rotation != y.rotation || x.alpha != y.alpha || x.beta != y.beta ||
-        x.mountChoice != y.mountChoice)
-      return false;
-  }
-  return true;
-}
-
 void requireValid(const Device& d, const DesignState& s) {
   CheckReport r = checkDesign(d, realizeDesign(d, s));
   for (const auto& i : r.issues) INFO(i.message);
