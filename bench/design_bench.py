@@ -27,6 +27,20 @@ ROOT = os.path.dirname(HERE)
 SHARED = os.path.join(ROOT, "..", "shared")
 
 
+GEN_DEVICE = os.path.join(SHARED, "tools", "gen_device.py")
+
+
+def random_scene(folder, n, fill, seed, gen=GEN_DEVICE):
+    """Writes `gen_device.py random --n n --fill fill --seed seed` to folder; returns its path.
+
+    Every bench names a generated scene this way, so a scene's file name says how to remake it."""
+    path = os.path.join(folder, f"random-n{n}-f{int(round(float(fill) * 100))}-s{seed}.json")
+    with open(path, "w") as f:
+        subprocess.run([sys.executable, gen, "random", "--n", str(n), "--fill", str(fill), "--seed", str(seed)],
+                       stdout=f, check=True)
+    return path
+
+
 def run_one(args, device, method, seed, time_limit, extra=()):
     """Runs design once; returns a result row (exit code, verified validity, time, evaluations)."""
     with tempfile.TemporaryDirectory() as tmp:
@@ -178,7 +192,6 @@ def cmd_sweep(args):
     need = args.seeds if args.need is None else args.need
     if not 1 <= need <= args.seeds:
         sys.exit(f"--need must be between 1 and --seeds ({args.seeds})")
-    gen = os.path.join(SHARED, "tools", "gen_device.py")
     rows = []
     best = {}
     cells = {}  # (n, fill) -> (valid, run)
@@ -190,10 +203,7 @@ def cmd_sweep(args):
                 for seed in range(1, args.seeds + 1):
                     if valid + (args.seeds - seed + 1) < need:
                         break  # the cell can no longer reach --need: its last scenes are not run
-                    dev = os.path.join(tmp, f"random-n{n}-f{int(round(fill * 100))}-s{seed}.json")
-                    with open(dev, "w") as f:
-                        subprocess.run([sys.executable, gen, "random", "--n", str(n), "--fill", str(fill),
-                                        "--seed", str(seed)], stdout=f, check=True)
+                    dev = random_scene(tmp, n, fill, seed)
                     r = run_one(args, dev, args.method, 1, args.time_limit)
                     r.update({"n": n, "fill": fill, "scene_seed": seed})
                     rows.append(r)
@@ -268,7 +278,6 @@ def cmd_threads(args):
     the thread count). Each scene is run --repeats times per thread count, alternating, and the
     median wall time is kept: on a shared machine other processes take cores at random moments.
     """
-    gen = os.path.join(SHARED, "tools", "gen_device.py")
     ns = [int(x) for x in args.ns.split(",")]
     seeds = [int(x) for x in args.scene_seeds.split(",")]
     counts = [int(x) for x in args.threads_list.split(",")]
@@ -277,10 +286,7 @@ def cmd_threads(args):
     with tempfile.TemporaryDirectory() as tmp:
         for n in ns:
             for scene in seeds:
-                dev = os.path.join(tmp, f"random-n{n}-f{int(round(args.fill * 100))}-s{scene}.json")
-                with open(dev, "w") as f:
-                    subprocess.run([sys.executable, gen, "random", "--n", str(n), "--fill", str(args.fill),
-                                    "--seed", str(scene)], stdout=f, check=True)
+                dev = random_scene(tmp, n, args.fill, scene)
                 per = {t: [] for t in counts}
                 files = {}
                 for r in range(args.repeats):

@@ -27,6 +27,8 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 SHARED = os.path.join(ROOT, "..", "shared")
+sys.path.insert(0, HERE)
+import design_bench  # noqa: E402  (random_scene)
 
 STAGE = re.compile(r"stage (\d+)/(\d+)\s+best J (\S+)\s+iterations (\d+)(?:\s+restarts (\d+))?(?:\s+backtracks (\d+))?")
 
@@ -99,10 +101,7 @@ def main():
         jobs = []
         for n, fill in cells:
             for s in seeds:
-                dev = os.path.join(tmp, f"random-n{n}-f{int(round(fill * 100))}-s{s}.json")
-                with open(dev, "w") as f:
-                    subprocess.run([sys.executable, args.gen, "random", "--n", str(n), "--fill", str(fill),
-                                    "--seed", str(s)], stdout=f, check=True)
+                dev = design_bench.random_scene(tmp, n, fill, s, args.gen)
                 jobs.append((n, fill, s, dev))
 
         def one(job):

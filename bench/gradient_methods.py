@@ -15,7 +15,6 @@ Writes build/bench/gradient_methods.csv.
 import argparse
 import os
 import statistics
-import subprocess
 import sys
 import tempfile
 
@@ -38,7 +37,6 @@ def main():
     args = ap.parse_args()
     args.clock = "cpu"
     os.makedirs(args.out, exist_ok=True)
-    gen = os.path.join(design_bench.SHARED, "tools", "gen_device.py")
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         targets = []
@@ -46,10 +44,7 @@ def main():
             targets.append((d, os.path.join(design_bench.SHARED, "devices", d + ".json")))
         for sc in filter(None, args.scenes.split(",")):
             n, fill, seed = sc.split(":")
-            path = os.path.join(tmp, f"random-n{n}-f{int(round(float(fill) * 100))}-s{seed}.json")
-            with open(path, "w") as f:
-                subprocess.run([sys.executable, gen, "random", "--n", n, "--fill", fill, "--seed", seed],
-                               stdout=f, check=True)
+            path = design_bench.random_scene(tmp, n, fill, seed)
             targets.append((f"n{n} f{fill} scene {seed}", path))
         for label, path in targets:
             for spec in args.methods.split(";"):

@@ -33,6 +33,8 @@ import tempfile
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 SHARED = os.path.join(ROOT, "..", "shared")
+sys.path.insert(0, HERE)
+import design_bench  # noqa: E402  (random_scene)
 
 
 def run(args, device, arm, seed):
@@ -147,16 +149,12 @@ def main():
         return
     seeds = [int(s) for s in args.seeds.split(",")]
     arms = [" ".join(a.split()) for a in args.arms.split(";") if a.strip()]
-    gen = os.path.join(SHARED, "tools", "gen_device.py")
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         targets = [(d, os.path.join(SHARED, "devices", d + ".json")) for d in filter(None, args.devices.split(","))]
         for sc in filter(None, args.scenes.split(",")):
             n, fill, seed = sc.split(":")
-            path = os.path.join(tmp, f"random-n{n}-f{int(round(float(fill) * 100))}-s{seed}.json")
-            with open(path, "w") as f:
-                subprocess.run([sys.executable, gen, "random", "--n", n, "--fill", fill, "--seed", seed],
-                               stdout=f, check=True)
+            path = design_bench.random_scene(tmp, n, fill, seed)
             targets.append((f"n{n}f{fill}s{seed}", path))
         for label, path in targets:
             for arm in arms:
