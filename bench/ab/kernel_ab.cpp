@@ -10,6 +10,10 @@
 //                 cachegrind's instruction and simulated-mispredict counts; subtract PASSES = 0)
 //   kernel_ab dump FILE [pairs=4000] [ref=0]   per pair: signedDistance both orders, signedDistanceBelow
 //                 at caps -0.2, -1e-6, 0, 0.5, 2 both orders, the brute-force reference if ref, the type
+//   kernel_ab split [passes=15] [type substring]   where the time goes (docs/benchmarks.md, session
+//                 17): min ns per query of signedDistance over all 1000 pairs, the overlapping ones
+//                 and the apart ones on their own, and gjkDistance and signedDistanceBelow(cap 0)
+//                 over the apart ones (timing a subset alone also changes what the predictor sees)
 #include "core/base/rng.h"
 #include "core/geometry/signed_distance.h"
 #include "tests/core/geometry/exact_reference.h"
@@ -19,6 +23,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <ctime>
+#include <functional>
 #include <string>
 #include <vector>
 using namespace mw;
@@ -103,6 +108,40 @@ int main(int argc, char** argv) {
         for (auto& [a, b] : pairs) s += signedDistance(a, b);
         gSink = gSink + s;
       }
+    }
+    return 0;
+  }
+  if (mode == "split") {
+    const int passes = argc > 2 ? atoi(argv[2]) : 15;
+    const std::string only = argc > 3 ? argv[3] : "vs mount";
+    using Pairs = std::vector<std::pair<Shape, Shape>>;
+    auto minNs = [passes](const Pairs& v, const std::function<double(const Shape&, const Shape&)>& f) {
+      if (v.empty()) return 0.0;
+      double best = kInf;
+      for (int r = 0; r < passes; ++r) {
+        const double t0 = cpuNs();
+        double s = 0;
+        for (const auto& [a, b] : v) s += f(a, b);
+        gSink = gSink + s;
+        best = std::min(best, (cpuNs() - t0) / double(v.size()));
+      }
+      return best;
+    };
+    for (const PT& pt : types) {
+      if (std::string(pt.name).find(only) == std::string::npos) continue;
+      Rng rng(0x5eed, uint64_t(pt.a) * 4 + uint64_t(pt.b));
+      test::ShapePool pool;
+      Pairs all, over, apart;
+      for (int i = 0; i < 1000; ++i) all.push_back(test::randomPair(rng, pt.a, pt.b, pool));
+      for (const auto& p : all) (signedDistance(p.first, p.second) < 0 ? over : apart).push_back(p);
+      auto sd = [](const Shape& a, const Shape& b) { return signedDistance(a, b); };
+      auto gjk = [](const Shape& a, const Shape& b) { return gjkDistance(a, b); };
+      auto below0 = [](const Shape& a, const Shape& b) { return signedDistanceBelow(a, b, 0.0); };
+      for (const auto& p : all) gSink = gSink + sd(p.first, p.second); // warm up
+      printf(
+          "%-26s all %4zu %6.1f | overlap %4zu %6.1f | apart %4zu %6.1f, gjkDistance %6.1f, capped0 %6.1f\n",
+          pt.name, all.size(), minNs(all, sd), over.size(), minNs(over, sd), apart.size(), minNs(apart, sd),
+          minNs(apart, gjk), minNs(apart, below0));
     }
     return 0;
   }
