@@ -466,3 +466,67 @@ TEST_CASE("oriented-box kernels agree with the general path", "[geometry][sd][ob
   CHECK(overlaps > n / 4);
   CHECK(overlaps < n * 9 / 10);
 }
+
+// Capsules and swept boxes against random hulls, both orders, with the degenerate segments (a point,
+// no sweep, a sweep of 1e-9 mm) and near-flat hulls (points within 1e-3 mm of a plane). On the flat
+// hulls the brute-force reference can miss the closest direction (one such pair: reference 0.63507,
+// ours and a quadratic program over the vertices 0.65993; docs/benchmarks.md, session 17), so there
+// the values are checked against gjkDistance and themselves only.
+TEST_CASE("capsules and swept boxes against random and near-flat hulls", "[geometry][sd][random]") {
+  Rng rng(1717);
+  test::ShapePool pool;
+  double worstRef = 0, worstOrder = 0, worstGjk = 0;
+  int overlaps = 0, n = 0, flats = 0;
+  for (int i = 0; i < 800; ++i) {
+    const Kind ka = i % 2 ? Kind::Capsule : Kind::SweptBox;
+    Shape a = test::randomShape(rng, ka, Vec3(rng.uniform(-50, 50), rng.uniform(-50, 50), 0), pool);
+    const bool capsule = ka == Kind::Capsule;
+    if (i % 9 == 3 && capsule) a.b = a.a;               // a point
+    if (i % 9 == 5 && !capsule) a.sweep = Vec3::Zero(); // no sweep
+    if (i % 9 == 7) {                                   // a segment of 1e-9 mm
+      if (capsule)
+        a.b = a.a + Vec3(1e-9, 0, 0);
+      else
+        a.sweep = Vec3(0, 1e-9, 0);
+    }
+    Polytope hull = test::randomPolytope(rng, Vec3::Zero());
+    const bool flat = i % 5 == 1;
+    if (flat) { // squash the points onto a plane, within 1e-3
+      std::vector<Vec3> pts = hull.vertices;
+      const Vec3 nrm = test::randomUnit(rng);
+      for (Vec3& p : pts) p -= (p.dot(nrm) - rng.uniform(0, 1e-3)) * nrm;
+      auto squashed = Polytope::fromPoints(pts);
+      if (!squashed) continue;
+      hull = std::move(squashed).value();
+    }
+    const Aabb ba = a.bounds();
+    const Vec3 reach = 0.5 * (ba.size() + hull.bounds.size()) + Vec3::Constant(3.0);
+    Vec3 t = ba.center() - hull.bounds.center();
+    for (int k = 0; k < 3; ++k) t[k] += rng.uniform(-1, 1) * reach[k];
+    std::vector<Vec3> moved = hull.vertices;
+    for (Vec3& v : moved) v += t;
+    const Shape b = pool.polytope(Polytope::fromPoints(moved).value());
+    const double v = signedDistance(a, b), vb = signedDistance(b, a);
+    const double ex = flat ? v : ref::signedDistance(a, b);
+    INFO(describe(a) << " vs " << describe(b) << ": " << v << " / " << vb << " exact " << ex);
+    if (!flat) worstRef = std::max(worstRef, std::abs(v - ex));
+    worstOrder = std::max(worstOrder, std::abs(v - vb));
+    if (v > 1e-6) worstGjk = std::max(worstGjk, std::abs(gjkDistance(b, a) - v));
+    for (double cap : {-0.2, -1e-6, 0.0, 0.5, 2.0}) {
+      if (ex < cap - kRefTol) CHECK(signedDistanceBelow(b, a, cap) == Approx(ex).margin(kRefTol));
+      if (ex > cap + kRefTol) CHECK(signedDistanceBelow(a, b, cap) >= cap);
+    }
+    overlaps += ex < 0;
+    flats += flat;
+    ++n;
+  }
+  INFO("worst vs the reference " << worstRef << ", between the orders " << worstOrder << ", vs GJK "
+                                 << worstGjk);
+  CHECK(worstRef <= kRefTol);
+  CHECK(worstOrder <= kTol);
+  CHECK(worstGjk <= kTol);
+  CHECK(n > 700);
+  CHECK(flats > 100);
+  CHECK(overlaps > n / 10);
+  CHECK(overlaps < n * 9 / 10);
+}
