@@ -281,9 +281,8 @@ double zonoSd(const Zono& z, double cap) {
 // ---------------------------------------------------------------- oriented boxes
 
 // Against a polytope that is an oriented box O (Polytope::isOrientedBox: every mount piece the
-// builder makes for a screw that is not axis-aligned), a capsule is a zonotope pair in O's frame.
-// (A swept box against O, the 21 facet axes of A - O in one fixed loop with a facet witness and GJK
-// otherwise, was no faster than the general path and slower capped: docs/benchmarks.md, session 16.)
+// builder makes for a screw that is not axis-aligned), a capsule is a zonotope pair in O's frame,
+// and a swept box a zonotope of seven generators with 21 facet normals.
 
 // A capsule core a + t g (t in [0, 1]) against O: in O's frame O is [-h, h], and the pair is the
 // zonotope pair of a capsule and a box (zonoSd: exact, no GJK).
@@ -292,6 +291,155 @@ double segmentOBoxSd(const Vec3& a, const Vec3& g, bool hasG, const Polytope& p,
   const Vec3 ar = p.obAxes * (a - c), gr = p.obAxes * g;
   const Zono z{ar - p.obHalf, ar + p.obHalf, gr, Vec3::Zero(), hasG, false};
   return zonoSd(z, cap);
+}
+
+// A swept box S = [lo, hi] (+) segment(g) against O. S - O is the zonotope centred at cz with the
+// seven half-generators w (S's half sizes along e_k, g / 2, O's half axes h_j r_j); its facet
+// normals are the 21 cross products of generator pairs: e_k and r_j (no square root), then
+// e_k x r_j, e_k x g and r_j x g, whose dot products with the generators are entries of R, of the
+// rows r_j x g / 2 and of g x cz, so each numerator is a few abs-and-adds and the 15 lengths are
+// one loop of square roots. The cheap six decide most capped queries and most pairs apart; the
+// largest gap over all 21 is minus the exact depth when it is <= 0. Apart, the winning facet gives
+// the distance when the origin projects into its parallelogram (facetWitness), else GJK from it.
+// (A first try, all 21 axes normalised before any exit, was no faster: docs/benchmarks.md,
+// sessions 16 and 17.)
+struct SweptOBox {
+  Vec3 w[7], cz;
+};
+
+// The distance from the origin to Z when the point of the facet along unit u (generators i, j in
+// its plane, the others at the side facing the origin) nearest the origin is the nearest point of Z:
+// inside the parallelogram (then it is the gap along u), or on its edge or corner (Z's edge or
+// vertex: corner against edge or corner) when the gap along its own direction matches its length
+// (a lower bound equal to a point's distance). Else -1: GJK decides.
+double facetWitness(const SweptOBox& z, const Vec3& u, int i, int j) {
+  const double side = u.dot(z.cz) > 0 ? 1.0 : -1.0; // Z lies on this side of the origin along u
+  Vec3 f = z.cz;
+  double scale = 1.0 + z.cz.cwiseAbs().sum();
+  for (int m = 0; m < 7; ++m) {
+    const double s = u.dot(z.w[m]);
+    if (m != i && m != j) f -= (s > 0 ? side : s < 0 ? -side : 0.0) * z.w[m];
+    scale += z.w[m].cwiseAbs().sum();
+  }
+  const Vec3 &wi = z.w[i], &wj = z.w[j];
+  const double g11 = wi.squaredNorm(), g12 = wi.dot(wj), g22 = wj.squaredNorm();
+  const double det = g11 * g22 - g12 * g12, r1 = -wi.dot(f), r2 = -wj.dot(f);
+  if (!(det > 0)) return -1;
+  const double al = (r1 * g22 - g12 * r2) / det, be = (g11 * r2 - g12 * r1) / det;
+  if (std::abs(al) <= 1 && std::abs(be) <= 1) return std::abs(u.dot(f)); // the facet's interior
+  // The parallelogram's nearest point is on one of its four sides.
+  Vec3 q;
+  double q2 = kInf;
+  auto side1 = [&](const Vec3& a, const Vec3& w, double ww) { // segment a + t w, t in [-1, 1]
+    const double t = std::min(std::max(-a.dot(w) / ww, -1.0), 1.0);
+    const Vec3 x = a + t * w;
+    const double x2 = x.squaredNorm();
+    if (x2 < q2) q2 = x2, q = x;
+  };
+  side1(f + wi, wj, g22), side1(f - wi, wj, g22), side1(f + wj, wi, g11), side1(f - wj, wi, g11);
+  const double len = std::sqrt(q2);
+  if (!(len > 0)) return -1;
+  const Vec3 n = q / len;
+  double gap = std::abs(n.dot(z.cz));
+  for (int m = 0; m < 7; ++m) gap -= std::abs(n.dot(z.w[m]));
+  return gap >= len - 1e-12 * scale ? len : -1;
+}
+
+double sweptBoxOBoxSd(const Shape& zs, const Shape& ps, double cap) {
+  const Polytope& p = *ps.poly;
+  const Mat3& R = p.obAxes; // rows r_j: O's unit axes
+  const Vec3 &h = p.obHalf, ha = 0.5 * (zs.box.hi - zs.box.lo), hg = 0.5 * zs.sweep;
+  const Vec3 cz = 0.5 * (zs.box.lo + zs.box.hi) + hg - (p.vertices[0] + p.obCentreRel);
+  double aR[3][3]; // |R(j, k)|
+  for (int j = 0; j < 3; ++j)
+    for (int k = 0; k < 3; ++k) aR[j][k] = std::abs(R(j, k));
+
+  // The six face normals: e_k (S's box) and r_j (O).
+  double best = -kInf;
+  int bestAxis = -1; // 0-2: e_k, 3-5: r_j, 6-20: the cross products below
+  double rg[3];
+  for (int k = 0; k < 3; ++k) {
+    const double gap =
+        std::abs(cz[k]) - ha[k] - std::abs(hg[k]) - (h[0] * aR[0][k] + h[1] * aR[1][k] + h[2] * aR[2][k]);
+    if (gap > best) best = gap, bestAxis = k;
+  }
+  for (int j = 0; j < 3; ++j) {
+    const Vec3 r = R.row(j).transpose();
+    rg[j] = r.dot(hg);
+    const double gap = std::abs(r.dot(cz)) - h[j] - (ha[0] * aR[j][0] + ha[1] * aR[j][1] + ha[2] * aR[j][2]) -
+                       std::abs(rg[j]);
+    if (gap > best) best = gap, bestAxis = 3 + j;
+  }
+  if (best >= cap) return best;
+
+  // The 15 cross products: for a pair not yet apart they decide the depth; apart, the facet of the
+  // largest gap is the only one that can hold the nearest point. Numerators (gap times |n|) and
+  // |n|^2, parallel pairs masked.
+  Vec3 Q[3]; // rows r_j x g / 2
+  {
+    double num[16], l2[16];
+    const double hgg = hg.squaredNorm();
+    Vec3 P[3]; // rows r_j x cz
+    for (int j = 0; j < 3; ++j) {
+      const Vec3 r = R.row(j).transpose();
+      Q[j] = r.cross(hg), P[j] = r.cross(cz);
+    }
+    const Vec3 G = hg.cross(cz);
+    for (int k = 0; k < 3; ++k) {
+      const int k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+      for (int j = 0; j < 3; ++j) { // e_k x r_j
+        const int j1 = (j + 1) % 3, j2 = (j + 2) % 3, t = 3 * k + j;
+        num[t] = std::abs(P[j][k]) - ha[k1] * aR[j][k2] - ha[k2] * aR[j][k1] - h[j1] * aR[j2][k] -
+                 h[j2] * aR[j1][k] - std::abs(Q[j][k]);
+        l2[t] = R(j, k1) * R(j, k1) + R(j, k2) * R(j, k2);
+        if (!(l2[t] > kParallel2)) num[t] = -kInf, l2[t] = 1;
+      }
+      // e_k x g
+      num[9 + k] = std::abs(G[k]) - ha[k1] * std::abs(hg[k2]) - ha[k2] * std::abs(hg[k1]) -
+                   (h[0] * std::abs(Q[0][k]) + h[1] * std::abs(Q[1][k]) + h[2] * std::abs(Q[2][k]));
+      l2[9 + k] = hg[k1] * hg[k1] + hg[k2] * hg[k2];
+      if (!(l2[9 + k] > kParallel2 * hgg)) num[9 + k] = -kInf, l2[9 + k] = 1;
+    }
+    for (int j = 0; j < 3; ++j) { // r_j x g
+      const int j1 = (j + 1) % 3, j2 = (j + 2) % 3;
+      num[12 + j] = std::abs(Q[j].dot(cz)) - Q[j].cwiseAbs().dot(ha) - h[j1] * std::abs(rg[j2]) -
+                    h[j2] * std::abs(rg[j1]);
+      l2[12 + j] = Q[j].squaredNorm();
+      if (!(l2[12 + j] > kParallel2 * hgg)) num[12 + j] = -kInf, l2[12 + j] = 1;
+    }
+    num[15] = -kInf, l2[15] = 1;
+    double gap[16];
+    for (int t = 0; t < 16; ++t) gap[t] = num[t] / std::sqrt(l2[t]);
+    const double m = maxOf(gap, 16);
+    if (m > best) best = m, bestAxis = 6 + int(indexOf(gap, m));
+    if (best <= 0 || best >= cap) return best;
+  }
+
+  // Apart along bestAxis: its unit normal and facet generators, the witness, else GJK from it.
+  const SweptOBox z{{Vec3(ha.x(), 0, 0), Vec3(0, ha.y(), 0), Vec3(0, 0, ha.z()), hg,
+                     h[0] * R.row(0).transpose(), h[1] * R.row(1).transpose(), h[2] * R.row(2).transpose()},
+                    cz};
+  Vec3 u;
+  int gi, gj;
+  if (bestAxis < 3) {
+    u = Vec3::Unit(bestAxis), gi = (bestAxis + 1) % 3, gj = (bestAxis + 2) % 3;
+  } else if (bestAxis < 6) {
+    const int j = bestAxis - 3;
+    u = R.row(j).transpose(), gi = 4 + (j + 1) % 3, gj = 4 + (j + 2) % 3;
+  } else if (bestAxis < 15) {
+    const int t = bestAxis - 6, k = t / 3, j = t % 3;
+    u = Vec3::Unit(k).cross(R.row(j).transpose()).normalized(), gi = k, gj = 4 + j;
+  } else if (bestAxis < 18) {
+    const int k = bestAxis - 15;
+    u = Vec3::Unit(k).cross(hg).normalized(), gi = k, gj = 3;
+  } else {
+    const int j = bestAxis - 18;
+    u = Q[j].normalized(), gi = 4 + j, gj = 3;
+  }
+  const double d = facetWitness(z, u, gi, gj);
+  if (d >= 0) return std::max(d, best);
+  const Vec3 towardO = u.dot(cz) > 0 ? Vec3(-u) : u;
+  return std::max(gjkCoreDistance(GjkCore::of(zs), GjkCore::of(ps), cap, &towardO), best);
 }
 
 // ---------------------------------------------------------------- general SAT (polytopes)
@@ -843,6 +991,7 @@ double signedDistanceBelow(const Shape& a, const Shape& b, double cap) {
     const Shape& zs = isPolytope(a) ? b : a;
     if (ps.poly->isOrientedBox && zs.kind == ShapeKind::Capsule)
       return segmentOBoxSd(zs.a, zs.b - zs.a, zs.b != zs.a, *ps.poly, cap + zs.radius) - zs.radius;
+    if (ps.poly->isOrientedBox && zs.kind == ShapeKind::SweptBox) return sweptBoxOBoxSd(zs, ps, cap);
   }
   return generalSd(GjkCore::of(a), GjkCore::of(b), cap);
 }

@@ -466,3 +466,73 @@ TEST_CASE("oriented-box kernels agree with the general path", "[geometry][sd][ob
   CHECK(overlaps > n / 4);
   CHECK(overlaps < n * 9 / 10);
 }
+
+// The swept-box kernel against an oriented box (21 facet axes, facet witness) on the sweeps that
+// make its axes degenerate: none, along a box axis, along a pillar axis (exactly and off by 1e-9),
+// random; pillars with and without a world axis; both orders, the general path and brute force.
+TEST_CASE("swept box vs oriented box: degenerate sweeps", "[geometry][sd][obox][random]") {
+  Rng rng(1717);
+  test::ShapePool pool;
+  double worst = 0, worstRef = 0;
+  int overlaps = 0, n = 0;
+  for (int i = 0; i < 1500; ++i) {
+    const Polytope& p = pool.polys.emplace_back(pillar(rng, Vec3::Zero(), i % 3 == 0));
+    REQUIRE(p.isOrientedBox);
+    const Vec3 axis = p.obAxes.row(rng.below(3)).transpose();
+    const double len = rng.uniform(-40, 40);
+    Vec3 sweep;
+    switch (i % 5) {
+    case 0:
+      sweep = Vec3::Zero();
+      break;
+    case 1:
+      sweep = Vec3::Zero(), sweep[rng.below(3)] = len;
+      break;
+    case 2:
+      sweep = len * axis;
+      break;
+    case 3:
+      sweep = len * (axis + 1e-9 * test::randomUnit(rng));
+      break;
+    default:
+      sweep = len * test::randomUnit(rng);
+      break;
+    }
+    const Aabb bx = test::randomBox(rng, Vec3(rng.uniform(-50, 50), rng.uniform(-50, 50), 0), 5, 50);
+    const Shape a = Shape::makeSweptBox(bx, sweep);
+    const Aabb ba = a.bounds();
+    const Vec3 reach = 0.5 * (ba.size() + p.bounds.size()) + Vec3::Constant(3.0);
+    Vec3 t = ba.center() - p.bounds.center();
+    for (int k = 0; k < 3; ++k) t[k] += rng.uniform(-1, 1) * reach[k];
+    Polytope& moved = pool.polys.back();
+    for (Vec3& v : moved.vertices) v += t;
+    for (size_t k = 0; k < moved.faceNormals.size(); ++k) moved.faceOffsets[k] += moved.faceNormals[k].dot(t);
+    moved.bounds = moved.bounds.translated(t);
+    Polytope general = moved;
+    general.isOrientedBox = false;
+    Shape b, g;
+    b.kind = g.kind = ShapeKind::Polytope;
+    b.poly = &moved, g.poly = &general;
+    const double v = signedDistance(a, b), vg = signedDistance(g, a);
+    INFO(describe(a) << " vs " << describe(b) << ": " << v << " general " << vg);
+    CHECK(signedDistance(b, a) == v);
+    worst = std::max(worst, std::abs(v - vg));
+    if (i % 4 == 0) worstRef = std::max(worstRef, std::abs(v - ref::signedDistance(a, b)));
+    for (double cap : {-1.0, -1e-6, 0.0, 0.5, 2.0}) {
+      for (const double c : {signedDistanceBelow(a, b, cap), signedDistanceBelow(b, a, cap)}) {
+        if (vg < cap - 1e-9) CHECK(c == Approx(vg).margin(1e-9));
+        if (vg > cap + 1e-9) CHECK(c >= cap);
+      }
+      if (cap <= 0 && std::abs(vg + -cap) > 1e-9) {
+        CHECK(overlapsBeyond(b, a, -cap) == (vg < cap));
+        CHECK(overlapsBeyond(a, b, -cap) == (vg < cap));
+      }
+    }
+    overlaps += v < 0;
+    ++n;
+  }
+  CHECK(worst <= 1e-9);
+  CHECK(worstRef <= kRefTol);
+  CHECK(overlaps > n / 4);
+  CHECK(overlaps < n * 9 / 10);
+}
