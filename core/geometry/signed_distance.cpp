@@ -297,9 +297,9 @@ double segmentOBoxSd(const Vec3& a, const Vec3& g, bool hasG, const Polytope& p,
 // seven half-generators w (S's half sizes along e_k, g / 2, O's half axes h_j r_j); its facet
 // normals are the 21 cross products of generator pairs: e_k and r_j (no square root), then
 // e_k x r_j, e_k x g and r_j x g, whose dot products with the generators are entries of R, of the
-// rows r_j x g / 2 and of g x cz, so each numerator is a few abs-and-adds and the 15 lengths are
-// one loop of square roots. The cheap six decide most capped queries and most pairs apart; the
-// largest gap over all 21 is minus the exact depth when it is <= 0. Apart, the winning facet gives
+// rows r_j x g / 2 and of g x cz, so each numerator is a few abs-and-adds, and only the axes whose
+// squared gap can beat the best pay a square root. The cheap six decide most capped queries and most pairs
+// apart; the largest gap over all 21 is minus the exact depth when it is <= 0. Apart, the winning facet gives
 // the distance when the origin projects into its parallelogram (facetWitness), else GJK from it.
 // (A first try, all 21 axes normalised before any exit, was no faster: docs/benchmarks.md,
 // sessions 16 and 17.)
@@ -328,7 +328,7 @@ double facetWitness(const SweptOBox& z, const Vec3& u, int i, int j) {
   const double al = (r1 * g22 - g12 * r2) / det, be = (g11 * r2 - g12 * r1) / det;
   if (std::abs(al) <= 1 && std::abs(be) <= 1) return std::abs(u.dot(f)); // the facet's interior
   // The parallelogram's nearest point is on one of its four sides.
-  Vec3 q;
+  Vec3 q = Vec3::Zero();
   double q2 = kInf;
   auto side1 = [&](const Vec3& a, const Vec3& w, double ww) { // segment a + t w, t in [-1, 1]
     const double t = std::min(std::max(-a.dot(w) / ww, -1.0), 1.0);
@@ -408,10 +408,20 @@ double sweptBoxOBoxSd(const Shape& zs, const Shape& ps, double cap) {
       if (!(l2[12 + j] > kParallel2 * hgg)) num[12 + j] = -kInf, l2[12 + j] = 1;
     }
     num[15] = -kInf, l2[15] = 1;
-    double gap[16];
-    for (int t = 0; t < 16; ++t) gap[t] = num[t] / std::sqrt(l2[t]);
-    const double m = maxOf(gap, 16);
-    if (m > best) best = m, bestAxis = 6 + int(indexOf(gap, m));
+    // Only the axes whose gap num / |n| can beat best pay a square root: compared squared,
+    // num^2 < best^2 |n|^2 for best <= 0 (or num > 0), num^2 > best^2 |n|^2 with num > 0 above it.
+    // Usually a face axis decides the depth, and none is left.
+    const double b2 = best * best;
+    unsigned mask = 0;
+    if (best <= 0)
+      for (int t = 0; t < 15; ++t) mask |= unsigned(num[t] > 0 || num[t] * num[t] < b2 * l2[t]) << t;
+    else
+      for (int t = 0; t < 15; ++t) mask |= unsigned(num[t] > 0 && num[t] * num[t] > b2 * l2[t]) << t;
+    for (; mask; mask &= mask - 1) {
+      const int t = __builtin_ctz(mask);
+      const double gap = num[t] / std::sqrt(l2[t]);
+      if (gap > best) best = gap, bestAxis = 6 + t;
+    }
     if (best <= 0 || best >= cap) return best;
   }
 
