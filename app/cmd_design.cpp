@@ -8,6 +8,7 @@
 #include "core/analysis/maker_ready.h"
 #include "core/check/checker.h"
 #include "core/io/device_io.h"
+#include "core/io/file_io.h"
 #include "core/model/fit_check.h"
 #include "core/optim/design_job.h"
 
@@ -45,7 +46,7 @@ int cmdDesign(int argc, char** argv, int first) {
   Args a(argc, argv, first,
          {"-o", "--seed", "--time-limit", "--threads", "--method", "--chains", "--stall", "--from",
           "--plan-interval", "--block-iterations", "--restart-iterations", "--balance-moves",
-          "--balance-time"},
+          "--balance-time", "--schedule", "--homes-from", "--timings-trace"},
          {"--no-incremental", "--quiet", "--reproducible", "--cpu-clock", "--no-balance", "--strict",
           "--numeric-gradient", "--timings", "--no-affinity"});
   if (!a.error.empty()) return badInput(a.error);
@@ -110,8 +111,23 @@ int cmdDesign(int argc, char** argv, int first) {
   }
   if (a.has("--no-balance") || job.balanceOptions.maxProposals == 0) job.balance = false;
   if (a.has("--no-incremental")) job.optimizer.incremental = false;
-  if (a.has("--numeric-gradient")) job.optimizer.analyticGradient = false; // the benchmarks' baseline
-  if (a.has("--no-affinity")) job.optimizer.threadAffinity = false;        // the benchmarks' baseline
+  if (a.has("--numeric-gradient")) job.optimizer.analyticGradient = false;     // the benchmarks' baseline
+  if (a.has("--no-affinity")) job.optimizer.schedule = ThreadSchedule::Shared; // the benchmarks' baseline
+  if (const auto* s = a.get("--schedule")) { // benchmarks: compare the schedules in one binary
+    if (*s == "homes")
+      job.optimizer.schedule = ThreadSchedule::Homes;
+    else if (*s == "shared")
+      job.optimizer.schedule = ThreadSchedule::Shared;
+    else if (*s == "adaptive")
+      job.optimizer.schedule = ThreadSchedule::Adaptive;
+    else
+      return badInput("--schedule: expected homes, shared or adaptive, not '" + *s + "'");
+    if (a.has("--no-affinity") && *s != "shared") return badInput("--no-affinity is --schedule shared");
+  }
+  if (const auto* s = a.get("--homes-from")) {
+    if (!parseCount(*s, 0, 100000, n)) return badInput("--homes-from: expected a non-negative integer");
+    job.optimizer.homesFromParts = int(n);
+  }
   // --strict: maker-ready (nothing rattles or falls, every screw drivable) is the final stage's
   // acceptance test; the exit code still follows the spec's validity (0: a valid design).
   const bool strict = a.has("--strict");
@@ -121,8 +137,10 @@ int cmdDesign(int argc, char** argv, int first) {
   const bool reproducible = a.has("--reproducible");
 
   // --timings (benchmarks): where the process's time went, on stderr (docs/benchmarks.md).
-  const bool timings = a.has("--timings");
+  const std::string* tracePath = a.get("--timings-trace"); // one line per batch of blocks
+  const bool timings = a.has("--timings") || tracePath;
   job.optimizer.timings = timings;
+  job.optimizer.timingsTrace = tracePath != nullptr;
   const double cpuStart = processCpuSeconds();
   const auto wallStart = std::chrono::steady_clock::now();
   auto dev = loadDeviceForCommand(a.positional[0]);
@@ -224,6 +242,29 @@ int cmdDesign(int argc, char** argv, int first) {
         t.checkCpu, jobCpu - t.blockCpu - t.setupCpu - t.planCpu - t.serialCpu, (unsigned long long)t.batches,
         t.batchWall, t.callerBatchCpu, t.callerTaskCpu, t.callerBatchCpu - t.callerTaskCpu,
         (unsigned long long)t.blocks, (unsigned long long)t.tasks, (unsigned long long)t.awayTasks);
+    // Balance from thread CPU: the busiest thread's tasks per batch of blocks against the ideal.
+    std::fprintf(stderr,
+                 "  balance (CPU s): block batches' makespan %.4f, ideal %.4f (+%.1f%%); "
+                 "short blocks %llu: makespan %.4f, ideal %.4f, tasks %.4f; %llu homed batches\n",
+                 t.makespanCpu, t.idealCpu, t.idealCpu > 0 ? 100.0 * (t.makespanCpu / t.idealCpu - 1) : 0.0,
+                 (unsigned long long)t.shortBatches, t.shortMakespanCpu, t.shortIdealCpu, t.shortBlockCpu,
+                 (unsigned long long)t.homedBatches);
+    if (tracePath) {
+      std::string text = "# steps parts homed | cpu_us:thread:home:slot:replica ...\n";
+      char buf[64];
+      for (const auto& b : t.trace) {
+        std::snprintf(buf, sizeof buf, "%d %d %d |", b.steps, b.parts, b.homed ? 1 : 0);
+        text += buf;
+        for (size_t i = 0; i < b.cpu.size(); ++i) {
+          std::snprintf(buf, sizeof buf, " %.1f:%d:%d:%d:%d", 1e6 * double(b.cpu[i]), int(b.thread[i]),
+                        int(b.home[i]), int(b.slot[i]), int(b.replica[i]));
+          text += buf;
+        }
+        text += '\n';
+      }
+      Status ts = writeFileAtomic(*tracePath, text);
+      if (!ts) return badInput(ts.message());
+    }
   }
   if (!quiet) {
     std::fprintf(stderr, "%s%s after %.1f s, %llu evaluations, %d of %d planner moves found a plan: %s\n",

@@ -62,7 +62,12 @@ Places the device's parts, orders them and finds straight insertion paths.
   --reproducible          write "seconds": 0 so that reruns are byte-identical
   --cpu-clock             time limit in CPU seconds (benchmarks)
   --timings               where the time went (CPU seconds per phase) on stderr (benchmarks)
-  --no-affinity           chains go to any free thread, not their replica's home thread (benchmarks)
+  --schedule S            which thread runs which chain (benchmarks; the design is the same):
+                          adaptive (default: homes from 20 active parts), homes (replicas keep a
+                          home thread), shared (any free thread takes the next chain)
+  --homes-from N          adaptive: homes for stages of at least N active parts (default 20)
+  --no-affinity           the same as --schedule shared
+  --timings-trace FILE    with --timings: every batch of blocks, its tasks' CPU and threads
   --quiet                 no progress lines
 exit: 0 valid design written, 2 bad input (nothing written), 3 time limit reached.
 )"},

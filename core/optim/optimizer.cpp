@@ -358,7 +358,7 @@ void Optimizer::startStage(const DesignState& base, TaskRunner& runner) {
   home_.resize(size_t(N));
   for (int k = 0; k < N; ++k) home_[size_t(k)] = replicaHome_[size_t(chains_[size_t(k)]->replica)];
   runBatch(
-      runner, N, [&](int k) { setUpChain(k, base, added); }, timings_.setupCpu);
+      runner, N, [&](int k) { setUpChain(k, base, added); }, timings_.setupCpu, homedStage(), 0);
 }
 
 void Optimizer::setUpChain(int k, const DesignState& base, int added) {
@@ -1025,7 +1025,7 @@ void Optimizer::dropPlan() {
   pendingPlan_.reset();
 }
 
-// Home threads of the replicas (OptimizerOptions::threadAffinity): replica r starts on thread
+// Home threads of the replicas (ThreadSchedule::Homes): replica r starts on thread
 // r mod threads; when the chains' last blocks say one thread would carry clearly more than another,
 // the replica that evens them best moves for good. A replica's data (its state, cost cache and the
 // memory they allocate) then stays in one core's cache from block to block, also across replica
@@ -1069,10 +1069,26 @@ void Optimizer::settleHomes(int threads, bool rebalance) {
   }
 }
 
-void Optimizer::runBatch(TaskRunner& runner, int count, const std::function<void(int)>& task, double& cpu) {
+// ThreadSchedule::Adaptive: homes pay where a replica's data is large (many active parts), the
+// shared queue's balance where it is small. Timing only.
+bool Optimizer::homedStage() const {
+  switch (opt_.schedule) {
+  case ThreadSchedule::Homes:
+    return true;
+  case ThreadSchedule::Shared:
+    return false;
+  case ThreadSchedule::Adaptive:
+    break;
+  }
+  const int parts = int(std::count(active_.begin(), active_.end(), uint8_t(1)));
+  return parts >= opt_.homesFromParts;
+}
+
+void Optimizer::runBatch(TaskRunner& runner, int count, const std::function<void(int)>& task, double& cpu,
+                         bool homed, int steps) {
   MW_ASSERT(home_.size() >= size_t(count), "runBatch: a home thread for every task");
   if (!opt_.timings) {
-    if (opt_.threadAffinity)
+    if (homed)
       runner.parallelFor(count, task, home_);
     else
       runner.parallelFor(count, task);
@@ -1080,27 +1096,66 @@ void Optimizer::runBatch(TaskRunner& runner, int count, const std::function<void
   }
   const auto caller = std::this_thread::get_id();
   std::vector<double> taskCpu(size_t(std::max(0, count)), 0.0);
-  std::vector<uint8_t> byCaller(taskCpu.size(), 0);
+  std::vector<std::thread::id> ranOn(taskCpu.size());
   const auto w0 = std::chrono::steady_clock::now();
   const double c0 = threadCpuSeconds();
   const auto timed = [&](int i) {
     const double t0 = threadCpuSeconds();
     task(i);
     taskCpu[size_t(i)] = threadCpuSeconds() - t0;
-    byCaller[size_t(i)] = std::this_thread::get_id() == caller;
+    ranOn[size_t(i)] = std::this_thread::get_id();
   };
-  if (opt_.threadAffinity)
+  if (homed)
     runner.parallelFor(count, timed, home_);
   else
     runner.parallelFor(count, timed);
   timings_.callerBatchCpu += threadCpuSeconds() - c0;
   timings_.batchWall += std::chrono::duration<double>(std::chrono::steady_clock::now() - w0).count();
   ++timings_.batches;
+  timings_.homedBatches += homed ? 1 : 0;
+  if (timedThreads_.empty()) timedThreads_.push_back(caller);
+  std::vector<int> thread(taskCpu.size(), 0);
+  for (size_t i = 0; i < taskCpu.size(); ++i) {
+    const auto at = std::find(timedThreads_.begin(), timedThreads_.end(), ranOn[i]);
+    thread[i] = int(at - timedThreads_.begin());
+    if (at == timedThreads_.end()) timedThreads_.push_back(ranOn[i]);
+  }
+  const int threads = std::max(1, runner.threads());
+  std::vector<double> perThread(std::max(size_t(threads), timedThreads_.size()), 0.0);
+  double sum = 0.0, longest = 0.0;
   for (size_t i = 0; i < taskCpu.size(); ++i) {
     cpu += taskCpu[i];
-    if (byCaller[i]) timings_.callerTaskCpu += taskCpu[i];
+    if (thread[i] == 0) timings_.callerTaskCpu += taskCpu[i];
     timings_.tasks++;
-    if (runner.threads() == 2 && bool(byCaller[i]) != (home_[i] == 0)) timings_.awayTasks++;
+    if (homed && runner.threads() == 2 && (thread[i] == 0) != (home_[i] == 0)) timings_.awayTasks++;
+    perThread[size_t(thread[i])] += taskCpu[i];
+    sum += taskCpu[i];
+    longest = std::max(longest, taskCpu[i]);
+  }
+  if (steps <= 0) return; // the set-up's balance is not counted
+  const double makespan = *std::max_element(perThread.begin(), perThread.end());
+  const double ideal = std::max(sum / threads, longest);
+  timings_.makespanCpu += makespan;
+  timings_.idealCpu += ideal;
+  if (steps < opt_.blockIterations) {
+    timings_.shortMakespanCpu += makespan;
+    timings_.shortIdealCpu += ideal;
+    timings_.shortBlockCpu += sum;
+    ++timings_.shortBatches;
+  }
+  if (opt_.timingsTrace) {
+    OptimizerTimings::Batch b;
+    b.steps = steps;
+    b.parts = int(std::count(active_.begin(), active_.end(), uint8_t(1)));
+    b.homed = homed;
+    for (size_t i = 0; i < taskCpu.size(); ++i) {
+      b.cpu.push_back(float(taskCpu[i]));
+      b.thread.push_back(int8_t(thread[i]));
+      b.home.push_back(int8_t(home_[i]));
+      b.slot.push_back(int8_t(schedule_[i]));
+      b.replica.push_back(int8_t(chains_[size_t(schedule_[i])]->replica));
+    }
+    timings_.trace.push_back(std::move(b));
   }
 }
 
@@ -1130,7 +1185,7 @@ bool Optimizer::iterate(TaskRunner& runner) {
     home_[i] = replicaHome_[size_t(chains_[size_t(schedule_[i])]->replica)];
   runBatch(
       runner, int(chains_.size()), [this, steps](int i) { chainBlock(schedule_[size_t(i)], steps); },
-      timings_.blockCpu);
+      timings_.blockCpu, homedStage(), steps);
   if (opt_.collectStats) sampleDiversity();
   const uint64_t before = progress_.iterations;
   progress_.iterations += uint64_t(steps);

@@ -35,6 +35,18 @@ enum class GradientChains {
   Hot,     // the hotter half (slots N/2 .. N-1) only
 };
 
+// Which thread runs which chain in a batch of blocks (OptimizerOptions::schedule).
+enum class ThreadSchedule {
+  // Each replica (a chain's state and cost cache, which a replica swap hands to the neighbouring
+  // temperature) has a home thread and runs there unless the other thread is idle, so that its
+  // data stays in one core's cache (session 16).
+  Homes,
+  // Any free thread takes the next chain, longest last block first (session 15; `--no-affinity`).
+  Shared,
+  // Homes for stages of at least homesFromParts active parts, the shared queue below.
+  Adaptive,
+};
+
 struct OptimizerOptions {
   // PT only by default: measured faster on every benchmark device and on the tight generated
   // scenes than interleaved, with the numeric gradient and again with the analytic one
@@ -81,11 +93,14 @@ struct OptimizerOptions {
   // valid. The schedule depends on the iteration count only, never on the thread count, so the
   // design does not depend on the threads. 1 gives the lock-step iteration of Algorithm 1.
   int blockIterations = 16;
-  // Each replica (a chain's state and cost cache, which a replica swap hands to the neighbouring
-  // temperature) has a home thread and runs there unless the other thread is idle, so that its
-  // data stays in one core's cache. false: any free thread takes the next chain (session 15; the
-  // benchmarks' baseline). Timing only: the design is the same either way.
-  bool threadAffinity = true;
+  // How a batch's chains are dealt to the threads (ThreadSchedule). Timing only: the design is the
+  // same with every schedule and thread count.
+  ThreadSchedule schedule = ThreadSchedule::Adaptive;
+  // Adaptive: a stage with at least this many active parts runs its chains on their replicas' home
+  // threads, a smaller one on the shared queue. On the quiet machine (docs/benchmarks.md, session 16)
+  // the homes paid at 24-40 parts and cost at 16, whose replicas are small enough to move between
+  // the cores' caches cheaply while the balance of their short blocks matters more.
+  int homesFromParts = 20;
   // Restarts against heavy-tailed run times: a stage still not valid after this many iterations
   // sends the search back to its first stage, with fresh random streams, from the same start; each
   // restart doubles the budget, so the search stays complete. Counted in iterations, never seconds,
@@ -111,6 +126,7 @@ struct OptimizerOptions {
   // Benchmarks only: measure where the time goes (OptimizerTimings; a few clock reads per block).
   // Never changes the search.
   bool timings = false;
+  bool timingsTrace = false; // with timings: also OptimizerTimings::trace, one record per batch of blocks
   // Interleaved only: ablations of its gradient step (docs/benchmarks.md, session 16); the defaults
   // are Algorithm 1 as published.
   GradientChains gradientChains = GradientChains::All; // which chains take the step
@@ -157,7 +173,27 @@ struct OptimizerTimings {
   uint64_t blocks = 0;         // iterate() calls
   uint64_t batches = 0;        // parallelFor calls
   uint64_t tasks = 0;          // tasks in them
-  uint64_t awayTasks = 0;      // of which run by a thread not their home (2 threads only)
+  uint64_t awayTasks = 0;      // of which run by a thread not their home (homed batches, 2 threads only)
+  uint64_t homedBatches = 0;   // batches run on the replicas' home threads (ThreadSchedule)
+  // Balance from the threads' CPU, so that it holds on a loaded machine: per batch, the CPU of the
+  // busiest thread's tasks (its makespan had both threads run undisturbed) against the ideal,
+  // max(the tasks' CPU / threads, the longest task), summed over the batches; blocks only.
+  double makespanCpu = 0.0;
+  double idealCpu = 0.0;
+  double shortMakespanCpu = 0.0; // of which the blocks below blockIterations (a stage's first ones)
+  double shortIdealCpu = 0.0;
+  uint64_t shortBatches = 0;
+  double shortBlockCpu = 0.0;
+  // Per batch of blocks (design --timings-trace): block length, active parts, homed, and per task
+  // its CPU (s), the thread that ran it (0 the caller), its home thread, chain slot and replica.
+  struct Batch {
+    int steps = 0;
+    int parts = 0;
+    bool homed = false;
+    std::vector<float> cpu;
+    std::vector<int8_t> thread, home, slot, replica;
+  };
+  std::vector<Batch> trace; // OptimizerOptions::timingsTrace
 };
 
 // What the chains' work goes into and what it buys, per temperature slot (OptimizerOptions::
@@ -287,7 +323,11 @@ private:
   // runner.parallelFor(count, task), timed into timings_ when OptimizerOptions::timings is set.
   // Their tasks' CPU time is added to `cpu`.
   void settleHomes(int threads, bool rebalance);
-  void runBatch(TaskRunner& runner, int count, const std::function<void(int)>& task, double& cpu);
+  // homed: on the tasks' home threads (home_); blocks: a batch of chain blocks of `steps` iterations
+  // (0: the chains' set-up), for the balance figures of OptimizerTimings.
+  void runBatch(TaskRunner& runner, int count, const std::function<void(int)>& task, double& cpu, bool homed,
+                int steps);
+  bool homedStage() const; // OptimizerOptions::schedule for the current stage
 
   const Device& device_;
   OptimizerOptions opt_;
@@ -343,6 +383,8 @@ private:
   uint64_t diversitySamples_ = 0;
   double bfgsStartCost_ = -1.0;
   OptimizerTimings timings_;
+  // OptimizerOptions::timings: the threads seen running tasks, the caller first.
+  std::vector<std::thread::id> timedThreads_;
 };
 
 } // namespace mw

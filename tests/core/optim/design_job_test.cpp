@@ -60,26 +60,59 @@ TEST_CASE("the same seed gives the same design, whatever the thread count", "[op
   CHECK_FALSE(sameState(a, other));
 }
 
-TEST_CASE("replicas keep their home thread: the design is the same with and without affinity",
-          "[optim][threads]") {
-  // Each replica (state and cost cache) runs on its home thread unless the other is idle
-  // (OptimizerOptions::threadAffinity); any free thread takes the next chain without it. Neither
-  // which thread ran a chain nor the number of threads changes the design.
+TEST_CASE("every thread schedule gives the same design with any thread count", "[optim][threads]") {
+  // Homes: each replica (state and cost cache) runs on its home thread unless the other is idle;
+  // shared: any free thread takes the next chain; adaptive: homes from homesFromParts active parts
+  // (4 here, so that example-n8 switches in mid-search). Neither which thread ran a chain nor the
+  // number of threads changes the design.
   Device d = assetDevice("example-n8.device.json");
   OptimizerOptions o;
   o.seed = 11;
+  o.homesFromParts = 4;
   InlineRunner inl;
   const DesignState one = runOptimizer(d, o, inl);
-  for (int threads : {2, 3}) {
-    for (bool affinity : {true, false}) {
-      INFO(threads << " threads, affinity " << affinity);
+  for (int threads : {1, 2, 3}) {
+    for (ThreadSchedule schedule :
+         {ThreadSchedule::Homes, ThreadSchedule::Shared, ThreadSchedule::Adaptive}) {
+      INFO(threads << " threads, schedule " << int(schedule));
       ThreadPool pool(threads);
       OptimizerOptions oa = o;
-      oa.threadAffinity = affinity;
+      oa.schedule = schedule;
       oa.timings = threads == 2; // the timed batches take the same paths
+      oa.timingsTrace = threads == 2;
       CHECK(sameState(one, runOptimizer(d, oa, pool)));
     }
   }
+}
+
+TEST_CASE("the adaptive schedule runs small stages on the shared queue and large ones at home",
+          "[optim][threads]") {
+  Device d = assetDevice("example-n8.device.json");
+  OptimizerOptions o;
+  o.seed = 11;
+  o.homesFromParts = 4;
+  o.timings = true;
+  o.timingsTrace = true;
+  ThreadPool pool(2);
+  Optimizer opt(d, o);
+  opt.begin(initialState(d));
+  for (int i = 0; i < 20000 && !opt.iterate(pool); ++i) {
+  }
+  REQUIRE(opt.converged());
+  const OptimizerTimings& t = opt.timings();
+  REQUIRE(!t.trace.empty());
+  int homed = 0, shared = 0, wrong = 0;
+  for (const auto& b : t.trace) {
+    (b.homed ? homed : shared)++;
+    wrong += b.homed != (b.parts >= 4);
+    CHECK(b.cpu.size() == size_t(o.chains));
+  }
+  CHECK(homed > 0);
+  CHECK(shared > 0);
+  CHECK(wrong == 0);
+  CHECK(t.homedBatches >= uint64_t(homed));
+  CHECK(t.idealCpu > 0);
+  CHECK(t.makespanCpu >= t.idealCpu * 0.999);
 }
 
 TEST_CASE("a stuck stage restarts the search; the design stays deterministic and valid", "[optim]") {
