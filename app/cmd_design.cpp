@@ -243,12 +243,15 @@ int cmdDesign(int argc, char** argv, int first) {
         t.batchWall, t.callerBatchCpu, t.callerTaskCpu, t.callerBatchCpu - t.callerTaskCpu,
         (unsigned long long)t.blocks, (unsigned long long)t.tasks, (unsigned long long)t.awayTasks);
     // Balance from thread CPU: the busiest thread's tasks per batch of blocks against the ideal.
-    std::fprintf(stderr,
-                 "  balance (CPU s): block batches' makespan %.4f, ideal %.4f (+%.1f%%); "
-                 "short blocks %llu: makespan %.4f, ideal %.4f, tasks %.4f; %llu homed batches\n",
-                 t.makespanCpu, t.idealCpu, t.idealCpu > 0 ? 100.0 * (t.makespanCpu / t.idealCpu - 1) : 0.0,
-                 (unsigned long long)t.shortBatches, t.shortMakespanCpu, t.shortIdealCpu, t.shortBlockCpu,
-                 (unsigned long long)t.homedBatches);
+    std::fprintf(
+        stderr,
+        "  balance (CPU s): block batches' makespan %.4f, ideal %.4f (+%.1f%%); "
+        "short blocks %llu: makespan %.4f, ideal %.4f, tasks %.4f; %llu homed batches\n"
+        "  sleeps instead of polling: workers between batches %llu, the caller at a batch's end %llu\n",
+        t.makespanCpu, t.idealCpu, t.idealCpu > 0 ? 100.0 * (t.makespanCpu / t.idealCpu - 1) : 0.0,
+        (unsigned long long)t.shortBatches, t.shortMakespanCpu, t.shortIdealCpu, t.shortBlockCpu,
+        (unsigned long long)t.homedBatches, (unsigned long long)t.sleeps.worker,
+        (unsigned long long)t.sleeps.caller);
     if (tracePath) {
       std::string text = "# steps parts homed | cpu_us:thread:home:slot:replica ...\n";
       char buf[64];

@@ -187,7 +187,10 @@ uint64_t DesignJob::evaluations() const {
 
 OptimizerTimings DesignJob::timings() const {
   MW_ASSERT(finished(), "DesignJob::timings before the end");
-  return optimizer_->timings();
+  OptimizerTimings t = optimizer_->timings();
+  std::lock_guard<std::mutex> lock(m_);
+  t.sleeps = sleeps_;
+  return t;
 }
 
 void DesignJob::post(JobEvent e) {
@@ -334,6 +337,7 @@ void DesignJob::run() {
     std::lock_guard<std::mutex> lock(m_);
     result_ = final;
     evaluations_ = optimizer_->progress().evaluations;
+    sleeps_ = runner->sleeps();
   }
   publish(end, elapsed, &final);
   state_.store(end);

@@ -153,6 +153,7 @@ private:
   std::optional<DesignState> edit_;
   DesignState result_;
   uint64_t evaluations_ = 0;
+  TaskRunner::Sleeps sleeps_; // the runner's, at the end (timings())
   std::optional<BalanceResult> balance_;
   // The maker-ready search (worker only, read after the end under m_).
   MakerOutcome maker_;

@@ -175,6 +175,7 @@ struct OptimizerTimings {
   uint64_t tasks = 0;          // tasks in them
   uint64_t awayTasks = 0;      // of which run by a thread not their home (homed batches, 2 threads only)
   uint64_t homedBatches = 0;   // batches run on the replicas' home threads (ThreadSchedule)
+  TaskRunner::Sleeps sleeps;   // the pool's threads that slept instead of polling (DesignJob fills it)
   // Balance from the threads' CPU, so that it holds on a loaded machine: per batch, the CPU of the
   // busiest thread's tasks (its makespan had both threads run undisturbed) against the ideal,
   // max(the tasks' CPU / threads, the longest task), summed over the batches; blocks only.

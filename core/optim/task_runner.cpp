@@ -154,6 +154,7 @@ void ThreadPool::workerLoop(int self) {
   };
   while (true) {
     if (!spinUntil(woken, spinMicros_)) {
+      workerSleeps_.fetch_add(1, std::memory_order_relaxed);
       std::unique_lock<std::mutex> lock(m_);
       start_.wait(lock, woken);
     }
@@ -232,6 +233,7 @@ void ThreadPool::runBatch(int count, const std::function<void(int)>& task, const
   runTasks(0);
   auto finished = [&] { return pending_.load(std::memory_order_acquire) == 0; };
   if (!spinUntil(finished, spinMicros_)) {
+    callerSleeps_.fetch_add(1, std::memory_order_relaxed);
     std::unique_lock<std::mutex> lock(m_);
     done_.wait(lock, finished);
   }

@@ -51,6 +51,13 @@ public:
     parallelFor(count, task);
   }
   virtual int threads() const = 0;
+  // Benchmarks (design --timings): how often a thread stopped polling and slept, so that the next
+  // batch (a worker) or the end of the batch (the caller) had to wake it.
+  struct Sleeps {
+    uint64_t worker = 0; // a worker between batches
+    uint64_t caller = 0; // the caller at the end of a batch
+  };
+  virtual Sleeps sleeps() const { return {}; }
   // Hands `work` to a thread that is not needed by the batches, if the runner has one; otherwise
   // it runs when its owner waits for it. One at a time: the previous one must have been waited
   // for or dropped.
@@ -83,6 +90,9 @@ public:
   void parallelFor(int count, const std::function<void(int)>& task) override;
   void parallelFor(int count, const std::function<void(int)>& task, const std::vector<int>& home) override;
   int threads() const override { return int(workers_.size()) + 1; }
+  Sleeps sleeps() const override {
+    return {workerSleeps_.load(std::memory_order_relaxed), callerSleeps_.load(std::memory_order_relaxed)};
+  }
   // A worker takes it when it is free (it then sits out the batches until the task is done).
   std::shared_ptr<AsideTask> runAside(std::function<void()> work) override;
 
@@ -112,6 +122,7 @@ private:
   std::atomic<bool> asideQueued_{false}; // aside_ is set: wakes a polling worker
   int asideWorkers_ = 0;                 // workers running an aside task (guarded by m_)
   int spinMicros_;
+  std::atomic<uint64_t> workerSleeps_{0}, callerSleeps_{0}; // sleeps(): counters only
   bool homed_ = false;        // the batch has home threads: queue_ and ranges_ hold them
   std::vector<int> queue_;    // task indices grouped by home thread
   std::vector<Range> ranges_; // per thread: its group of queue_

@@ -177,3 +177,36 @@ TEST_CASE("a pool waits for the aside task it runs before it goes", "[optim][thr
   CHECK(ran.load() == 1);
   releaser.join();
 }
+
+TEST_CASE("homed and shared batches in turn on one pool run every task once", "[optim][threads]") {
+  // ThreadSchedule::Adaptive switches between the two forms from one stage to the next.
+  for (int threads : {2, 3}) {
+    ThreadPool pool(threads, 50);
+    std::vector<std::atomic<int>> runs(10);
+    std::vector<int> home(10);
+    for (int b = 0; b < 400; ++b) {
+      for (size_t i = 0; i < home.size(); ++i) home[i] = int(i + size_t(b)) % threads;
+      for (auto& r : runs) r.store(0);
+      auto task = [&](int i) { runs[size_t(i)].fetch_add(1); };
+      if ((b / 7) % 2 == 0)
+        pool.parallelFor(int(runs.size()), task, home);
+      else
+        pool.parallelFor(int(runs.size()), task);
+      int wrong = 0;
+      for (auto& r : runs) wrong += r.load() != 1;
+      REQUIRE(wrong == 0);
+    }
+  }
+}
+
+TEST_CASE("the pool counts the times its threads slept instead of polling", "[optim][threads]") {
+  InlineRunner inl;
+  CHECK(inl.sleeps().worker == 0);
+  CHECK(inl.sleeps().caller == 0);
+  ThreadPool sleepy(2, 0); // never polls: the worker sleeps before every batch
+  for (int b = 0; b < 20; ++b) {
+    std::this_thread::sleep_for(std::chrono::microseconds(200)); // the worker is asleep by now
+    sleepy.parallelFor(4, [](int) {});
+  }
+  CHECK(sleepy.sleeps().worker >= 1);
+}
