@@ -534,6 +534,8 @@ TEST_CASE("swept box vs oriented box: degenerate sweeps", "[geometry][sd][obox][
   CHECK(worst <= 1e-9);
   CHECK(worstRef <= kRefTol);
   CHECK(overlaps > n / 4);
+  CHECK(overlaps < n * 9 / 10);
+}
 
 // Capsules and swept boxes against random hulls, both orders, with the degenerate segments (a point,
 // no sweep, a sweep of 1e-9 mm) and near-flat hulls (points within 1e-3 mm of a plane). On the flat
