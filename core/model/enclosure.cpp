@@ -1,5 +1,7 @@
 #include "core/model/enclosure.h"
 
+#include "core/base/format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -41,6 +43,17 @@ Result<Keepout> Enclosure::buildKeepout(const Enclosure& e, std::vector<Vec3> po
   auto hull = convexHull(k.points);
   if (!hull) return Status::badInput(where + ".hull: " + hull.message());
   k.hull = std::move(hull).value();
+  // Its width along each face normal (a hull's width is at most the smallest of these, and a
+  // near-flat hull's is about it): refuse near-flat keep-outs (kMinKeepoutWidth says why).
+  for (const Vec3& n : k.hull.planeNormals) {
+    double lo = kInf, hi = -kInf;
+    for (const Vec3& v : k.hull.vertices) lo = std::min(lo, n.dot(v)), hi = std::max(hi, n.dot(v));
+    if (hi - lo < kMinKeepoutWidth)
+      return Status::badInput(where + ".hull: only " + formatNumber(hi - lo, 3) + " mm thick along " + "[" +
+                              formatNumber(n.x(), 3) + ", " + formatNumber(n.y(), 3) + ", " +
+                              formatNumber(n.z(), 3) + "]; a keep-out must be at least " +
+                              formatNumber(kMinKeepoutWidth, 3) + " mm thick in every direction");
+  }
   auto solid = Polytope::fromPoints(k.hull.vertices);
   if (!solid) return Status::badInput(where + ".hull: " + solid.message());
   k.solid = std::move(solid).value();

@@ -28,6 +28,14 @@ struct Wall {
 // A keep-out: a convex region K of the hull that is outside the device (the notch of an L, a wheel
 // well). Its wall K+ (K's face planes moved outward by the wall thickness) is printed and is a solid
 // wall like the hull's (spec rules 2, 4, 5); rule 6's reach ends where a ray enters K.
+// The thinnest keep-out accepted (mm across, along each of its face normals). Thinner ones are bad
+// input: on hulls whose points lie within about 1e-3 mm of a plane, ../shared/tools/verify_design.py's
+// feature detection (tolerances 1e-7, normals rounded to 6 digits) can drop edges and then
+// under-estimate a distance to K by tenths of a millimetre, i.e. report a mount piece entering K
+// that does not (docs/benchmarks.md, session 17, "near-flat hulls"). 0.05 mm is the spec's
+// penetration tolerance: no printed notch or slot is that thin, and K+ is 2 walls thicker anyway.
+inline constexpr double kMinKeepoutWidth = 0.05;
+
 struct Keepout {
   std::vector<Vec3> points; // as given
   ConvexHull hull;          // K: planes and volume
@@ -41,7 +49,8 @@ public:
   // Fails with a message naming the field: too few or non-finite points, a flat hull, a
   // non-positive wall thickness, a thickness that leaves no inner volume, a lid normal that
   // matches no face (within 2.6 degrees, as the checker), or no solid wall at all; a keep-out with
-  // fewer than 4 or non-finite points, a flat one, or one that does not cut into the hull.
+  // fewer than 4 or non-finite points, a flat one or one thinner than kMinKeepoutWidth, or one that
+  // does not cut into the hull.
   static Result<Enclosure> build(std::vector<Vec3> hullPoints, double wallThickness,
                                  std::vector<Vec3> lidNormals, std::vector<std::vector<Vec3>> keepouts = {});
 

@@ -36,6 +36,9 @@ CASES = {
     "keepout-not-object": with_keepouts([[1, 2, 3]]),
     "keepout-3-points": with_keepouts([{"hull": [[0, 0, -5], [30, 0, -5], [0, 30, -5]]}]),
     "keepout-flat": with_keepouts([{"hull": [[0, 0, 10], [30, 0, 10], [0, 30, 10], [30, 30, 10], [15, 15, 10]]}]),
+    # near-flat: within 1e-3 mm of z = 10 (core/model/enclosure.h, kMinKeepoutWidth)
+    "keepout-thin": with_keepouts([{"hull": [[0, 0, 10], [30, 0, 10.001], [0, 30, 10.0006], [30, 30, 10.0003],
+                                             [15, 15, 10.0009], [5, 22, 10]]}]),
     "keepout-outside": with_keepouts([{"hull": box([100, 100, 0], [150, 150, 50])}]),
 }
 body = copy.deepcopy(BASE)

@@ -158,3 +158,40 @@ TEST_CASE("a keep-out: K, its wall K+ as a solid wall, the usable volume and the
   REQUIRE(e.exitDistance(Vec3(-30, 0, 20), Vec3(1, 1, 0).normalized()) ==
           Approx(std::sqrt(2.0) * 42.0)); // leaves through y = 42 before it reaches K at x = 20
 }
+
+// A tilted slab of the given thickness through the cube [0, 100]^3, as 8 corners.
+static std::vector<Vec3> tiltedSlab(double thickness) {
+  const Vec3 n = Vec3(1, 1, 0.4).normalized();
+  const Vec3 a = n.cross(Vec3(0, 0, 1)).normalized(), b = n.cross(a);
+  const Vec3 c(80, 80, 50);
+  std::vector<Vec3> pts;
+  for (double s : {-20.0, 20.0})
+    for (double t : {-20.0, 20.0})
+      for (double h : {0.0, thickness}) pts.push_back(c + s * a + t * b + h * n);
+  return pts;
+}
+
+// Near-flat keep-outs are refused: verify_design.py can under-estimate distances to them
+// (kMinKeepoutWidth; docs/benchmarks.md, session 17). A thin but printable one is kept.
+TEST_CASE("a keep-out thinner than the minimum is refused, naming the field", "[enclosure][keepout]") {
+  std::vector<Vec3> cube;
+  for (double x : {0.0, 100.0})
+    for (double y : {0.0, 100.0})
+      for (double z : {0.0, 100.0}) cube.push_back(Vec3(x, y, z));
+  for (double thin : {1e-3, 0.01, 0.049}) {
+    auto e = Enclosure::build(cube, 2.0, {Vec3(0, 0, 1)}, {tiltedSlab(thin)});
+    INFO(thin << " mm: " << e.message());
+    REQUIRE(!e.isOk());
+    REQUIRE(e.status().kind() == ErrorKind::BadInput);
+    REQUIRE_THAT(e.message(), Catch::Contains("enclosure.keepouts[0].hull") && Catch::Contains("thick"));
+  }
+  for (double ok : {0.051, 0.8}) {
+    auto e = Enclosure::build(cube, 2.0, {Vec3(0, 0, 1)}, {tiltedSlab(ok)});
+    INFO(ok << " mm: " << e.message());
+    REQUIRE(e.isOk());
+    REQUIRE(e->keepouts().size() == 1);
+  }
+  // The second of two keep-outs is named.
+  auto two = Enclosure::build(cube, 2.0, {Vec3(0, 0, 1)}, {tiltedSlab(1.0), tiltedSlab(1e-3)});
+  REQUIRE_THAT(two.message(), Catch::Contains("enclosure.keepouts[1].hull"));
+}
