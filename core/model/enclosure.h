@@ -25,9 +25,6 @@ struct Wall {
   Polytope solid;   // the part of the hull within wallThickness of the face plane, or K+
 };
 
-// A keep-out: a convex region K of the hull that is outside the device (the notch of an L, a wheel
-// well). Its wall K+ (K's face planes moved outward by the wall thickness) is printed and is a solid
-// wall like the hull's (spec rules 2, 4, 5); rule 6's reach ends where a ray enters K.
 // The thinnest keep-out accepted (mm across, along each of its face normals). Thinner ones are bad
 // input: on hulls whose points lie within about 1e-3 mm of a plane, ../shared/tools/verify_design.py's
 // feature detection (tolerances 1e-7, normals rounded to 6 digits) can drop edges and then
@@ -36,6 +33,9 @@ struct Wall {
 // penetration tolerance: no printed notch or slot is that thin, and K+ is 2 walls thicker anyway.
 inline constexpr double kMinKeepoutWidth = 0.05;
 
+// A keep-out: a convex region K of the hull that is outside the device (the notch of an L, a wheel
+// well). Its wall K+ (K's face planes moved outward by the wall thickness) is printed and is a solid
+// wall like the hull's (spec rules 2, 4, 5); rule 6's reach ends where a ray enters K.
 struct Keepout {
   std::vector<Vec3> points; // as given
   ConvexHull hull;          // K: planes and volume
