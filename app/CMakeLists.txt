@@ -1,6 +1,6 @@
 file(GLOB MW_APP_SOURCES CONFIGURE_DEPENDS *.cpp)
 add_executable(mountwise ${MW_APP_SOURCES})
-target_link_libraries(mountwise PRIVATE mw_core)
+target_link_libraries(mountwise PRIVATE mw_core ${CMAKE_DL_LIBS})
 if(TARGET mw_export)
   target_link_libraries(mountwise PRIVATE mw_export)
   target_compile_definitions(mountwise PRIVATE MW_WITH_EXPORT=1)
