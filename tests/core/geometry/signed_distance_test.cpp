@@ -400,6 +400,16 @@ Polytope pillar(Rng& rng, const Vec3& centre, bool planarScrew) {
   return Polytope::fromPoints(pts).value();
 }
 
+// Translates p to where its bounds and `to` meet, at random (overlaps and near misses).
+void moveNear(Rng& rng, Polytope& p, const Aabb& to) {
+  const Vec3 reach = 0.5 * (to.size() + p.bounds.size()) + Vec3::Constant(3.0);
+  Vec3 t = to.center() - p.bounds.center();
+  for (int k = 0; k < 3; ++k) t[k] += rng.uniform(-1, 1) * reach[k];
+  for (Vec3& v : p.vertices) v += t;
+  for (size_t k = 0; k < p.faceNormals.size(); ++k) p.faceOffsets[k] += p.faceNormals[k].dot(t);
+  p.bounds = p.bounds.translated(t);
+}
+
 } // namespace
 
 TEST_CASE("oriented boxes: detected when built, not for other hulls", "[geometry][sd][obox]") {
@@ -435,13 +445,8 @@ TEST_CASE("oriented-box kernels agree with the general path", "[geometry][sd][ob
     REQUIRE(p.isOrientedBox);
     // Place the pillar where the bounding boxes meet (overlaps and near misses).
     const Aabb ba = a.bounds();
-    const Vec3 reach = 0.5 * (ba.size() + p.bounds.size()) + Vec3::Constant(3.0);
-    Vec3 t = ba.center() - p.bounds.center();
-    for (int k = 0; k < 3; ++k) t[k] += rng.uniform(-1, 1) * reach[k];
     Polytope& moved = pool.polys.back();
-    for (Vec3& v : moved.vertices) v += t;
-    for (size_t k = 0; k < moved.faceNormals.size(); ++k) moved.faceOffsets[k] += moved.faceNormals[k].dot(t);
-    moved.bounds = moved.bounds.translated(t);
+    moveNear(rng, moved, ba);
     Polytope general = moved;
     general.isOrientedBox = false;
     Shape b, g;
@@ -501,13 +506,8 @@ TEST_CASE("swept box vs oriented box: degenerate sweeps", "[geometry][sd][obox][
     const Aabb bx = test::randomBox(rng, Vec3(rng.uniform(-50, 50), rng.uniform(-50, 50), 0), 5, 50);
     const Shape a = Shape::makeSweptBox(bx, sweep);
     const Aabb ba = a.bounds();
-    const Vec3 reach = 0.5 * (ba.size() + p.bounds.size()) + Vec3::Constant(3.0);
-    Vec3 t = ba.center() - p.bounds.center();
-    for (int k = 0; k < 3; ++k) t[k] += rng.uniform(-1, 1) * reach[k];
     Polytope& moved = pool.polys.back();
-    for (Vec3& v : moved.vertices) v += t;
-    for (size_t k = 0; k < moved.faceNormals.size(); ++k) moved.faceOffsets[k] += moved.faceNormals[k].dot(t);
-    moved.bounds = moved.bounds.translated(t);
+    moveNear(rng, moved, ba);
     Polytope general = moved;
     general.isOrientedBox = false;
     Shape b, g;
